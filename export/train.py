@@ -1,0 +1,324 @@
+"""Train GL-SeqNet on a dataset folder.
+
+    python -m export.train --data data/train --val data/val --out runs/main \
+        --loss ranknet --global-size 112 --local-size 56 --epochs 30
+
+Writes into ``--out``: ``best.pt`` (best validation Top-1, then PMR), ``last.pt``,
+``metrics.json`` (one entry per epoch) and ``curves.png`` (loss and validation metrics).
+A checkpoint holds the model config and the preprocessing config, so every loader rebuilds
+the model from it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import logging
+import random
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from export.dataset import State, load_states, read_manifest
+from export.losses import LOSSES
+from export.metrics import ranking_metrics
+from export.model import GLSeqNet, GLSeqNetConfig
+from service.preprocess import PreprocessConfig, crop_all, normalize
+
+log = logging.getLogger(__name__)
+
+SEED = 1024  # as in the paper, for python, numpy and torch
+
+
+def seed_everything(seed: int) -> None:
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+
+
+def bf16_supported() -> bool:
+    """True on CPUs with native bf16 (AVX512-BF16 or AMX), where autocast pays off."""
+    cpu = getattr(torch, "cpu", None)
+    checks = ("_is_amx_tile_supported", "_is_avx512_bf16_supported")
+    return any(getattr(cpu, name, lambda: False)() for name in checks)
+
+
+@dataclass(frozen=True)
+class Augment:
+    box_jitter: float = 0.1  # each box edge moves by up to this fraction of the box size
+    color_jitter: float = 0.15  # brightness/contrast/channel gains vary by up to this much
+    flip: bool = True  # mirror the whole state left-right
+
+
+class StateSet:
+    """States of a dataset, kept as JPEG bytes in memory and cropped on demand."""
+
+    def __init__(self, states: list[State], pcfg: PreprocessConfig):
+        self.states = states
+        self.pcfg = pcfg
+        self.jpegs = [np.frombuffer(s.image.read_bytes(), np.uint8) for s in states]
+
+    def __len__(self) -> int:
+        return len(self.states)
+
+    def sample(self, i: int, rng: np.random.Generator | None, aug: Augment | None):
+        """(global uint8 [G,G,3], locals uint8 [N,L,L,3], ranks [N]) for state ``i``."""
+        st = self.states[i]
+        image = cv2.imdecode(self.jpegs[i], cv2.IMREAD_COLOR)
+        boxes = st.boxes.astype(np.float64)
+        if aug is not None and aug.box_jitter > 0:
+            wh = np.tile(boxes[:, 2:] - boxes[:, :2], 2)
+            boxes = boxes + rng.uniform(-aug.box_jitter, aug.box_jitter, boxes.shape) * wh
+        g, locs = crop_all(image, boxes, self.pcfg)
+        if aug is not None:
+            g, locs = _photometric(g, locs, rng, aug)
+        return g, locs, st.ranks
+
+
+def _photometric(g: np.ndarray, locs: np.ndarray, rng, aug: Augment):
+    """One colour change and one optional flip, applied alike to all views of a state."""
+    j = aug.color_jitter
+    gain = rng.uniform(1 - j, 1 + j) * rng.uniform(1 - j / 2, 1 + j / 2, 3)
+    contrast = rng.uniform(1 - j, 1 + j)
+
+    def apply(x: np.ndarray) -> np.ndarray:
+        y = x.astype(np.float32) * gain
+        mean = y.mean()
+        y = (y - mean) * contrast + mean
+        return np.clip(y, 0, 255).astype(np.uint8)
+
+    g, locs = apply(g), apply(locs)
+    if aug.flip and rng.random() < 0.5:
+        g, locs = g[:, ::-1], locs[:, :, ::-1]
+    return g, locs
+
+
+def collate(samples, pcfg: PreprocessConfig):
+    """Pads candidates to the longest list: tensors global, local, mask, ranks."""
+    n = max(len(r) for _, _, r in samples)
+    b, size = len(samples), pcfg.local_size
+    g = torch.from_numpy(np.stack([normalize(s[0], pcfg) for s in samples]))
+    loc = torch.zeros(b, n, 3, size, size)
+    mask = torch.zeros(b, n)
+    ranks = torch.zeros(b, n, dtype=torch.long)
+    for k, (_, locs, r) in enumerate(samples):
+        m = len(r)
+        loc[k, :m] = torch.from_numpy(normalize(locs, pcfg))
+        mask[k, :m] = 1
+        ranks[k, :m] = torch.from_numpy(r)
+    return g, loc, mask, ranks
+
+
+def _autocast(enabled: bool):
+    if enabled:
+        return torch.autocast("cpu", dtype=torch.bfloat16)
+    return contextlib.nullcontext()
+
+
+@torch.no_grad()
+def evaluate_set(model: GLSeqNet, data: StateSet, loss_fn, bf16: bool, batch: int = 64) -> dict:
+    model.eval()
+    pairs, losses = [], []
+    for start in range(0, len(data), batch):
+        samples = [data.sample(i, None, None) for i in range(start, min(start + batch, len(data)))]
+        g, loc, mask, ranks = collate(samples, data.pcfg)
+        with _autocast(bf16):
+            scores = model(g.contiguous(memory_format=torch.channels_last), loc, mask).float()
+        losses.append(float(loss_fn(scores, ranks, mask)) * len(samples))
+        for k, (_, _, r) in enumerate(samples):
+            pairs.append((scores[k, : len(r)].numpy(), r))
+    out = ranking_metrics(pairs)
+    out["loss"] = sum(losses) / max(len(data), 1)
+    return out
+
+
+def plot_curves(history: list[dict], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ep = [h["epoch"] for h in history]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    a.plot(ep, [h["train_loss"] for h in history], label="train")
+    a.plot(ep, [h["val"]["loss"] for h in history], label="validation")
+    a.set_xlabel("epoch")
+    a.set_ylabel("loss")
+    a.set_title("Loss")
+    a.legend()
+    b.plot(ep, [h["val"]["top1"] for h in history], label="Top-1")
+    b.plot(ep, [h["val"]["pmr"] for h in history], label="PMR")
+    b.set_xlabel("epoch")
+    b.set_ylim(0, 1.01)
+    b.set_title("Validation")
+    b.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def save_checkpoint(path: Path, model: GLSeqNet, pcfg: PreprocessConfig, meta: dict) -> None:
+    torch.save(
+        {
+            "model": model.state_dict(),
+            "config": model.cfg.to_dict(),
+            "preprocess": pcfg.to_dict(),
+            **meta,
+        },
+        path,
+    )
+
+
+def load_checkpoint(path: str | Path) -> tuple[GLSeqNet, PreprocessConfig, dict]:
+    """The model (eval mode), its preprocessing and the checkpoint's other fields."""
+    ckpt = torch.load(path, map_location="cpu", weights_only=False)
+    model = GLSeqNet(GLSeqNetConfig.from_dict(ckpt["config"]))
+    model.load_state_dict(ckpt["model"])
+    model.eval()
+    return model, PreprocessConfig.from_dict(ckpt["preprocess"]), ckpt
+
+
+def train(args: argparse.Namespace) -> dict:
+    seed_everything(args.seed)
+    torch.set_num_threads(args.threads or torch.get_num_threads())
+    pcfg = PreprocessConfig(
+        global_size=args.global_size, local_size=args.local_size, box_margin=args.box_margin
+    )
+    train_set = StateSet(load_states(args.data), pcfg)
+    val_set = StateSet(load_states(args.val), pcfg)
+    aug = Augment(box_jitter=args.box_jitter, color_jitter=args.color_jitter)
+    model = GLSeqNet(GLSeqNetConfig()).to(memory_format=torch.channels_last)
+    bf16 = bf16_supported() and not args.fp32
+    loss_fn = LOSSES[args.loss]
+    steps_per_epoch = (len(train_set) + args.batch_size - 1) // args.batch_size
+    total = steps_per_epoch * args.epochs
+    if args.max_steps:
+        total = min(total, args.max_steps)
+    opt = torch.optim.AdamW(model.parameters(), lr=args.lr, weight_decay=args.weight_decay)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, args.lr, total_steps=total, pct_start=0.1)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    meta = {
+        "loss": args.loss,
+        "train_data": {
+            "path": str(args.data),
+            "states": len(train_set),
+            "generator": read_manifest(args.data).get("generator"),
+        },
+        "val_data": {
+            "path": str(args.val),
+            "states": len(val_set),
+            "generator": read_manifest(args.val).get("generator"),
+        },
+        "augment": {
+            "box_jitter": aug.box_jitter,
+            "color_jitter": aug.color_jitter,
+            "flip": aug.flip,
+        },
+        "seed": args.seed,
+        "bf16": bf16,
+    }
+    rng = np.random.default_rng(args.seed)
+    history, best, step = [], None, 0
+    t0 = time.perf_counter()
+    for epoch in range(1, args.epochs + 1):
+        model.train()
+        perm = rng.permutation(len(train_set))
+        running, seen = 0.0, 0
+        bar = tqdm(
+            range(steps_per_epoch),
+            desc=f"epoch {epoch}/{args.epochs}",
+            unit="batch",
+            disable=args.quiet,
+        )
+        for k in bar:
+            idx = perm[k * args.batch_size : (k + 1) * args.batch_size]
+            samples = [train_set.sample(int(i), rng, aug) for i in idx]
+            g, loc, mask, ranks = collate(samples, pcfg)
+            with _autocast(bf16):
+                scores = model(g.contiguous(memory_format=torch.channels_last), loc, mask)
+            loss = loss_fn(scores.float(), ranks, mask)
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            sched.step()
+            step += 1
+            running += float(loss) * len(idx)
+            seen += len(idx)
+            bar.set_postfix(loss=f"{running / seen:.4f}")
+            if step >= total:
+                break
+        val = evaluate_set(model, val_set, loss_fn, bf16)
+        entry = {
+            "epoch": epoch,
+            "step": step,
+            "train_loss": running / max(seen, 1),
+            "val": val,
+            "elapsed_s": round(time.perf_counter() - t0, 1),
+        }
+        history.append(entry)
+        log.info(
+            "epoch %d: train loss %.4f, val top1 %.4f pmr %.4f",
+            epoch,
+            entry["train_loss"],
+            val["top1"],
+            val["pmr"],
+        )
+        key = (val["top1"], val["pmr"])
+        state = {**meta, "epoch": epoch, "val": val, "history": history}
+        save_checkpoint(out / "last.pt", model, pcfg, state)
+        if best is None or key > best:
+            best = key
+            save_checkpoint(out / "best.pt", model, pcfg, state)
+        (out / "metrics.json").write_text(json.dumps({**meta, "history": history}, indent=1))
+        plot_curves(history, out / "curves.png")
+        if step >= total:
+            break
+    summary = {
+        "best_top1": best[0],
+        "best_pmr": best[1],
+        "epochs": len(history),
+        "steps": step,
+        "train_seconds": round(time.perf_counter() - t0, 1),
+        "bf16": bf16,
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=1))
+    return summary
+
+
+def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--data", type=Path, required=True, help="training dataset folder")
+    ap.add_argument("--val", type=Path, required=True, help="validation dataset folder")
+    ap.add_argument("--out", type=Path, required=True, help="run folder")
+    ap.add_argument("--loss", choices=sorted(LOSSES), default="ranknet")
+    ap.add_argument("--global-size", type=int, default=112)
+    ap.add_argument("--local-size", type=int, default=56)
+    ap.add_argument("--box-margin", type=float, default=PreprocessConfig.box_margin)
+    ap.add_argument("--epochs", type=int, default=30)
+    ap.add_argument("--batch-size", type=int, default=32)
+    ap.add_argument("--lr", type=float, default=3e-3)
+    ap.add_argument("--weight-decay", type=float, default=1e-4)
+    ap.add_argument("--box-jitter", type=float, default=0.1)
+    ap.add_argument("--color-jitter", type=float, default=0.15)
+    ap.add_argument("--max-steps", type=int, default=0, help="stop after this many steps")
+    ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--fp32", action="store_true", help="no bf16 autocast")
+    ap.add_argument("--seed", type=int, default=SEED)
+    ap.add_argument("--quiet", action="store_true", help="no progress bar")
+    return ap.parse_args(argv)
+
+
+def main(argv: list[str] | None = None) -> None:
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    print(json.dumps(train(parse_args(argv))))
+
+
+if __name__ == "__main__":
+    main()

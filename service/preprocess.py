@@ -1,0 +1,116 @@
+"""The one crop / resize / normalize used by training, export, evaluation and the service.
+
+Images are OpenCV arrays: uint8, HxWx3, BGR. Boxes are ``[x1, y1, x2, y2]`` in that image's
+pixels. The model sees RGB float32 NCHW, normalized with ``mean``/``std`` (0..1 scale).
+
+Global view: the cluster region (the whole image, or ``cluster_box`` when the image is a
+camera frame) is letterboxed onto a black square, so fruit keep their shape, and resized
+to ``global_size``.
+
+Local view: each fruit box is grown to a square of side ``max(w, h) * (1 + 2 * margin)``
+around its centre (the margin shows the neighbours that block or are blocked by it);
+pixels outside the image are black; the square is resized to ``local_size``.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+
+@dataclass(frozen=True)
+class PreprocessConfig:
+    global_size: int = 112  # side of the global (cluster) view, pixels
+    local_size: int = 56  # side of each fruit crop, pixels
+    box_margin: float = 0.15  # fraction of the box side added on each side of a fruit crop
+    mean: tuple[float, float, float] = (0.485, 0.456, 0.406)  # RGB mean on the 0..1 scale
+    std: tuple[float, float, float] = (0.229, 0.224, 0.225)  # RGB std on the 0..1 scale
+    channel_order: str = "RGB"  # order of channels the model receives
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["mean"] = list(self.mean)
+        d["std"] = list(self.std)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> PreprocessConfig:
+        return cls(
+            global_size=int(d["global_size"]),
+            local_size=int(d["local_size"]),
+            box_margin=float(d["box_margin"]),
+            mean=tuple(float(v) for v in d["mean"]),
+            std=tuple(float(v) for v in d["std"]),
+            channel_order=str(d.get("channel_order", "RGB")),
+        )
+
+    @classmethod
+    def from_model_json(cls, path: str | Path) -> PreprocessConfig:
+        return cls.from_dict(json.loads(Path(path).read_text())["preprocess"])
+
+
+def _square_crop(image: np.ndarray, cx: float, cy: float, side: float, size: int) -> np.ndarray:
+    """The square of ``side`` px centred on (cx, cy), black outside the image, as size x size."""
+    s = max(1, round(side))
+    x0, y0 = round(cx - s / 2), round(cy - s / 2)
+    h, w = image.shape[:2]
+    ix0, iy0, ix1, iy1 = max(x0, 0), max(y0, 0), min(x0 + s, w), min(y0 + s, h)
+    if ix1 <= ix0 or iy1 <= iy0:
+        return np.zeros((size, size, 3), dtype=np.uint8)
+    roi = image[iy0:iy1, ix0:ix1]
+    if (ix0 - x0, iy0 - y0, x0 + s - ix1, y0 + s - iy1) != (0, 0, 0, 0):
+        roi = cv2.copyMakeBorder(
+            roi, iy0 - y0, y0 + s - iy1, ix0 - x0, x0 + s - ix1, cv2.BORDER_CONSTANT, value=0
+        )
+    interp = cv2.INTER_AREA if s > size else cv2.INTER_LINEAR
+    return cv2.resize(roi, (size, size), interpolation=interp)
+
+
+def crop_global(image: np.ndarray, size: int, cluster_box=None) -> np.ndarray:
+    """The cluster region letterboxed to a ``size`` x ``size`` uint8 BGR patch."""
+    if cluster_box is None:
+        x1, y1, x2, y2 = 0.0, 0.0, float(image.shape[1]), float(image.shape[0])
+    else:
+        x1, y1, x2, y2 = (float(v) for v in cluster_box)
+    return _square_crop(image, (x1 + x2) / 2, (y1 + y2) / 2, max(x2 - x1, y2 - y1), size)
+
+
+def crop_fruit(image: np.ndarray, box, size: int, margin: float) -> np.ndarray:
+    """One fruit's square crop with ``margin`` context, as a ``size`` x ``size`` uint8 patch."""
+    x1, y1, x2, y2 = (float(v) for v in box)
+    side = max(x2 - x1, y2 - y1) * (1 + 2 * margin)
+    return _square_crop(image, (x1 + x2) / 2, (y1 + y2) / 2, side, size)
+
+
+def crop_all(
+    image: np.ndarray, boxes, cfg: PreprocessConfig, cluster_box=None
+) -> tuple[np.ndarray, np.ndarray]:
+    """uint8 BGR patches: global [G, G, 3] and local [N, L, L, 3]."""
+    g = crop_global(image, cfg.global_size, cluster_box)
+    locs = np.empty((len(boxes), cfg.local_size, cfg.local_size, 3), dtype=np.uint8)
+    for i, box in enumerate(boxes):
+        locs[i] = crop_fruit(image, box, cfg.local_size, cfg.box_margin)
+    return g, locs
+
+
+def normalize(patches: np.ndarray, cfg: PreprocessConfig) -> np.ndarray:
+    """uint8 BGR [..., H, W, 3] -> float32 [..., 3, H, W] in the model's channel order."""
+    x = patches.astype(np.float32)
+    if cfg.channel_order == "RGB":
+        x = x[..., ::-1]
+    mean = np.asarray(cfg.mean, dtype=np.float32) * 255.0
+    inv_std = 1.0 / (np.asarray(cfg.std, dtype=np.float32) * 255.0)
+    x = (x - mean) * inv_std
+    return np.ascontiguousarray(np.moveaxis(x, -1, -3))
+
+
+def prepare(
+    image: np.ndarray, boxes, cfg: PreprocessConfig, cluster_box=None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Model inputs for one cluster: global [1, 3, G, G] and local [1, N, 3, L, L] float32."""
+    g, locs = crop_all(image, boxes, cfg, cluster_box)
+    return normalize(g, cfg)[None], normalize(locs, cfg)[None]
