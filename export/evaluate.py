@@ -1,0 +1,86 @@
+"""Evaluate an exported model on every state of every cluster of a dataset, beside heuristics.
+
+    python -m export.evaluate --model weights/glseqnet.onnx --data /tmp/val [--box-jitter 0.1]
+
+Runs the service's own path (``service.preprocess`` + ``service.ranker`` on onnxruntime, or
+TorchScript for a ``.ts`` file). Prints a table, then as its last line one JSON object:
+``{"model", "n_clusters", "n_states", "top1", "pmr", "box_jitter", "baselines": {...}}``.
+``--box-jitter F`` moves each box edge by up to F of the box size (seeded), for the model and
+the heuristics alike, as a detector's boxes would.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from export.baselines import BASELINES
+from export.dataset import load_states
+from export.metrics import ranking_metrics
+from service.ranker import Ranker
+
+
+def jitter_boxes(boxes: np.ndarray, fraction: float, rng: np.random.Generator) -> np.ndarray:
+    if fraction <= 0:
+        return boxes
+    wh = np.tile(boxes[:, 2:] - boxes[:, :2], 2)
+    return boxes + rng.uniform(-fraction, fraction, boxes.shape) * wh
+
+
+def evaluate(model: Path, data: Path, box_jitter: float = 0.0, seed: int = 0,
+             backend: str | None = None) -> dict:
+    ranker = Ranker.from_files(model, backend=backend)
+    states = load_states(data)
+    rng = np.random.default_rng(seed)
+    model_pairs, base_pairs = [], {name: [] for name in BASELINES}
+    for st in states:
+        image = cv2.imread(str(st.image), cv2.IMREAD_COLOR)
+        if image is None:
+            raise FileNotFoundError(f"{st.image}: unreadable image")
+        boxes = jitter_boxes(st.boxes.astype(np.float64), box_jitter, rng)
+        model_pairs.append((ranker.score(image, boxes), st.ranks))
+        for name, fn in BASELINES.items():
+            base_pairs[name].append((fn(image, boxes), st.ranks))
+    m = ranking_metrics(model_pairs)
+    return {
+        "model": str(model),
+        "n_clusters": len({s.cluster_id for s in states}),
+        "n_states": len(states),
+        "top1": m["top1"],
+        "pmr": m["pmr"],
+        "box_jitter": box_jitter,
+        "baselines": {
+            name: {k: v for k, v in ranking_metrics(p).items() if k != "n"}
+            for name, p in base_pairs.items()
+        },
+    }
+
+
+def format_table(result: dict) -> str:
+    rows = [("GL-SeqNet", result["top1"], result["pmr"])]
+    rows += [(name, r["top1"], r["pmr"]) for name, r in result["baselines"].items()]
+    lines = [f"{result['n_clusters']} clusters, {result['n_states']} states, "
+             f"box jitter {result['box_jitter']}", f"{'method':<22}{'Top-1':>8}{'PMR':>8}"]
+    lines += [f"{name:<22}{top1:>8.3f}{pmr:>8.3f}" for name, top1, pmr in rows]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--model", type=Path, required=True)
+    ap.add_argument("--data", type=Path, required=True)
+    ap.add_argument("--box-jitter", type=float, default=0.0)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--backend", choices=["onnxruntime", "torchscript"], default=None)
+    args = ap.parse_args(argv)
+    result = evaluate(args.model, args.data, args.box_jitter, args.seed, args.backend)
+    print(format_table(result))
+    print(json.dumps(result))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,39 @@
+"""Liveness, readiness, metrics and the model card."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, Request, Response
+from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
+
+from service.deps import MetricsDep, PickerDep
+from service.schemas import Health
+
+router = APIRouter(tags=["operations"])
+
+
+@router.get("/healthz", response_model=Health)
+def healthz() -> dict:
+    """The process is up."""
+    return {"status": "ok"}
+
+
+@router.get("/readyz", response_model=Health, responses={503: {"model": Health}})
+def readyz(request: Request, response: Response) -> dict:
+    """200 once the model is loaded and warmed up, 503 before."""
+    if not getattr(request.app.state, "ready", False):
+        response.status_code = 503
+        return {"status": "starting"}
+    return {"status": "ready"}
+
+
+@router.get("/metrics", response_class=Response)
+def metrics(metrics: MetricsDep, picker: PickerDep) -> Response:
+    """Prometheus metrics in text format."""
+    metrics.sessions.set(picker.store.count_live())
+    return Response(generate_latest(metrics.registry), media_type=CONTENT_TYPE_LATEST)
+
+
+@router.get("/model")
+def model(picker: PickerDep) -> dict:
+    """The model card (weights/model.json) and the backend in use."""
+    return {**picker.ranker.card.raw, "backend": picker.ranker.backend.name}

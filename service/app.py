@@ -1,0 +1,149 @@
+"""create_app(): the FastAPI application. The model loads once, in the lifespan."""
+
+from __future__ import annotations
+
+import logging
+import re
+import time
+from contextlib import asynccontextmanager
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+
+from service.api import health, rank, sessions
+from service.config import Settings, get_settings
+from service.errors import ServiceError
+from service.metrics import Metrics
+from service.picking import Limits, Picker
+from service.ranker import Ranker
+from service.sessions import SessionStore
+
+log = logging.getLogger("service")
+
+_SESSION_PATH = re.compile(r"^/sessions/[^/]+(/harvest)?$")
+
+
+def route_label(path: str) -> str:
+    """Route template for metrics, so session ids do not become label values."""
+    m = _SESSION_PATH.match(path)
+    if m:
+        return "/sessions/{id}" + (m.group(1) or "")
+    return path if path in _KNOWN else "other"
+
+
+_KNOWN = {
+    "/rank",
+    "/sessions",
+    "/healthz",
+    "/readyz",
+    "/metrics",
+    "/model",
+    "/docs",
+    "/openapi.json",
+}
+
+
+class BodyLimit:
+    """Refuses a body over ``limit`` bytes before it is read whole (413)."""
+
+    def __init__(self, app, limit_of):
+        self.app = app
+        self.limit_of = limit_of
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        limit = self.limit_of(scope)
+        detail = f"request body exceeds {limit} bytes"
+        declared = dict(scope.get("headers") or []).get(b"content-length")
+        if declared is not None and declared.isdigit() and int(declared) > limit:
+            return await JSONResponse({"detail": detail}, 413)(scope, receive, send)
+        seen = 0
+
+        async def limited_receive():
+            nonlocal seen
+            message = await receive()
+            if message["type"] == "http.request":
+                seen += len(message.get("body", b""))
+                if seen > limit:
+                    raise ServiceError(detail)
+            return message
+
+        started = False
+
+        async def tracking_send(message):
+            nonlocal started
+            if message["type"] == "http.response.start":
+                started = True
+            await send(message)
+
+        try:
+            await self.app(scope, limited_receive, tracking_send)
+        except ServiceError:
+            if not started:
+                await JSONResponse({"detail": detail}, 413)(scope, receive, send)
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    @asynccontextmanager
+    async def lifespan(app: FastAPI):
+        s = app.dependency_overrides.get(get_settings, get_settings)()
+        ranker = Ranker.from_files(s.model_path, s.card_path, s.backend, s.intra_threads)
+        ranker.warm_up(s.warmup_runs)
+        store = SessionStore(s.session_db, s.session_ttl_s, s.max_sessions, s.session_sync)
+        limits = Limits(s.max_fruits, s.max_image_bytes, s.max_image_pixels)
+        app.state.picker = Picker(ranker, store, limits)
+        app.state.ready = True
+        log.info("ready: %s %s on %s", ranker.card.name, ranker.card.version, ranker.backend.name)
+        yield
+        app.state.ready = False
+        store.close()
+
+    app = FastAPI(
+        title="GL-SeqNet harvest-order service",
+        version="0.1.0",
+        description="Which tomato of a cluster to pick first, then next, re-ranked after each "
+        "harvest.",
+        lifespan=lifespan,
+    )
+    if settings is not None:
+        app.dependency_overrides[get_settings] = lambda: settings
+    app.state.metrics = Metrics()
+    app.state.ready = False
+    app.include_router(rank.router)
+    app.include_router(sessions.router)
+    app.include_router(health.router)
+
+    @app.exception_handler(ServiceError)
+    async def service_error(request: Request, exc: ServiceError):
+        return JSONResponse({"detail": exc.detail}, exc.status)
+
+    @app.exception_handler(RequestValidationError)
+    async def validation_error(request: Request, exc: RequestValidationError):
+        err = exc.errors()[0] if exc.errors() else {"loc": ["body"], "msg": "invalid"}
+        field = ".".join(str(p) for p in err.get("loc", ()) if p not in ("body", "path"))
+        return JSONResponse({"detail": f"{field or 'body'}: {err.get('msg', 'invalid')}"}, 422)
+
+    @app.exception_handler(Exception)
+    async def unexpected(request: Request, exc: Exception):
+        log.exception("unexpected error on %s", request.url.path)
+        return JSONResponse({"detail": "internal error"}, 500)
+
+    def body_limit(scope) -> int:
+        return app.dependency_overrides.get(get_settings, get_settings)().max_body_bytes
+
+    @app.middleware("http")
+    async def observe(request: Request, call_next):
+        t0 = time.perf_counter()
+        response = await call_next(request)
+        label = route_label(request.url.path)
+        metrics = app.state.metrics
+        metrics.requests.labels(label, request.method, str(response.status_code)).inc()
+        metrics.latency.labels(label).observe(time.perf_counter() - t0)
+        if response.status_code >= 400:
+            metrics.errors.labels(label, str(response.status_code)).inc()
+        return response
+
+    app.add_middleware(BodyLimit, limit_of=body_limit)
+    return app

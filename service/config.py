@@ -1,0 +1,53 @@
+"""Service settings: environment variables with the GLSEQ_ prefix, validated at start-up."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+from typing import Literal
+
+from pydantic import Field, model_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+REPO_WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
+
+
+class Settings(BaseSettings):
+    model_config = SettingsConfigDict(env_prefix="GLSEQ_", frozen=True)
+
+    model_path: Path = Field(REPO_WEIGHTS / "glseqnet.onnx", description="ONNX or TorchScript file")
+    model_card: Path | None = Field(None, description="model.json (default: beside the model)")
+    backend: Literal["onnxruntime", "torchscript"] = "onnxruntime"
+    # One intra-op thread by default: the second core serves HTTP, decoding and cropping.
+    intra_threads: int = Field(1, ge=0, le=64, description="onnxruntime intra-op threads")
+    inter_threads: int = Field(1, ge=1, le=64, description="onnxruntime inter-op threads")
+    spin_wait: bool = Field(False, description="let idle onnxruntime threads spin")
+    warmup_runs: int = Field(3, ge=1, le=100)
+
+    max_fruits: int = Field(32, ge=1, le=1024, description="fruit boxes per request")
+    max_image_bytes: int = Field(16 * 1024 * 1024, ge=1024, description="encoded image size")
+    max_image_pixels: int = Field(4096 * 4096, ge=64 * 64, description="decoded width x height")
+    max_body_bytes: int = Field(24 * 1024 * 1024, ge=4096, description="whole request body")
+
+    session_db: str = Field("var/sessions.db", description="SQLite file, or ':memory:'")
+    session_ttl_s: float = Field(15 * 60, gt=0, description="idle time before a session expires")
+    max_sessions: int = Field(1000, ge=1, description="live sessions the store holds at most")
+    session_sync: Literal["FULL", "NORMAL", "OFF"] = Field(
+        "FULL", description="SQLite synchronous mode: FULL survives power loss at each step"
+    )
+
+    @property
+    def card_path(self) -> Path:
+        return self.model_card or self.model_path.parent / "model.json"
+
+    @model_validator(mode="after")
+    def _files_exist(self) -> Settings:
+        for label, path in (("model", self.model_path), ("model card", self.card_path)):
+            if not path.is_file():
+                raise ValueError(f"{label} file {path} does not exist")
+        return self
+
+
+@lru_cache
+def get_settings() -> Settings:
+    return Settings()

@@ -1,0 +1,37 @@
+"""Domain errors, turned into HTTP answers only at the edge (service.app)."""
+
+from __future__ import annotations
+
+
+class ServiceError(Exception):
+    """An error a client caused or must know about; ``detail`` is short and stable."""
+
+    status = 400
+
+    def __init__(self, detail: str):
+        super().__init__(detail)
+        self.detail = detail
+
+
+class BadInput(ServiceError):
+    status = 422
+
+
+class UnsupportedMedia(ServiceError):
+    status = 415
+
+
+class TooLarge(ServiceError):
+    status = 413
+
+
+class NotFound(ServiceError):
+    status = 404
+
+
+class Conflict(ServiceError):
+    status = 409
+
+
+class StoreFull(ServiceError):
+    status = 503

@@ -1,0 +1,49 @@
+"""Removing a harvested fruit from an image: OpenCV inpainting over its (dilated) mask.
+
+Shared by the service's harvest step and by ``export.dataset states``. Only a region around
+the fruit is processed, so the cost follows the fruit's size, not the image's.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+INPAINT_RADIUS = 5  # pixels of neighbourhood OpenCV's Telea method looks at
+DILATE = 0.12  # the ellipse in the box is grown by this fraction to cover the fruit's rim
+
+
+def fruit_mask(shape: tuple[int, int], box, polygon=None, dilate: float = DILATE) -> np.ndarray:
+    """uint8 mask (255 = remove): the polygon if given, else the ellipse inscribed in the box."""
+    mask = np.zeros(shape[:2], np.uint8)
+    x1, y1, x2, y2 = (float(v) for v in box)
+    grow = max(x2 - x1, y2 - y1) * dilate / 2
+    if polygon is not None and len(polygon) >= 3:
+        pts = np.round(np.asarray(polygon, np.float64).reshape(-1, 2) * 4).astype(np.int32)
+        cv2.fillPoly(mask, [pts], 255, cv2.LINE_8, 2)
+        k = max(1, round(grow)) * 2 + 1
+        return cv2.dilate(mask, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
+    centre = (round((x1 + x2) / 2 * 4), round((y1 + y2) / 2 * 4))
+    axes = (max(1, round(((x2 - x1) / 2 + grow) * 4)), max(1, round(((y2 - y1) / 2 + grow) * 4)))
+    cv2.ellipse(mask, centre, axes, 0, 0, 360, 255, -1, cv2.LINE_8, 2)
+    return mask
+
+
+def remove_fruit(image: np.ndarray, box, polygon=None, dilate: float = DILATE) -> np.ndarray:
+    """A copy of ``image`` with the fruit in ``box`` (or ``polygon``) painted over."""
+    h, w = image.shape[:2]
+    x1, y1, x2, y2 = (float(v) for v in box)
+    pad = max(x2 - x1, y2 - y1) * (0.25 + dilate) + 2 * INPAINT_RADIUS
+    rx0, ry0 = max(0, int(x1 - pad)), max(0, int(y1 - pad))
+    rx1, ry1 = min(w, int(np.ceil(x2 + pad))), min(h, int(np.ceil(y2 + pad)))
+    out = image.copy()
+    if rx1 <= rx0 or ry1 <= ry0:
+        return out
+    local_box = (x1 - rx0, y1 - ry0, x2 - rx0, y2 - ry0)
+    local_poly = None
+    if polygon is not None:
+        local_poly = np.asarray(polygon, np.float64).reshape(-1, 2) - [rx0, ry0]
+    roi = np.ascontiguousarray(out[ry0:ry1, rx0:rx1])
+    mask = fruit_mask(roi.shape, local_box, local_poly, dilate)
+    out[ry0:ry1, rx0:rx1] = cv2.inpaint(roi, mask, INPAINT_RADIUS, cv2.INPAINT_TELEA)
+    return out

@@ -1,0 +1,102 @@
+"""Cluster image + fruit boxes -> scores and picking order, on any backend."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from service.backends import Backend, OnnxRuntimeBackend, TorchScriptBackend
+from service.preprocess import PreprocessConfig, prepare
+
+
+class ModelCardError(ValueError):
+    """A weights/model.json that is missing or does not describe a usable model."""
+
+
+@dataclass(frozen=True)
+class ModelCard:
+    name: str
+    version: str
+    preprocess: PreprocessConfig
+    artifacts: dict  # file name per format, relative to the card's folder
+    raw: dict  # the whole card
+
+    @classmethod
+    def load(cls, path: str | Path) -> ModelCard:
+        path = Path(path)
+        try:
+            raw = json.loads(path.read_text())
+            return cls(
+                name=str(raw["name"]),
+                version=str(raw["version"]),
+                preprocess=PreprocessConfig.from_dict(raw["preprocess"]),
+                artifacts=dict(raw["artifacts"]),
+                raw=raw,
+            )
+        except FileNotFoundError as exc:
+            raise ModelCardError(f"model card {path} not found") from exc
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise ModelCardError(f"model card {path} is unreadable: {exc}") from exc
+
+
+def load_backend(kind: str, model_path: str | Path, threads: int = 0) -> Backend:
+    if kind == "onnxruntime":
+        return OnnxRuntimeBackend(model_path, intra_threads=threads)
+    if kind == "torchscript":
+        return TorchScriptBackend(model_path, threads=threads)
+    raise ValueError(f"unknown backend {kind!r}")
+
+
+class Ranker:
+    """Scores every fruit of a cluster; the highest score is picked first."""
+
+    def __init__(self, card: ModelCard, backend: Backend):
+        self.card = card
+        self.backend = backend
+        self.cfg = card.preprocess
+        # One inference at a time: on a small CPU, parallel runs only fight for the cores.
+        self._lock = threading.Lock()
+
+    @property
+    def info(self) -> dict:
+        return {"name": self.card.name, "version": self.card.version, "backend": self.backend.name}
+
+    @classmethod
+    def from_files(
+        cls,
+        model_path: str | Path,
+        card_path: str | Path | None = None,
+        backend: str | None = None,
+        threads: int = 0,
+    ) -> Ranker:
+        model_path = Path(model_path)
+        card = ModelCard.load(card_path or model_path.parent / "model.json")
+        kind = backend or ("torchscript" if model_path.suffix == ".ts" else "onnxruntime")
+        return cls(card, load_backend(kind, model_path, threads))
+
+    def timed_score(self, image: np.ndarray, boxes, cluster_box=None):
+        """(scores [N], preprocess ms, inference ms) for the N boxes of one BGR image."""
+        t0 = time.perf_counter()
+        g, loc = prepare(image, boxes, self.cfg, cluster_box)
+        mask = np.ones((1, loc.shape[1]), np.float32)
+        t1 = time.perf_counter()
+        with self._lock:
+            scores = self.backend.run(g, loc, mask)[0]
+        t2 = time.perf_counter()
+        return scores, (t1 - t0) * 1e3, (t2 - t1) * 1e3
+
+    def score(self, image: np.ndarray, boxes, cluster_box=None) -> np.ndarray:
+        """float32 scores [N] for the N boxes of one BGR image."""
+        return self.timed_score(image, boxes, cluster_box)[0]
+
+    def warm_up(self, runs: int) -> None:
+        size = self.cfg.global_size * 2
+        image = np.full((size, size, 3), 127, np.uint8)
+        boxes = np.array([[10, 10, 70, 70]] * 5, np.float64)
+        for _ in range(runs):
+            self.score(image, boxes)

@@ -1,0 +1,160 @@
+"""Reading a cluster from either content type, with one set of rules and stable messages.
+
+``multipart/form-data``: an ``image`` file, a ``fruits`` JSON field, optional ``cluster_box``
+JSON field (and, for harvest reports, ``fruit_id``, ``step``, ``outcome``).
+``application/json``: the same fields, ``image`` as base64.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+
+import numpy as np
+from starlette.datastructures import UploadFile
+from starlette.requests import Request
+
+from service.errors import BadInput, TooLarge, UnsupportedMedia
+from service.imageio import decode_base64
+
+MAX_ID_LENGTH = 64
+
+
+@dataclass
+class Fruit:
+    id: str
+    box: np.ndarray  # [4] float64, clipped to the image once it is known
+    clipped: bool = False
+
+
+@dataclass
+class ClusterInput:
+    image: bytes | None
+    fruits: list[Fruit] | None
+    cluster_box: np.ndarray | None
+    fields: dict  # the other fields, as sent
+
+
+def _box(value, field: str) -> np.ndarray:
+    if not isinstance(value, list | tuple) or len(value) != 4:
+        raise BadInput(f"{field}: expected 4 numbers [x1, y1, x2, y2]")
+    if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in value):
+        raise BadInput(f"{field}: expected 4 numbers [x1, y1, x2, y2]")
+    box = np.array(value, np.float64)
+    if not np.all(np.isfinite(box)):
+        raise BadInput(f"{field}: must be finite numbers")
+    if box[2] <= box[0] or box[3] <= box[1]:
+        raise BadInput(f"{field}: must have positive width and height")
+    return box
+
+
+def parse_fruits(value, max_fruits: int) -> list[Fruit]:
+    if not isinstance(value, list):
+        raise BadInput("fruits: expected a list of {id, box}")
+    if not 1 <= len(value) <= max_fruits:
+        raise BadInput(f"fruits: expected 1 to {max_fruits} fruits")
+    fruits, seen = [], set()
+    for i, item in enumerate(value):
+        if not isinstance(item, dict) or "box" not in item:
+            raise BadInput(f"fruits[{i}]: expected an object with a box")
+        fid = item.get("id")
+        if fid is None:
+            fid = str(i)
+        if not isinstance(fid, str) or not 1 <= len(fid) <= MAX_ID_LENGTH:
+            raise BadInput(f"fruits[{i}].id: expected a string of 1 to {MAX_ID_LENGTH} characters")
+        if fid in seen:
+            raise BadInput(f"fruits: duplicate id {fid!r}")
+        seen.add(fid)
+        fruits.append(Fruit(fid, _box(item["box"], f"fruits[{i}].box")))
+    return fruits
+
+
+def parse_cluster_box(value) -> np.ndarray | None:
+    return None if value is None else _box(value, "cluster_box")
+
+
+def clip_to_image(fruits: list[Fruit], cluster_box, width: int, height: int):
+    """Clips boxes to the image in place; a box entirely outside is an error."""
+    limit = np.array([width, height, width, height], np.float64)
+    for i, f in enumerate(fruits):
+        clipped = np.clip(f.box, 0, limit)
+        if clipped[2] - clipped[0] < 1 or clipped[3] - clipped[1] < 1:
+            raise BadInput(f"fruits[{i}].box: entirely outside the image")
+        f.clipped = bool(np.any(clipped != f.box))
+        f.box = clipped
+    if cluster_box is None:
+        return None
+    cb = np.clip(cluster_box, 0, limit)
+    if cb[2] - cb[0] < 1 or cb[3] - cb[1] < 1:
+        raise BadInput("cluster_box: entirely outside the image")
+    return cb
+
+
+def _json_field(raw, field: str):
+    if raw is None:
+        return None
+    if not isinstance(raw, str):
+        raise BadInput(f"{field}: expected a JSON text field")
+    try:
+        return json.loads(raw)
+    except ValueError as exc:
+        raise BadInput(f"{field}: invalid JSON") from exc
+
+
+async def read_cluster(
+    request: Request,
+    max_fruits: int,
+    max_image_bytes: int,
+    fruits_required: bool = True,
+    image_required: bool = True,
+) -> ClusterInput:
+    ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
+    if ctype == "application/json":
+        try:
+            body = json.loads(await request.body())
+        except ValueError as exc:
+            raise BadInput("body: invalid JSON") from exc
+        if not isinstance(body, dict):
+            raise BadInput("body: expected a JSON object")
+        image = body.get("image")
+        image_bytes = None if image is None else decode_base64(image, max_image_bytes)
+        fruits_raw, box_raw = body.get("fruits"), body.get("cluster_box")
+        fields = {k: v for k, v in body.items() if k not in ("image", "fruits", "cluster_box")}
+    elif ctype == "multipart/form-data":
+        try:
+            form = await request.form(max_files=1, max_fields=16, max_part_size=max_image_bytes + 1)
+        except Exception as exc:  # starlette raises its own MultiPartException and others
+            if "size" in str(exc).lower():
+                raise TooLarge(f"image exceeds {max_image_bytes} bytes") from exc
+            raise BadInput("body: invalid multipart form") from exc
+        upload = form.get("image")
+        if upload is not None and not isinstance(upload, UploadFile):
+            raise BadInput("image: expected a file upload")
+        image_bytes = None if upload is None else await upload.read()
+        fruits_raw = _json_field(form.get("fruits"), "fruits")
+        box_raw = _json_field(form.get("cluster_box"), "cluster_box")
+        fields = {k: v for k, v in form.items() if k not in ("image", "fruits", "cluster_box")}
+    else:
+        raise UnsupportedMedia("content type must be application/json or multipart/form-data")
+    if image_bytes is None and image_required:
+        raise BadInput("image: required")
+    if fruits_raw is None and fruits_required:
+        raise BadInput("fruits: required")
+    fruits = None if fruits_raw is None else parse_fruits(fruits_raw, max_fruits)
+    return ClusterInput(image_bytes, fruits, parse_cluster_box(box_raw), fields)
+
+
+def harvest_fields(fields: dict) -> tuple[str, int, str]:
+    """(fruit_id, step, outcome) of a harvest report."""
+    fid = fields.get("fruit_id")
+    if not isinstance(fid, str) or not 1 <= len(fid) <= MAX_ID_LENGTH:
+        raise BadInput(f"fruit_id: expected a string of 1 to {MAX_ID_LENGTH} characters")
+    step = fields.get("step")
+    if isinstance(step, str):
+        step = int(step) if step.isdigit() else None
+    if not isinstance(step, int) or isinstance(step, bool) or step < 0:
+        raise BadInput("step: expected a non-negative integer")
+    outcome = fields.get("outcome", "picked")
+    if outcome not in ("picked", "failed"):
+        raise BadInput("outcome: expected 'picked' or 'failed'")
+    return fid, step, outcome
