@@ -249,7 +249,7 @@ def train(args: argparse.Namespace) -> dict:
             opt.step()
             sched.step()
             step += 1
-            running += float(loss) * len(idx)
+            running += loss.item() * len(idx)
             seen += len(idx)
             bar.set_postfix(loss=f"{running / seen:.4f}")
             if step >= total:

@@ -1,0 +1,167 @@
+"""A small client for robot controllers.
+
+    from service.client import Client
+    client = Client("http://127.0.0.1:8000")
+    session = client.open_session(jpeg_bytes, [{"id": "a", "box": [120, 80, 210, 170]}, ...])
+    while session.next is not None:
+        ok = robot.pick(session.next)                      # the controller's own code
+        session.report(session.next, "picked" if ok else "failed")
+
+Every harvest report carries the session's step, so a report retried after a time-out or a
+dropped connection is applied at most once: the service answers a repeated step with the
+answer it gave the first time.
+"""
+
+from __future__ import annotations
+
+import base64
+import time
+from collections.abc import Callable, Sequence
+
+import httpx
+
+RETRYABLE = (httpx.TimeoutException, httpx.NetworkError, httpx.RemoteProtocolError)
+
+
+class ServiceError(RuntimeError):
+    """The service refused a request (4xx) or kept failing (5xx)."""
+
+    def __init__(self, status: int, detail: str):
+        super().__init__(f"{status}: {detail}")
+        self.status = status
+        self.detail = detail
+
+
+def _payload(image: bytes | None, fruits: Sequence[dict] | None, cluster_box=None) -> dict:
+    body: dict = {}
+    if image is not None:
+        body["image"] = base64.b64encode(image).decode("ascii")
+    if fruits is not None:
+        body["fruits"] = [{"id": f.get("id"), "box": list(map(float, f["box"]))} for f in fruits]
+    if cluster_box is not None:
+        body["cluster_box"] = list(map(float, cluster_box))
+    return body
+
+
+class Client:
+    def __init__(
+        self,
+        base_url: str,
+        timeout: float = 5.0,
+        retries: int = 3,
+        backoff_s: float = 0.2,
+        api_key: str | None = None,
+        transport: httpx.BaseTransport | None = None,
+    ):
+        headers = {"Authorization": f"Bearer {api_key}"} if api_key else {}
+        self.http = httpx.Client(
+            base_url=base_url, timeout=timeout, headers=headers, transport=transport
+        )
+        self.retries = retries
+        self.backoff_s = backoff_s
+
+    def close(self) -> None:
+        self.http.close()
+
+    def __enter__(self) -> Client:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def request(self, method: str, path: str, **kwargs) -> dict | None:
+        """One call, retried on time-outs, dropped connections and 503."""
+        for attempt in range(self.retries + 1):
+            try:
+                r = self.http.request(method, path, **kwargs)
+            except RETRYABLE:
+                if attempt == self.retries:
+                    raise
+            else:
+                if r.status_code == 503 and attempt < self.retries:
+                    pass
+                elif r.status_code >= 400:
+                    try:
+                        detail = r.json().get("detail", r.text)
+                    except ValueError:
+                        detail = r.text
+                    raise ServiceError(r.status_code, str(detail))
+                else:
+                    return r.json() if r.content else None
+            time.sleep(self.backoff_s * (2**attempt))
+        raise AssertionError("unreachable")
+
+    def rank(self, image: bytes, fruits: Sequence[dict], cluster_box=None) -> dict:
+        """Scores and order for one cluster image and its fruit boxes."""
+        return self.request("POST", "/rank", json=_payload(image, fruits, cluster_box))
+
+    def open_session(self, image: bytes, fruits: Sequence[dict], cluster_box=None) -> Session:
+        state = self.request("POST", "/sessions", json=_payload(image, fruits, cluster_box))
+        return Session(self, state)
+
+    def resume(self, session_id: str) -> Session:
+        """A session opened earlier (for instance before the controller restarted)."""
+        return Session(self, self.request("GET", f"/sessions/{session_id}"))
+
+
+class Session:
+    """A picking session's state as the service last reported it."""
+
+    def __init__(self, client: Client, state: dict):
+        self.client = client
+        self.state = state
+
+    @property
+    def id(self) -> str:
+        return self.state["session_id"]
+
+    @property
+    def next(self) -> str | None:
+        return self.state["next"]
+
+    @property
+    def step(self) -> int:
+        return self.state["step"]
+
+    def report(
+        self,
+        fruit_id: str,
+        outcome: str = "picked",
+        image: bytes | None = None,
+        fruits: Sequence[dict] | None = None,
+        cluster_box=None,
+    ) -> dict:
+        """Report the pick of ``fruit_id`` at the current step; retries reuse the step."""
+        body = {
+            "fruit_id": fruit_id,
+            "step": self.step,
+            "outcome": outcome,
+            **_payload(image, fruits, cluster_box),
+        }
+        self.state = self.client.request("POST", f"/sessions/{self.id}/harvest", json=body)
+        return self.state
+
+    def refresh(self) -> dict:
+        self.state = self.client.request("GET", f"/sessions/{self.id}")
+        return self.state
+
+    def close(self) -> None:
+        self.client.request("DELETE", f"/sessions/{self.id}")
+
+
+def pick_all(
+    session: Session,
+    pick: Callable[[str, dict], tuple[str, bytes | None, list | None]],
+    max_steps: int = 100,
+) -> dict:
+    """Runs rank -> pick -> report -> re-rank until nothing remains.
+
+    ``pick(fruit_id, state)`` does the physical pick and returns ``(outcome, new_image,
+    new_boxes)``; ``new_image`` None lets the service remove the fruit from its own image.
+    """
+    for _ in range(max_steps):
+        if session.next is None:
+            break
+        outcome, image, fruits = pick(session.next, session.state)
+        session.report(session.next, outcome, image, fruits)
+    return session.state

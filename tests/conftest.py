@@ -1,0 +1,81 @@
+"""Shared fixtures: a tiny synthetic dataset, a 3-step training run on it and its export.
+
+Everything is session-scoped and small, so the whole suite runs in well under a minute on
+two busy cores. Torch is limited to one thread (set before torch is first imported): on a
+machine whose cores are already busy, more threads only make every forward pass slower.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+TINY_CLUSTERS = 6
+TINY_SEED = 123
+
+
+@pytest.fixture(scope="session")
+def repo_env() -> dict[str, str]:
+    """Environment for ``python -m export.*`` subprocesses: the repo on PYTHONPATH, 1 thread."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (str(ROOT), env.get("PYTHONPATH", "")) if p)
+    env["OMP_NUM_THREADS"] = "1"
+    return env
+
+
+@pytest.fixture(scope="session")
+def tiny_dataset(tmp_path_factory) -> Path:
+    """A 6-cluster synthetic dataset (seed 123), generated once per session."""
+    from export.synth import SynthParams, generate
+
+    out = tmp_path_factory.mktemp("tiny_dataset")
+    generate(out, clusters=TINY_CLUSTERS, seed=TINY_SEED, params=SynthParams(), workers=1)
+    return out
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tiny_dataset, tmp_path_factory) -> Path:
+    """The run folder of a 3-step training on ``tiny_dataset`` (train and validation)."""
+    from export.train import parse_args, train
+
+    out = tmp_path_factory.mktemp("tiny_run")
+    args = parse_args(
+        [
+            "--data",
+            str(tiny_dataset),
+            "--val",
+            str(tiny_dataset),
+            "--out",
+            str(out),
+            "--epochs",
+            "1",
+            "--max-steps",
+            "3",
+            "--batch-size",
+            "4",
+            "--threads",
+            "1",
+            "--quiet",
+        ]
+    )
+    train(args)
+    return out
+
+
+@pytest.fixture(scope="session")
+def exported_weights(tiny_run, tiny_dataset, tmp_path_factory) -> Path:
+    """The weights folder (glseqnet.ts, glseqnet.onnx, model.json) of ``tiny_run``'s best.pt."""
+    from export.export import export_all
+
+    out = tmp_path_factory.mktemp("weights")
+    export_all(tiny_run / "best.pt", out, data=tiny_dataset)
+    return out

@@ -1,0 +1,68 @@
+"""``python -m export.evaluate`` on the exported model and the tiny dataset."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+BASELINE_NAMES = {
+    "random",
+    "lowest_first",
+    "largest_first",
+    "reddest_first",
+    "outermost_first",
+    "least_overlap_first",
+}
+
+
+def _evaluate(repo_env, *args: str) -> dict:
+    proc = subprocess.run(
+        [sys.executable, "-m", "export.evaluate", *args],
+        capture_output=True,
+        text=True,
+        env=repo_env,
+        timeout=120,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def _check(result: dict, model: str) -> None:
+    assert result["model"] == model
+    assert result["n_clusters"] == 6
+    assert result["n_states"] >= 12
+    assert 0.0 <= result["top1"] <= 1.0
+    assert 0.0 <= result["pmr"] <= 1.0
+    assert set(result["baselines"]) >= BASELINE_NAMES
+    for name, metrics in result["baselines"].items():
+        assert 0.0 <= metrics["top1"] <= 1.0, name
+        assert 0.0 <= metrics["pmr"] <= 1.0, name
+
+
+@pytest.fixture(scope="module")
+def plain_result(repo_env, exported_weights, tiny_dataset) -> dict:
+    model = str(exported_weights / "glseqnet.onnx")
+    return _evaluate(repo_env, "--model", model, "--data", str(tiny_dataset))
+
+
+def test_evaluate_reports_model_and_baselines(plain_result, exported_weights):
+    _check(plain_result, str(exported_weights / "glseqnet.onnx"))
+    assert plain_result["box_jitter"] == 0.0
+
+
+def test_evaluate_counts_every_state_of_the_dataset(plain_result, tiny_dataset):
+    from export.dataset import load_states
+
+    assert plain_result["n_states"] == len(load_states(tiny_dataset))
+
+
+def test_evaluate_with_box_jitter_reports_it(repo_env, exported_weights, tiny_dataset):
+    model = str(exported_weights / "glseqnet.onnx")
+    result = _evaluate(
+        repo_env, "--model", model, "--data", str(tiny_dataset), "--box-jitter", "0.1"
+    )
+    _check(result, model)
+    assert result["box_jitter"] == 0.1

@@ -1,0 +1,113 @@
+"""Export: artifacts, model card, a TorchScript file that needs no repo, dynamic ONNX, parity."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from export.export import ParityError, parity_check
+from export.model import GLSeqNet
+from service.preprocess import PreprocessConfig
+
+
+def _card(weights) -> dict:
+    return json.loads((weights / "model.json").read_text())
+
+
+def test_export_writes_torchscript_onnx_and_model_card(exported_weights):
+    for name in ("glseqnet.ts", "glseqnet.onnx", "model.json"):
+        assert (exported_weights / name).is_file(), name
+        assert (exported_weights / name).stat().st_size > 0, name
+
+
+def test_model_card_describes_preprocess_inputs_and_digests(exported_weights):
+    card = _card(exported_weights)
+    assert card["preprocess"]["global_size"] == 112
+    assert card["preprocess"]["local_size"] == 56
+    assert PreprocessConfig.from_model_json(exported_weights / "model.json") == PreprocessConfig()
+    assert [i["name"] for i in card["inputs"]] == ["global", "local", "mask"]
+    assert [o["name"] for o in card["outputs"]] == ["scores"]
+    assert card["parity"]["passed"] is True
+    assert card["parity"]["cases"] > 5  # random cases plus the dataset's real states
+    assert set(card["sha256"]) == {"glseqnet.ts", "glseqnet.onnx"}
+    for name, digest in card["sha256"].items():
+        assert hashlib.sha256((exported_weights / name).read_bytes()).hexdigest() == digest
+    assert card["artifacts"] == {"onnx": "glseqnet.onnx", "torchscript": "glseqnet.ts"}
+    assert card["version"].endswith("+" + card["sha256"]["glseqnet.onnx"][:8])
+
+
+_TS_SCRIPT = """
+import sys
+
+class _NoRepo:  # fail loudly if loading the model reaches for the project's code
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in ("export", "service"):
+            raise ImportError("repo module imported: " + name)
+        return None
+
+sys.meta_path.insert(0, _NoRepo())
+import torch
+
+m = torch.jit.load(sys.argv[1], map_location="cpu").eval()
+with torch.no_grad():
+    out = m(torch.randn(1, 3, 112, 112), torch.randn(1, 5, 3, 56, 56), torch.ones(1, 5))
+assert not any(k.split(".")[0] in ("export", "service") for k in sys.modules)
+print(list(out.shape))
+"""
+
+
+def test_torchscript_loads_without_the_repository(exported_weights, tmp_path):
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env["OMP_NUM_THREADS"] = "1"
+    proc = subprocess.run(
+        [sys.executable, "-c", _TS_SCRIPT, str(exported_weights / "glseqnet.ts")],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert proc.stdout.strip().splitlines()[-1] == "[1, 5]"
+
+
+def test_onnx_accepts_dynamic_batch_and_candidates(exported_weights):
+    import onnxruntime as ort
+
+    sess = ort.InferenceSession(
+        str(exported_weights / "glseqnet.onnx"), providers=["CPUExecutionProvider"]
+    )
+    rng = np.random.default_rng(0)
+    g = rng.standard_normal((2, 3, 112, 112)).astype(np.float32)
+    loc = rng.standard_normal((2, 7, 3, 56, 56)).astype(np.float32)
+    mask = np.ones((2, 7), np.float32)
+    mask[1, 5:] = 0
+    (scores,) = sess.run(["scores"], {"global": g, "local": loc, "mask": mask})
+    assert scores.shape == (2, 7)
+    assert np.all(scores[1, 5:] == GLSeqNet.PAD_SCORE)
+    assert np.isfinite(scores).all() and np.all(scores[mask > 0] > GLSeqNet.PAD_SCORE)
+    # Same answer as the TorchScript artifact.
+    ts = torch.jit.load(str(exported_weights / "glseqnet.ts")).eval()
+    with torch.no_grad():
+        ref = ts(torch.from_numpy(g), torch.from_numpy(loc), torch.from_numpy(mask)).numpy()
+    np.testing.assert_allclose(scores, ref, atol=1e-4)
+
+
+def test_parity_check_raises_when_an_artifact_disagrees(exported_weights):
+    torch.manual_seed(12345)
+    other = GLSeqNet().eval()
+    with pytest.raises(ParityError, match="parity failures"):
+        parity_check(
+            other,
+            PreprocessConfig(),
+            exported_weights / "glseqnet.ts",
+            exported_weights / "glseqnet.onnx",
+            data=None,
+        )

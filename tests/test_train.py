@@ -1,0 +1,81 @@
+"""Training: the run folder, a loss that goes down, and checkpoints that rebuild the model."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import torch
+
+from export.dataset import load_states
+from export.losses import ranknet_loss
+from export.model import GLSeqNet
+from export.train import StateSet, collate, load_checkpoint, save_checkpoint
+from service.preprocess import PreprocessConfig
+
+
+def test_tiny_run_writes_checkpoints_metrics_and_curves(tiny_run):
+    for name in ("best.pt", "last.pt", "metrics.json", "curves.png"):
+        assert (tiny_run / name).is_file(), name
+        assert (tiny_run / name).stat().st_size > 0, name
+    assert (tiny_run / "curves.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    metrics = json.loads((tiny_run / "metrics.json").read_text())
+    assert len(metrics["history"]) == 1
+    entry = metrics["history"][0]
+    assert entry["epoch"] == 1 and entry["step"] == 3  # --max-steps stops the epoch
+    assert np.isfinite(entry["train_loss"])
+    assert 0.0 <= entry["val"]["top1"] <= 1.0 and 0.0 <= entry["val"]["pmr"] <= 1.0
+    assert entry["val"]["n"] == metrics["val_data"]["states"] == metrics["train_data"]["states"]
+    assert metrics["train_data"]["generator"]["seed"] == 123
+
+
+def test_checkpoint_holds_the_preprocessing_it_was_trained_with(tiny_run):
+    model, pcfg, ckpt = load_checkpoint(tiny_run / "best.pt")
+    assert pcfg == PreprocessConfig(global_size=112, local_size=56)
+    assert not model.training
+    assert ckpt["epoch"] == 1 and ckpt["loss"] == "ranknet"
+
+
+def test_loss_goes_down_on_one_fixed_batch(tiny_dataset):
+    torch.manual_seed(0)
+    pcfg = PreprocessConfig(global_size=112, local_size=56)
+    states = [s for s in load_states(tiny_dataset) if len(s.ranks) >= 3][:4]
+    assert len(states) == 4
+    data = StateSet(states, pcfg)
+    g, loc, mask, ranks = collate([data.sample(i, None, None) for i in range(4)], pcfg)
+    assert mask.sum(1).tolist() == [float(len(s.ranks)) for s in states]
+    model = GLSeqNet().train()
+    opt = torch.optim.AdamW(model.parameters(), lr=3e-3)
+    losses = []
+    for _ in range(15):
+        loss = ranknet_loss(model(g, loc, mask), ranks, mask)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        losses.append(loss.item())
+    assert losses[-1] < losses[0], losses
+    assert min(losses[-3:]) < 0.8 * losses[0], losses
+
+
+def test_load_checkpoint_rebuilds_a_model_with_identical_eval_outputs(tmp_path):
+    torch.manual_seed(1)
+    model = GLSeqNet()
+    model.train()
+    with torch.no_grad():  # move the batch-norm running statistics off their defaults
+        model(torch.randn(2, 3, 48, 48) * 3 + 1, torch.randn(2, 4, 3, 32, 32) * 2, torch.ones(2, 4))
+    model.eval()
+    pcfg = PreprocessConfig(global_size=48, local_size=32, box_margin=0.2)
+    save_checkpoint(tmp_path / "m.pt", model, pcfg, {"loss": "listnet", "epoch": 7})
+    loaded, loaded_pcfg, ckpt = load_checkpoint(tmp_path / "m.pt")
+    assert loaded_pcfg == pcfg
+    assert ckpt["loss"] == "listnet" and ckpt["epoch"] == 7
+    assert not loaded.training
+    g, loc = torch.randn(3, 3, 48, 48), torch.randn(3, 5, 3, 32, 32)
+    mask = torch.tensor([[1, 1, 1, 1, 1], [1, 1, 1, 0, 0], [1, 0, 0, 0, 0]], dtype=torch.float32)
+    with torch.no_grad():
+        want = model(g, loc, mask)
+        got = loaded(g, loc, mask)
+    assert torch.equal(want, got)
+    fresh = GLSeqNet().eval()
+    with torch.no_grad():
+        assert not torch.allclose(fresh(g, loc, mask), want)
