@@ -23,7 +23,7 @@ $(VENV)/.serve: $(BIN)/python pyproject.toml
 	touch $@
 
 $(VENV)/.all: $(BIN)/python pyproject.toml
-	$(BIN)/pip install -q -e '.[train,dev]'
+	$(BIN)/pip install -q -e '.[train,dev,openvino]'
 	touch $@ $(VENV)/.serve
 
 install-serve: $(VENV)/.serve

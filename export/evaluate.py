@@ -2,8 +2,9 @@
 
     python -m export.evaluate --model weights/glseqnet.onnx --data /tmp/val [--box-jitter 0.1]
 
-Runs the service's own path (``service.preprocess`` + ``service.ranker`` on onnxruntime, or
-TorchScript for a ``.ts`` file). Prints a table, then as its last line one JSON object:
+Runs the service's own path (box clipping, decoding, ``service.preprocess`` and
+``service.ranker`` on onnxruntime, or TorchScript for a ``.ts`` file). Prints a table, then
+as its last line one JSON object:
 ``{"model", "n_clusters", "n_states", "top1", "pmr", "box_jitter", "baselines": {...}}``.
 ``--box-jitter F`` moves each box edge by up to F of the box size (seeded), for the model and
 the heuristics alike, as a detector's boxes would.
@@ -21,7 +22,9 @@ import numpy as np
 from export.baselines import BASELINES
 from export.dataset import load_states
 from export.metrics import ranking_metrics
+from service.imageio import check_image
 from service.ranker import Ranker
+from service.requests import Fruit, clip_to_image
 
 
 def jitter_boxes(boxes: np.ndarray, fraction: float, rng: np.random.Generator) -> np.ndarray:
@@ -31,18 +34,29 @@ def jitter_boxes(boxes: np.ndarray, fraction: float, rng: np.random.Generator) -
     return boxes + rng.uniform(-fraction, fraction, boxes.shape) * wh
 
 
-def evaluate(model: Path, data: Path, box_jitter: float = 0.0, seed: int = 0,
-             backend: str | None = None) -> dict:
+def score_encoded(ranker: Ranker, blob: bytes, ids, boxes: np.ndarray):
+    """(scores, clipped boxes) for an encoded image, exactly as POST /rank computes them."""
+    _, w, h = check_image(blob, len(blob), 1 << 62)
+    fruits = [Fruit(fid, b) for fid, b in zip(ids, boxes, strict=True)]
+    clip_to_image(fruits, None, w, h)
+    boxes = np.stack([f.box for f in fruits])
+    image, scale = ranker.load_image(blob, boxes)
+    return ranker.score(image, boxes * scale), boxes
+
+
+def evaluate(
+    model: Path, data: Path, box_jitter: float = 0.0, seed: int = 0, backend: str | None = None
+) -> dict:
     ranker = Ranker.from_files(model, backend=backend)
     states = load_states(data)
     rng = np.random.default_rng(seed)
     model_pairs, base_pairs = [], {name: [] for name in BASELINES}
     for st in states:
-        image = cv2.imread(str(st.image), cv2.IMREAD_COLOR)
-        if image is None:
-            raise FileNotFoundError(f"{st.image}: unreadable image")
+        blob = st.image.read_bytes()
         boxes = jitter_boxes(st.boxes.astype(np.float64), box_jitter, rng)
-        model_pairs.append((ranker.score(image, boxes), st.ranks))
+        scores, boxes = score_encoded(ranker, blob, st.ids, boxes)
+        model_pairs.append((scores, st.ranks))
+        image = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
         for name, fn in BASELINES.items():
             base_pairs[name].append((fn(image, boxes), st.ranks))
     m = ranking_metrics(model_pairs)
@@ -63,8 +77,11 @@ def evaluate(model: Path, data: Path, box_jitter: float = 0.0, seed: int = 0,
 def format_table(result: dict) -> str:
     rows = [("GL-SeqNet", result["top1"], result["pmr"])]
     rows += [(name, r["top1"], r["pmr"]) for name, r in result["baselines"].items()]
-    lines = [f"{result['n_clusters']} clusters, {result['n_states']} states, "
-             f"box jitter {result['box_jitter']}", f"{'method':<22}{'Top-1':>8}{'PMR':>8}"]
+    lines = [
+        f"{result['n_clusters']} clusters, {result['n_states']} states, "
+        f"box jitter {result['box_jitter']}",
+        f"{'method':<22}{'Top-1':>8}{'PMR':>8}",
+    ]
     lines += [f"{name:<22}{top1:>8.3f}{pmr:>8.3f}" for name, top1, pmr in rows]
     return "\n".join(lines)
 

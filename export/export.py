@@ -23,15 +23,27 @@ import torch
 
 from export.dataset import load_states
 from export.flops import gmacs
+from export.metrics import ranking_metrics
 from export.model import GLSeqNet
 from export.train import load_checkpoint
-from service.backends import INPUT_NAMES, OUTPUT_NAMES, OnnxRuntimeBackend, TorchScriptBackend
+from service.backends import (
+    INPUT_NAMES,
+    OUTPUT_NAMES,
+    BackendError,
+    OnnxRuntimeBackend,
+    TorchScriptBackend,
+)
 from service.preprocess import PreprocessConfig, prepare
+from service.ranker import REDUCED_PRECISION, load_backend
 
 log = logging.getLogger(__name__)
 
 OPSET = 17
 MODEL_NAME = "glseqnet"
+# A reduced-precision backend is used only if, against fp32 onnxruntime on a validation set,
+# it makes the same first choice on this share of states and moves Top-1 and PMR this little.
+GATE_AGREEMENT = 0.995
+GATE_MAX_DELTA = 0.005
 
 
 class ParityError(RuntimeError):
@@ -46,8 +58,12 @@ class ParityReport:
     failures: list = field(default_factory=list)
 
     def to_dict(self) -> dict:
-        return {"atol": self.atol, "cases": self.cases, "max_abs_diff": self.max_abs_diff,
-                "passed": not self.failures}
+        return {
+            "atol": self.atol,
+            "cases": self.cases,
+            "max_abs_diff": self.max_abs_diff,
+            "passed": not self.failures,
+        }
 
 
 def sha256(path: Path) -> str:
@@ -116,8 +132,15 @@ def _compare(report: ParityReport, label: str, ref: np.ndarray, got: dict, mask:
                 report.failures.append(f"{label}[{b}]: {runtime} order {have} != {want}")
 
 
-def parity_check(model: GLSeqNet, pcfg: PreprocessConfig, ts_path: Path, onnx_path: Path,
-                 data: Path | None, atol: float = 1e-4, real_states: int = 64) -> ParityReport:
+def parity_check(
+    model: GLSeqNet,
+    pcfg: PreprocessConfig,
+    ts_path: Path,
+    onnx_path: Path,
+    data: Path | None,
+    atol: float = 1e-4,
+    real_states: int = 64,
+) -> ParityReport:
     """Eager vs TorchScript vs onnxruntime; raises ParityError listing every failure."""
     ts = TorchScriptBackend(ts_path)
     ort_backend = OnnxRuntimeBackend(onnx_path)
@@ -125,24 +148,75 @@ def parity_check(model: GLSeqNet, pcfg: PreprocessConfig, ts_path: Path, onnx_pa
     report = ParityReport(atol=atol)
     if names != OUTPUT_NAMES:
         report.failures.append(f"onnx output names {names} != {OUTPUT_NAMES}")
-    cases = [(f"random b={b} n={n}", [t.numpy() for t in example_inputs(pcfg, b, n, seed=b * n)])
-             for b, n in ((1, 1), (1, 5), (2, 3), (3, 8), (1, 32))]
+    cases = [
+        (f"random b={b} n={n}", [t.numpy() for t in example_inputs(pcfg, b, n, seed=b * n)])
+        for b, n in ((1, 1), (1, 5), (2, 3), (3, 8), (1, 32))
+    ]
     if data is not None:
         import cv2
 
         for st in load_states(data)[:real_states]:
             g, loc = prepare(cv2.imread(str(st.image)), st.boxes, pcfg)
-            cases.append((f"{st.cluster_id}/state {st.index}",
-                          [g, loc, np.ones((1, loc.shape[1]), np.float32)]))
+            cases.append(
+                (
+                    f"{st.cluster_id}/state {st.index}",
+                    [g, loc, np.ones((1, loc.shape[1]), np.float32)],
+                )
+            )
     for label, (g, loc, mask) in cases:
         with torch.no_grad():
             ref = model(torch.from_numpy(g), torch.from_numpy(loc), torch.from_numpy(mask))
         got = {"torchscript": ts.run(g, loc, mask), "onnxruntime": ort_backend.run(g, loc, mask)}
         _compare(report, label, ref.numpy(), got, mask)
     if report.failures:
-        raise ParityError(f"{len(report.failures)} parity failures:\n  " +
-                          "\n  ".join(report.failures))
+        raise ParityError(
+            f"{len(report.failures)} parity failures:\n  " + "\n  ".join(report.failures)
+        )
     return report
+
+
+def precision_gates(onnx_path: Path, pcfg: PreprocessConfig, data: Path) -> dict:
+    """Each reduced-precision backend against fp32 onnxruntime on every state of ``data``."""
+    import cv2
+
+    states = load_states(data)
+    inputs = []
+    for st in states:
+        g, loc = prepare(cv2.imread(str(st.image)), st.boxes, pcfg)
+        inputs.append((g, loc, np.ones((1, loc.shape[1]), np.float32)))
+    ref_backend = OnnxRuntimeBackend(onnx_path)
+    ref = [ref_backend.run(*x)[0] for x in inputs]
+    ref_m = ranking_metrics((s, st.ranks) for s, st in zip(ref, states, strict=True))
+    out = {}
+    for kind in REDUCED_PRECISION:
+        try:
+            backend = load_backend(kind, onnx_path)
+        except BackendError as exc:
+            out[kind] = {"installed": False, "passed": False, "reason": str(exc)}
+            continue
+        got = [backend.run(*x)[0] for x in inputs]
+        m = ranking_metrics((s, st.ranks) for s, st in zip(got, states, strict=True))
+        agree = float(
+            np.mean([np.argmax(a) == np.argmax(b) for a, b in zip(got, ref, strict=True)])
+        )
+        passed = (
+            agree >= GATE_AGREEMENT
+            and abs(m["top1"] - ref_m["top1"]) <= GATE_MAX_DELTA
+            and abs(m["pmr"] - ref_m["pmr"]) <= GATE_MAX_DELTA
+        )
+        out[kind] = {
+            "installed": True,
+            "passed": bool(passed),
+            "states": len(states),
+            "top1_agreement": agree,
+            "top1": m["top1"],
+            "pmr": m["pmr"],
+            "top1_fp32": ref_m["top1"],
+            "pmr_fp32": ref_m["pmr"],
+            "rule": f"agreement >= {GATE_AGREEMENT}, |dTop-1|, |dPMR| <= {GATE_MAX_DELTA}",
+        }
+        log.info("gate %s: %s", kind, out[kind])
+    return out
 
 
 def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-4) -> dict:
@@ -157,6 +231,7 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
         candidate = Path(ckpt["val_data"]["path"])
         data = candidate if (candidate / "dataset.json").is_file() else None
     report = parity_check(model, pcfg, ts_path, onnx_path, data, atol)
+    gates = precision_gates(onnx_path, pcfg, data) if data is not None else {}
     digests = {p.name: sha256(p) for p in (ts_path, onnx_path)}
     g, loc = pcfg.global_size, pcfg.local_size
     card = {
@@ -170,9 +245,14 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
             {"name": "local", "shape": ["batch", "candidates", 3, loc, loc], "dtype": "float32"},
             {"name": "mask", "shape": ["batch", "candidates"], "dtype": "float32"},
         ],
-        "outputs": [{"name": "scores", "shape": ["batch", "candidates"], "dtype": "float32",
-                     "meaning": "higher is picked first; padded slots get "
-                                f"{GLSeqNet.PAD_SCORE:g}"}],
+        "outputs": [
+            {
+                "name": "scores",
+                "shape": ["batch", "candidates"],
+                "dtype": "float32",
+                "meaning": f"higher is picked first; padded slots get {GLSeqNet.PAD_SCORE:g}",
+            }
+        ],
         "opset": OPSET,
         "loss": ckpt.get("loss"),
         "training": {
@@ -189,6 +269,7 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
         "artifacts": {"onnx": onnx_path.name, "torchscript": ts_path.name},
         "sha256": digests,
         "parity": report.to_dict(),
+        "precision_gates": gates,
     }
     (out / "model.json").write_text(json.dumps(card, indent=1) + "\n")
     return card
@@ -198,14 +279,21 @@ def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--checkpoint", type=Path, required=True)
     ap.add_argument("--out", type=Path, default=Path("weights"))
-    ap.add_argument("--data", type=Path, default=None,
-                    help="dataset for the parity check (default: the checkpoint's validation set)")
+    ap.add_argument(
+        "--data",
+        type=Path,
+        default=None,
+        help="dataset for the parity check (default: the checkpoint's validation set)",
+    )
     ap.add_argument("--atol", type=float, default=1e-4)
     args = ap.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     card = export_all(args.checkpoint, args.out, args.data, args.atol)
-    print(json.dumps({"version": card["version"], "parity": card["parity"],
-                      "validation": card["validation"]}))
+    print(
+        json.dumps(
+            {"version": card["version"], "parity": card["parity"], "validation": card["validation"]}
+        )
+    )
 
 
 if __name__ == "__main__":

@@ -32,8 +32,8 @@ FORMAT_VERSION = 1
 
 MATURE_RIPENESS = (0.62, 1.0)  # ripeness range of fruit the robot may pick
 IMMATURE_RIPENESS = (0.0, 0.42)  # green and breaker fruit, never picked
-BLOCK_COVER = 0.10  # a fruit covered this much by fruit in front of it is blocked
-CRISP_BAND = (0.04, 0.18)  # generated scenes keep every fruit cover outside this band
+BLOCK_COVER = 0.12  # a fruit covered this much by fruit in front of it is blocked
+CRISP_BAND = (0.04, 0.25)  # generated scenes keep every fruit cover outside this band
 MIN_VISIBLE = 0.35  # every mature fruit shows at least this much of itself
 MIN_TOP_GAP = 0.10  # generated scenes keep the first two priorities this far apart
 W_FREE, W_RIPE, W_VISIBLE = 2.0, 1.0, 1.0  # weights of the priority score
@@ -120,7 +120,7 @@ def _lens_area(d: float, r1: float, r2: float) -> float:
 def _pair_ok(x: float, y: float, r: float, f: dict) -> bool:
     """Two fruit either barely touch or clearly overlap, and neither hides most of the other."""
     d = float(np.hypot(x - f["cx"], y - f["cy"]))
-    if d < 0.62 * (r + f["r"]):
+    if d < 0.45 * (r + f["r"]):
         return False
     lens = _lens_area(d, r, f["r"])
     lo, hi = CRISP_BAND[0] - 0.02, CRISP_BAND[1] + 0.04
@@ -137,7 +137,7 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
     side = min(w, h)
     r0 = side * _u(rng, 0.30, 0.38) / np.sqrt(n + 1.5)
     cx, cy = w * _u(rng, 0.42, 0.58), h * _u(rng, 0.45, 0.6)
-    spread = r0 * np.sqrt(n) * 1.05
+    spread = r0 * np.sqrt(n) * 0.95
     stem = _stem_points(rng, w, h, cx, cy - spread * 0.6, spread)
 
     fruits: list[dict] = []
@@ -212,7 +212,7 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
         "background": {"kind": bg_kind, "seed": int(rng.integers(2**31))},
         "light": [round(v, 3) for v in (_u(rng, -0.6, 0.6), _u(rng, -0.8, -0.2), 0.8)],
         "exposure": round(_u(rng, 0.75, 1.2), 3),
-        "gradient": [round(_u(rng, -0.25, 0.25), 3), round(_u(rng, -0.25, 0.25), 3)],
+        "gradient": [round(_u(rng, -0.15, 0.15), 3), round(_u(rng, -0.15, 0.15), 3)],
         "cast": [round(_u(rng, 0.88, 1.12), 3) for _ in range(3)],
         "blur": round(_u(rng, 0.0, 1.3), 2),
         "noise": round(_u(rng, 0.0, 7.0), 2),
@@ -428,17 +428,33 @@ def _fruit_patch(f: dict, geom: tuple, light: np.ndarray) -> tuple[np.ndarray, n
     return np.clip(rgb, 0, 255).astype(np.float32), alpha
 
 
-def _blend(img: np.ndarray, x0: int, y0: int, rgb: np.ndarray, alpha: np.ndarray) -> None:
+def _shadow_patch(f: dict, alpha: np.ndarray, light: np.ndarray) -> tuple[int, int, np.ndarray]:
+    """A soft contact shadow a fruit casts on what lies behind it: (dx, dy, strength)."""
+    sigma = max(1.0, f["r"] * 0.12)
+    pad = int(np.ceil(3 * sigma + f["r"] * 0.1)) + 1
+    a = cv2.copyMakeBorder(alpha, pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=0)
+    shift = np.float32([[1, 0, -light[0] * f["r"] * 0.1], [0, 1, -light[1] * f["r"] * 0.1]])
+    a = cv2.warpAffine(a, shift, (a.shape[1], a.shape[0]))
+    return -pad, -pad, cv2.GaussianBlur(a, (0, 0), sigma) * 0.5
+
+
+def _composite(img: np.ndarray, x0: int, y0: int, keep: np.ndarray, add=None) -> None:
+    """img = img * keep + add over the patch at (x0, y0), clipped to the image, in place."""
     h, w = img.shape[:2]
-    ph, pw = alpha.shape
+    ph, pw = keep.shape[:2]
     ax0, ay0, ax1, ay1 = max(x0, 0), max(y0, 0), min(x0 + pw, w), min(y0 + ph, h)
     if ax1 <= ax0 or ay1 <= ay0:
         return
-    a = alpha[ay0 - y0 : ay1 - y0, ax0 - x0 : ax1 - x0, None]
-    src = rgb[ay0 - y0 : ay1 - y0, ax0 - x0 : ax1 - x0]
     dst = img[ay0:ay1, ax0:ax1]
-    dst *= 1 - a
-    dst += src * a
+    np.multiply(dst, keep[ay0 - y0 : ay1 - y0, ax0 - x0 : ax1 - x0], out=dst)
+    if add is not None:
+        np.add(dst, add[ay0 - y0 : ay1 - y0, ax0 - x0 : ax1 - x0], out=dst)
+
+
+def _layer(rgb: np.ndarray, alpha: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(keep, add) of an alpha-blended patch: img * (1 - alpha) + rgb * alpha."""
+    a = alpha[..., None]
+    return 1 - a, rgb * a
 
 
 class Renderer:
@@ -455,6 +471,11 @@ class Renderer:
             _fruit_patch(f, g, light)
             for f, g in zip(scene["fruits"], self.geometry.fruit, strict=True)
         ]
+        self.fruit_layers = [_layer(rgb, alpha) for rgb, alpha in self.fruit_patches]
+        self.shadows = []
+        for f, (_, alpha) in zip(scene["fruits"], self.fruit_patches, strict=True):
+            dx, dy, shade = _shadow_patch(f, alpha, light)
+            self.shadows.append((dx, dy, 1 - shade[..., None]))
         self.leaf_patches = []
         for leaf, (x0, y0, m) in zip(scene["leaves"], self.geometry.leaf, strict=True):
             hh, ww = m.shape
@@ -463,7 +484,7 @@ class Renderer:
             poly = (np.array(leaf["poly"]) - [x0, y0]) * 4
             mid = np.round(np.stack([poly[0], poly[len(poly) // 2 - 1]])).astype(np.int32)
             cv2.line(col, tuple(mid[0]), tuple(mid[1]), (90, 170, 120), 1, cv2.LINE_AA, 2)
-            self.leaf_patches.append((x0, y0, col, m.astype(np.float32) / 255))
+            self.leaf_patches.append((x0, y0, *_layer(col, m.astype(np.float32) / 255)))
         gx, gy = scene["gradient"]
         corners = scene["exposure"] * (
             1 + np.array([[-gx - gy, gx - gy], [-gx + gy, gx + gy]], np.float32) / 2
@@ -491,10 +512,11 @@ class Renderer:
         for i in self.geometry.order:
             if fruits[i]["id"] in present:
                 x0, y0 = self.geometry.fruit[i][:2]
-                rgb, alpha = self.fruit_patches[i]
-                _blend(img, x0, y0, rgb, alpha)
-        for x0, y0, col_patch, alpha in self.leaf_patches:
-            _blend(img, x0, y0, col_patch, alpha)
+                dx, dy, keep = self.shadows[i]
+                _composite(img, x0 + dx, y0 + dy, keep)
+                _composite(img, x0, y0, *self.fruit_layers[i])
+        for x0, y0, keep, add in self.leaf_patches:
+            _composite(img, x0, y0, keep, add)
         img *= self.gain
         if s["blur"] > 0.3:
             img = cv2.GaussianBlur(img, (0, 0), s["blur"])
@@ -534,16 +556,18 @@ def _is_crisp(states: list[dict], params: SynthParams) -> bool:
     return True
 
 
-def make_cluster(seed: int, index: int, params: SynthParams) -> tuple[dict, list[dict], int]:
-    """(scene, states, attempts): the first sampled scene that passes the crispness checks."""
+def make_cluster(
+    seed: int, index: int, params: SynthParams
+) -> tuple[dict, list[dict], int, SceneGeometry]:
+    """(scene, states, attempts, geometry): the first sampled scene passing the checks."""
     for attempt in range(params.max_attempts):
         rng = np.random.default_rng([seed, index, attempt])
         scene = sample_scene(rng, params)
         geometry = SceneGeometry(scene)
         states = _states(scene, geometry)
         if _is_crisp(states, params):
-            return scene, states, attempt + 1
-    return scene, states, params.max_attempts
+            return scene, states, attempt + 1, geometry
+    return scene, states, params.max_attempts, geometry
 
 
 def _noisy_annotations(states, params: SynthParams, rng) -> list[dict]:
@@ -574,11 +598,11 @@ def _noisy_annotations(states, params: SynthParams, rng) -> list[dict]:
 
 
 def write_cluster(out: Path, seed: int, index: int, params: SynthParams) -> dict:
-    scene, states, attempts = make_cluster(seed, index, params)
+    scene, states, attempts, geometry = make_cluster(seed, index, params)
     cid = f"c{index:05d}"
     folder = out / cid
     folder.mkdir(parents=True, exist_ok=True)
-    renderer = Renderer(scene)
+    renderer = Renderer(scene, geometry)
     ann_states = _noisy_annotations(states, params, np.random.default_rng([seed, index, 99991]))
     for st, ann in zip(states, ann_states, strict=True):
         img = renderer.render(set(st["present"]))
@@ -589,7 +613,14 @@ def write_cluster(out: Path, seed: int, index: int, params: SynthParams) -> dict
         ann["width"], ann["height"] = scene["width"], scene["height"]
     doc = {"cluster_id": cid, "states": ann_states, "scene": scene}
     (folder / "annotations.json").write_text(json.dumps(doc, separators=(",", ":")))
-    return {"id": cid, "states": len(states), "attempts": attempts}
+    pairs = [m["blocked"] for st in states for m in st["priorities"].values()]
+    return {
+        "id": cid,
+        "states": len(states),
+        "attempts": attempts,
+        "fruit_states": len(pairs),
+        "blocked": sum(pairs),
+    }
 
 
 def _write_one(args) -> dict:
@@ -624,6 +655,10 @@ def generate(out: Path, clusters: int, seed: int, params: SynthParams, workers: 
         "states": sum(r["states"] for r in results),
         "mean_attempts": float(np.mean([r["attempts"] for r in results])),
         "not_crisp": sum(r["attempts"] >= params.max_attempts for r in results),
+        # Fraction of (mature fruit, state) pairs in which the fruit is blocked.
+        "blocked_fraction": round(
+            sum(r["blocked"] for r in results) / max(1, sum(r["fruit_states"] for r in results)), 4
+        ),
     }
 
 
@@ -635,8 +670,18 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--workers", type=int, default=0, help="processes (0: one per core)")
     ap.add_argument("--label-noise", type=float, default=0.0)
     ap.add_argument("--box-noise", type=float, default=0.0)
+    ap.add_argument(
+        "--size",
+        type=int,
+        nargs=2,
+        default=SynthParams.size,
+        metavar=("MIN", "MAX"),
+        help="image side range in pixels",
+    )
     args = ap.parse_args(argv)
-    params = SynthParams(label_noise=args.label_noise, box_noise=args.box_noise)
+    params = SynthParams(
+        label_noise=args.label_noise, box_noise=args.box_noise, size=tuple(args.size)
+    )
     t0 = time.perf_counter()
     summary = generate(args.out, args.clusters, args.seed, params, args.workers)
     dt = time.perf_counter() - t0

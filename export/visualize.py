@@ -24,8 +24,9 @@ CAPTION = 20
 def _tile(image: np.ndarray, fruits: list[dict], caption: str) -> np.ndarray:
     h, w = image.shape[:2]
     s = TILE / max(h, w)
-    img = cv2.resize(image, (max(1, round(w * s)), max(1, round(h * s))),
-                     interpolation=cv2.INTER_AREA)
+    img = cv2.resize(
+        image, (max(1, round(w * s)), max(1, round(h * s))), interpolation=cv2.INTER_AREA
+    )
     canvas = np.full((TILE + CAPTION, TILE, 3), 255, np.uint8)
     oy, ox = (TILE - img.shape[0]) // 2, (TILE - img.shape[1]) // 2
     canvas[oy : oy + img.shape[0], ox : ox + img.shape[1]] = img
@@ -41,8 +42,9 @@ def _tile(image: np.ndarray, fruits: list[dict], caption: str) -> np.ndarray:
     return canvas
 
 
-def contact_sheet(data: Path, out: Path, clusters: int = 12, states: int = 5,
-                  per_row: int = 2) -> Path:
+def contact_sheet(
+    data: Path, out: Path, clusters: int = 12, states: int = 5, per_row: int = 2
+) -> Path:
     ids = read_manifest(data)["clusters"][:clusters]
     strips = []
     for cid in ids:
@@ -53,8 +55,7 @@ def contact_sheet(data: Path, out: Path, clusters: int = 12, states: int = 5,
             tiles.append(_tile(image, st["fruits"], f"{cid} state {st['state']}"))
         while len(tiles) < states:
             tiles.append(np.full((TILE + CAPTION, TILE, 3), 255, np.uint8))
-        strip = np.hstack([np.pad(t, ((2, 2), (2, 2), (0, 0)), constant_values=255)
-                           for t in tiles])
+        strip = np.hstack([np.pad(t, ((2, 2), (2, 2), (0, 0)), constant_values=255) for t in tiles])
         strips.append(np.pad(strip, ((0, 0), (0, 16), (0, 0)), constant_values=255))
     while len(strips) % per_row:
         strips.append(np.full_like(strips[0], 255))

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import hmac
 import logging
 import re
+import secrets
 import time
 from contextlib import asynccontextmanager
+from typing import ClassVar
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
@@ -42,6 +45,34 @@ _KNOWN = {
     "/docs",
     "/openapi.json",
 }
+
+
+class ApiKey:
+    """With a key configured, every route but /healthz needs it (compared in constant time)."""
+
+    OPEN: ClassVar[set[str]] = {"/healthz"}
+
+    def __init__(self, app, key_of):
+        self.app = app
+        self.key_of = key_of
+
+    async def __call__(self, scope, receive, send):
+        key = self.key_of() if scope["type"] == "http" else None
+        if key is None or scope["path"] in self.OPEN:
+            return await self.app(scope, receive, send)
+        headers = dict(scope.get("headers") or [])
+        given = headers.get(b"x-api-key", b"")
+        auth = headers.get(b"authorization", b"")
+        if auth[:7].lower() == b"bearer ":
+            given = auth[7:].strip()
+        if not hmac.compare_digest(given, key.encode()):
+            response = JSONResponse(
+                {"detail": "missing or invalid API key"},
+                401,
+                headers={"WWW-Authenticate": "Bearer"},
+            )
+            return await response(scope, receive, send)
+        return await self.app(scope, receive, send)
 
 
 class BodyLimit:
@@ -130,13 +161,19 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         log.exception("unexpected error on %s", request.url.path)
         return JSONResponse({"detail": "internal error"}, 500)
 
+    def current() -> Settings:
+        return app.dependency_overrides.get(get_settings, get_settings)()
+
     def body_limit(scope) -> int:
-        return app.dependency_overrides.get(get_settings, get_settings)().max_body_bytes
+        return current().max_body_bytes
+
+    worker = secrets.token_hex(4)  # tells apart the worker processes, reveals nothing
 
     @app.middleware("http")
     async def observe(request: Request, call_next):
         t0 = time.perf_counter()
         response = await call_next(request)
+        response.headers["X-Worker"] = worker
         label = route_label(request.url.path)
         metrics = app.state.metrics
         metrics.requests.labels(label, request.method, str(response.status_code)).inc()
@@ -146,4 +183,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         return response
 
     app.add_middleware(BodyLimit, limit_of=body_limit)
+    app.add_middleware(ApiKey, key_of=lambda: current().api_key)
+    origins = (settings or get_settings()).cors_origins
+    if origins:
+        from fastapi.middleware.cors import CORSMiddleware
+
+        app.add_middleware(
+            CORSMiddleware, allow_origins=origins, allow_methods=["*"], allow_headers=["*"]
+        )
     return app

@@ -84,3 +84,30 @@ class TorchScriptBackend:
                 t.from_numpy(global_img), t.from_numpy(local_imgs), t.from_numpy(mask)
             )
         return out.float().numpy()
+
+
+class OpenVinoBackend:
+    """OpenVINO on the CPU; ``precision="bf16"`` runs on AMX / AVX512-BF16 where present."""
+
+    def __init__(self, path: str | Path, precision: str = "f32", threads: int = 0):
+        try:
+            import openvino as ov
+        except ImportError as exc:
+            raise BackendError(
+                "the openvino backend needs openvino (pip install '.[openvino]')"
+            ) from exc
+        self.name = "openvino" if precision == "f32" else f"openvino-{precision}"
+        config = {"INFERENCE_PRECISION_HINT": precision, "PERFORMANCE_HINT": "LATENCY"}
+        if threads:
+            config["INFERENCE_NUM_THREADS"] = threads
+        try:
+            core = ov.Core()
+            self.compiled = core.compile_model(core.read_model(str(path)), "CPU", config)
+        except Exception as exc:  # openvino raises RuntimeError and its own types
+            raise BackendError(f"cannot compile {path} with OpenVINO: {exc}") from exc
+        self.request = self.compiled.create_infer_request()
+        self.output = self.compiled.output(OUTPUT_NAMES[0])
+
+    def run(self, global_img: np.ndarray, local_imgs: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        out = self.request.infer({"global": global_img, "local": local_imgs, "mask": mask})
+        return np.asarray(out[self.output], dtype=np.float32)

@@ -17,7 +17,9 @@ class Settings(BaseSettings):
 
     model_path: Path = Field(REPO_WEIGHTS / "glseqnet.onnx", description="ONNX or TorchScript file")
     model_card: Path | None = Field(None, description="model.json (default: beside the model)")
-    backend: Literal["onnxruntime", "torchscript"] = "onnxruntime"
+    backend: Literal["onnxruntime", "torchscript", "openvino", "openvino-bf16", "auto"] = Field(
+        "onnxruntime", description="auto: the fastest installed backend that passed parity"
+    )
     # One intra-op thread by default: the second core serves HTTP, decoding and cropping.
     intra_threads: int = Field(1, ge=0, le=64, description="onnxruntime intra-op threads")
     inter_threads: int = Field(1, ge=1, le=64, description="onnxruntime inter-op threads")
@@ -35,6 +37,14 @@ class Settings(BaseSettings):
     session_sync: Literal["FULL", "NORMAL", "OFF"] = Field(
         "FULL", description="SQLite synchronous mode: FULL survives power loss at each step"
     )
+
+    api_key: str | None = Field(
+        None,
+        min_length=16,
+        description="required on every route but "
+        "/healthz when set (Authorization: Bearer or X-API-Key)",
+    )
+    cors_origins: list[str] = Field([], description="origins allowed by CORS; none: CORS off")
 
     @property
     def card_path(self) -> Path:

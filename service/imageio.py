@@ -63,8 +63,16 @@ def _complete(data: bytes, kind: str) -> bool:
     return tail.endswith(b"\xff\xd9") if kind == "jpeg" else b"IEND" in tail
 
 
-def decode_image(data: bytes, max_bytes: int, max_pixels: int) -> np.ndarray:
-    """BGR uint8 image, or a ServiceError with a stable detail."""
+_REDUCED = {
+    1: cv2.IMREAD_COLOR,
+    2: cv2.IMREAD_REDUCED_COLOR_2,
+    4: cv2.IMREAD_REDUCED_COLOR_4,
+    8: cv2.IMREAD_REDUCED_COLOR_8,
+}
+
+
+def check_image(data: bytes, max_bytes: int, max_pixels: int) -> tuple[str, int, int]:
+    """(kind, width, height) of a whole JPEG/PNG within the limits, read from its header."""
     if not data:
         raise BadInput("image is empty")
     if len(data) > max_bytes:
@@ -77,10 +85,31 @@ def decode_image(data: bytes, max_bytes: int, max_pixels: int) -> np.ndarray:
         raise TooLarge(f"image exceeds {max_pixels} pixels")
     if not _complete(data, kind):
         raise BadInput("image is corrupt or truncated")
-    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR)
-    if img is None or img.shape[1] != w or img.shape[0] != h:
+    return kind, w, h
+
+
+def decode_image(data: bytes, max_bytes: int, max_pixels: int, reduce: int = 1) -> np.ndarray:
+    """BGR uint8 image (JPEGs optionally decoded at 1/reduce scale), or a ServiceError."""
+    kind, w, h = check_image(data, max_bytes, max_pixels)
+    if kind != "jpeg":
+        reduce = 1
+    img = cv2.imdecode(np.frombuffer(data, np.uint8), _REDUCED[reduce])
+    if img is None or img.shape[1] != -(-w // reduce) or img.shape[0] != -(-h // reduce):
         raise BadInput("image is corrupt or truncated")
     return img
+
+
+def reduction(
+    boxes: np.ndarray, region_side: float, global_size: int, local_size: int, margin: float
+) -> int:
+    """The largest JPEG decode reduction (1, 2, 4, 8) that keeps every fruit crop and the
+    global view at or above the model's input size, so reduced decoding loses nothing."""
+    crop = float(np.min(np.maximum(boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1])))
+    crop *= 1 + 2 * margin
+    for factor in (8, 4, 2):
+        if crop / factor >= local_size and region_side / factor >= global_size:
+            return factor
+    return 1
 
 
 def decode_base64(text: str, max_bytes: int) -> bytes:

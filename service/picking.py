@@ -9,7 +9,7 @@ import cv2
 import numpy as np
 
 from service.errors import BadInput, Conflict
-from service.imageio import decode_image
+from service.imageio import check_image
 from service.inpaint import remove_fruit
 from service.ranker import Ranker
 from service.requests import ClusterInput, Fruit, clip_to_image
@@ -33,11 +33,12 @@ class Limits:
 
 @dataclass
 class Ranked:
-    fruits: list[Fruit]
+    fruits: list[Fruit]  # boxes in the client's pixels
     scores: dict[str, float]
     timing: dict[str, float]
-    image: np.ndarray
-    cluster_box: np.ndarray | None
+    image: np.ndarray  # as decoded, maybe at reduced scale
+    scale: float  # decoded pixels per client pixel
+    cluster_box: np.ndarray | None  # client pixels
 
 
 def _ms(t0: float) -> float:
@@ -52,22 +53,36 @@ class Picker:
 
     # ------------------------------------------------------------------------------ ranking
 
-    def decode(self, data: bytes) -> tuple[np.ndarray, float]:
+    def decode(self, data: bytes, fruits: list[Fruit], cluster_box):
+        """(image, scale, clipped cluster box, ms): boxes are clipped to the image in place."""
         t0 = time.perf_counter()
-        image = decode_image(data, self.limits.max_image_bytes, self.limits.max_image_pixels)
-        return image, _ms(t0)
+        lim = self.limits
+        _, w, h = check_image(data, lim.max_image_bytes, lim.max_image_pixels)
+        cb = clip_to_image(fruits, cluster_box, w, h)
+        boxes = np.stack([f.box for f in fruits])
+        image, scale = self.ranker.load_image(
+            data, boxes, cb, lim.max_image_bytes, lim.max_image_pixels
+        )
+        return image, scale, cb, _ms(t0)
 
     def rank(self, cluster: ClusterInput, t_start: float) -> Ranked:
-        image, decode_ms = self.decode(cluster.image)
-        h, w = image.shape[:2]
-        cb = clip_to_image(cluster.fruits, cluster.cluster_box, w, h)
-        return self._score(image, cluster.fruits, cb, decode_ms, t_start)
+        image, scale, cb, decode_ms = self.decode(
+            cluster.image, cluster.fruits, cluster.cluster_box
+        )
+        return self._score(image, scale, cluster.fruits, cb, decode_ms, t_start)
 
     def _score(
-        self, image, fruits: list[Fruit], cluster_box, decode_ms: float, t_start: float
+        self,
+        image,
+        scale: float,
+        fruits: list[Fruit],
+        cluster_box,
+        decode_ms: float,
+        t_start: float,
     ) -> Ranked:
-        boxes = np.stack([f.box for f in fruits])
-        scores, pre_ms, inf_ms = self.ranker.timed_score(image, boxes, cluster_box)
+        boxes = np.stack([f.box for f in fruits]) * scale
+        cb = None if cluster_box is None else np.asarray(cluster_box) * scale
+        scores, pre_ms, inf_ms = self.ranker.timed_score(image, boxes, cb)
         timing = {
             "decode": decode_ms,
             "preprocess": round(pre_ms, 3),
@@ -79,6 +94,7 @@ class Picker:
             {f.id: float(s) for f, s in zip(fruits, scores, strict=True)},
             timing,
             image,
+            scale,
             cluster_box,
         )
 
@@ -107,28 +123,24 @@ class Picker:
     # ----------------------------------------------------------------------------- sessions
 
     def _working_image(self, r: Ranked) -> tuple[np.ndarray, float]:
+        """The decoded image scaled down to what the model needs, and its scale to client px."""
         cfg = self.ranker.cfg
         h, w = r.image.shape[:2]
-        side = (
-            max(w, h)
-            if r.cluster_box is None
-            else float(
-                max(r.cluster_box[2] - r.cluster_box[0], r.cluster_box[3] - r.cluster_box[1])
-            )
-        )
-        boxes = np.stack([f.box for f in r.fruits])
+        cb = r.cluster_box
+        side = max(w, h) if cb is None else float(max(cb[2] - cb[0], cb[3] - cb[1])) * r.scale
+        boxes = np.stack([f.box for f in r.fruits]) * r.scale
         s = working_scale(side, boxes, cfg.global_size, cfg.local_size, cfg.box_margin)
         if s >= 1.0:
-            return r.image, 1.0
+            return r.image, r.scale
         size = (max(1, round(w * s)), max(1, round(h * s)))
-        return cv2.resize(r.image, size, interpolation=cv2.INTER_AREA), s
+        return cv2.resize(r.image, size, interpolation=cv2.INTER_AREA), r.scale * s
 
     def open(self, cluster: ClusterInput, t_start: float) -> dict:
         r = self.rank(cluster, t_start)
         work, scale = self._working_image(r)
         doc = {
             "scale": scale,
-            "size": [int(r.image.shape[1]), int(r.image.shape[0])],
+            "size": [round(r.image.shape[1] / r.scale), round(r.image.shape[0] / r.scale)],
             "cluster_box": None if r.cluster_box is None else r.cluster_box.tolist(),
             "fruits": {
                 f.id: {
@@ -231,9 +243,9 @@ class Picker:
             box = np.array(fruits[fruit_id]["box"]) * scale
             work = remove_fruit(work, box)
             work_png = encode_png(work)
-            live = [Fruit(fid, np.array(fruits[fid]["box"]) * scale) for fid in remaining]
-            cb = None if doc["cluster_box"] is None else np.array(doc["cluster_box"]) * scale
-            r = self._score(work, live, cb, 0.0, t_start)
+            live = [Fruit(fid, np.array(fruits[fid]["box"])) for fid in remaining]
+            cb = None if doc["cluster_box"] is None else np.array(doc["cluster_box"])
+            r = self._score(work, scale, live, cb, 0.0, t_start)
             for fid, sc in r.scores.items():
                 fruits[fid]["score"] = sc
             timing = r.timing
@@ -259,8 +271,6 @@ class Picker:
         cluster: ClusterInput,
         t_start: float,
     ):
-        image, decode_ms = self.decode(cluster.image)
-        h, w = image.shape[:2]
         fruits = doc["fruits"]
         if cluster.fruits is not None:
             for i, f in enumerate(cluster.fruits):
@@ -270,23 +280,22 @@ class Picker:
                     raise BadInput(f"fruits[{i}].id: {f.id!r} was just picked")
             live = cluster.fruits
         else:
-            if [w, h] != doc["size"]:
-                raise BadInput("fruits: required when the new image has another size")
+            if not remaining:
+                raise BadInput("fruits: nothing is left to rank on the new image")
             live = [Fruit(fid, np.array(fruits[fid]["box"])) for fid in remaining]
-        cb = clip_to_image(live, cluster.cluster_box, w, h) if live else None
-        if not live:
-            return (
-                [],
-                encode_png(image[:1, :1]),
-                {"decode": decode_ms, "preprocess": 0.0, "inference": 0.0, "total": 0.0},
-            )
-        if cb is None and cluster.cluster_box is None and doc["cluster_box"] is not None:
+        _, w, h = check_image(
+            cluster.image, self.limits.max_image_bytes, self.limits.max_image_pixels
+        )
+        if cluster.fruits is None and [w, h] != doc["size"]:
+            raise BadInput("fruits: required when the new image has another size")
+        cb = cluster.cluster_box
+        if cb is None and doc["cluster_box"] is not None:
             cb = np.array(doc["cluster_box"])
-        r = self._score(image, live, cb, decode_ms, t_start)
+        image, scale, cb, decode_ms = self.decode(cluster.image, live, cb)
+        r = self._score(image, scale, live, cb, decode_ms, t_start)
         for f in live:
             fruits[f.id].update(box=f.box.tolist(), clipped=f.clipped, score=r.scores[f.id])
         doc["size"] = [w, h]
         doc["cluster_box"] = None if cb is None else [float(v) for v in cb]
-        work, scale = self._working_image(r)
-        doc["scale"] = scale
+        work, doc["scale"] = self._working_image(r)
         return [f.id for f in live], encode_png(work), r.timing

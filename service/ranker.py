@@ -10,8 +10,17 @@ from pathlib import Path
 
 import numpy as np
 
-from service.backends import Backend, OnnxRuntimeBackend, TorchScriptBackend
+from service.backends import (
+    Backend,
+    BackendError,
+    OnnxRuntimeBackend,
+    OpenVinoBackend,
+    TorchScriptBackend,
+)
+from service.imageio import check_image, decode_image, reduction
 from service.preprocess import PreprocessConfig, prepare
+
+REDUCED_PRECISION = ("openvino-bf16",)  # used only after passing the export's parity gate
 
 
 class ModelCardError(ValueError):
@@ -49,7 +58,43 @@ def load_backend(kind: str, model_path: str | Path, threads: int = 0) -> Backend
         return OnnxRuntimeBackend(model_path, intra_threads=threads)
     if kind == "torchscript":
         return TorchScriptBackend(model_path, threads=threads)
+    if kind == "openvino":
+        return OpenVinoBackend(model_path, "f32", threads)
+    if kind == "openvino-bf16":
+        return OpenVinoBackend(model_path, "bf16", threads)
     raise ValueError(f"unknown backend {kind!r}")
+
+
+def _median_ms(backend: Backend, card: ModelCard, runs: int = 30) -> float:
+    g, loc = card.preprocess.global_size, card.preprocess.local_size
+    x = (
+        np.zeros((1, 3, g, g), np.float32),
+        np.zeros((1, 5, 3, loc, loc), np.float32),
+        np.ones((1, 5), np.float32),
+    )
+    for _ in range(5):
+        backend.run(*x)
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        backend.run(*x)
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times)) * 1e3
+
+
+def auto_backend(card: ModelCard, onnx_path: Path, threads: int) -> Backend:
+    """The fastest installed backend: fp32 onnxruntime, or a reduced-precision one that passed
+    the parity gate recorded in the model card."""
+    gates = card.raw.get("precision_gates", {})
+    candidates = [OnnxRuntimeBackend(onnx_path, intra_threads=threads)]
+    for kind in REDUCED_PRECISION:
+        if not gates.get(kind, {}).get("passed"):
+            continue
+        try:
+            candidates.append(load_backend(kind, onnx_path, threads))
+        except BackendError:
+            continue  # not installed here
+    return min(candidates, key=lambda b: _median_ms(b, card))
 
 
 class Ranker:
@@ -77,7 +122,32 @@ class Ranker:
         model_path = Path(model_path)
         card = ModelCard.load(card_path or model_path.parent / "model.json")
         kind = backend or ("torchscript" if model_path.suffix == ".ts" else "onnxruntime")
+        if kind == "auto":
+            return cls(card, auto_backend(card, model_path, threads))
         return cls(card, load_backend(kind, model_path, threads))
+
+    def load_image(
+        self,
+        data: bytes,
+        boxes: np.ndarray,
+        cluster_box=None,
+        max_bytes: int = 1 << 26,
+        max_pixels: int = 1 << 26,
+    ) -> tuple[np.ndarray, float]:
+        """(BGR image, scale): a JPEG is decoded at 1/2, 1/4 or 1/8 size when every fruit crop
+        and the global view stay at or above the model's input size; ``scale`` maps the
+        caller's pixel coordinates to the decoded image's."""
+        _, w, h = check_image(data, max_bytes, max_pixels)
+        if cluster_box is None:
+            side = float(max(w, h))
+        else:
+            side = float(max(cluster_box[2] - cluster_box[0], cluster_box[3] - cluster_box[1]))
+        cfg = self.cfg
+        factor = reduction(
+            np.asarray(boxes, np.float64), side, cfg.global_size, cfg.local_size, cfg.box_margin
+        )
+        image = decode_image(data, max_bytes, max_pixels, factor)
+        return image, image.shape[1] / w
 
     def timed_score(self, image: np.ndarray, boxes, cluster_box=None):
         """(scores [N], preprocess ms, inference ms) for the N boxes of one BGR image."""

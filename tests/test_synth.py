@@ -185,7 +185,7 @@ def test_picking_order_reproduces_the_annotated_ranks(tiny_dataset):
 def test_removing_a_fruit_reorders_the_rest_in_some_generated_cluster():
     params = SynthParams()
     for index in range(40):
-        scene, _, _ = make_cluster(123, index, params)
+        scene, *_ = make_cluster(123, index, params)
         present = {f["id"] for f in scene["fruits"]}
         while True:
             order = picking_order(scene, present)

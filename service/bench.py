@@ -1,0 +1,572 @@
+"""The latency benchmark: model only, end to end over HTTP, and cold start.
+
+    python -m service.bench --json bench.json [--quick] [--url http://127.0.0.1:8000]
+
+Model only: every installed backend at the paper's configuration (one 112x112 global and five
+56x56 local images, batch 1), warm-up excluded, then timed runs; beside it the compute floor,
+the model's FLOPs over the matrix-multiply rate measured in the same run. End to end: a
+server on a free loopback port (or ``--url``), real JPEG clusters from the synthetic
+generator, closed loops at concurrency 1, 2, 4, 8 and one open loop at a fixed rate, for
+``/rank`` and for a session harvest step with and without a new image. Every row is marked
+PASS or FAIL against the paper's 22.6 ms. ``--quick`` runs the same shape with fewer runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import importlib.util
+import json
+import os
+import platform
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+
+from service.config import REPO_WEIGHTS
+from service.ranker import ModelCard, load_backend
+
+TARGET_MS = 22.6  # the paper's time per inference on a desktop GPU
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@dataclass(frozen=True)
+class Plan:
+    model_runs: int
+    model_warmup: int
+    http_requests: int  # per closed-loop level
+    open_rate: float  # requests per second
+    open_seconds: float
+    concurrency: tuple[int, ...] = (1, 2, 4, 8)
+
+
+FULL = Plan(model_runs=500, model_warmup=50, http_requests=200, open_rate=40, open_seconds=10)
+QUICK = Plan(model_runs=120, model_warmup=15, http_requests=24, open_rate=30, open_seconds=2)
+
+
+def summarize(ms: list[float]) -> dict:
+    a = np.asarray(ms, np.float64)
+    if a.size == 0:
+        return {"n": 0}
+    return {
+        "n": int(a.size),
+        "p50_ms": float(np.percentile(a, 50)),
+        "p90_ms": float(np.percentile(a, 90)),
+        "p95_ms": float(np.percentile(a, 95)),
+        "p99_ms": float(np.percentile(a, 99)),
+        "max_ms": float(a.max()),
+        "mean_ms": float(a.mean()),
+        "sd_ms": float(a.std(ddof=1)) if a.size > 1 else 0.0,
+    }
+
+
+# ---------------------------------------------------------------------------------- model
+
+
+def installed_backends(weights: Path) -> dict[str, Path]:
+    found = {"onnxruntime": weights / "glseqnet.onnx"}
+    if importlib.util.find_spec("torch") is not None:
+        found["torchscript"] = weights / "glseqnet.ts"
+    if importlib.util.find_spec("openvino") is not None:
+        found["openvino"] = found["openvino-bf16"] = weights / "glseqnet.onnx"
+    return {k: p for k, p in found.items() if p.is_file()}
+
+
+def paper_inputs(card: ModelCard, n: int = 5, seed: int = 0):
+    rng = np.random.default_rng(seed)
+    g, loc = card.preprocess.global_size, card.preprocess.local_size
+    return (
+        rng.standard_normal((1, 3, g, g), np.float32),
+        rng.standard_normal((1, n, 3, loc, loc), np.float32),
+        np.ones((1, n), np.float32),
+    )
+
+
+def time_backend(backend, inputs, runs: int, warmup: int) -> list[float]:
+    for _ in range(warmup):
+        backend.run(*inputs)
+    out = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        backend.run(*inputs)
+        out.append((time.perf_counter() - t0) * 1e3)
+    return out
+
+
+def matmul_gflops(dtype: str = "fp32", n: int = 1024, repeats: int = 10) -> float:
+    """Measured dense matrix-multiply rate on this machine, GFLOP/s (2 n^3 per product).
+
+    torch (oneDNN) when installed, else numpy's BLAS; bf16 needs torch."""
+    if importlib.util.find_spec("torch") is not None:
+        import torch
+
+        kind = torch.bfloat16 if dtype == "bf16" else torch.float32
+        a, b = torch.randn(n, n).to(kind), torch.randn(n, n).to(kind)
+    else:
+        rng = np.random.default_rng(0)
+        a = rng.standard_normal((n, n), np.float32)
+        b = rng.standard_normal((n, n), np.float32)
+    for _ in range(3):
+        a @ b
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        a @ b
+        best = min(best, time.perf_counter() - t0)
+    return 2 * n**3 / best / 1e9
+
+
+def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
+    card = ModelCard.load(weights / "model.json")
+    inputs = paper_inputs(card)
+    gmac = card.raw.get("flops_gmac", {}).get("one_global_five_local")
+    rates = {"fp32": matmul_gflops("fp32")}
+    if importlib.util.find_spec("torch") is not None:
+        rates["bf16"] = matmul_gflops("bf16")
+    results = {}
+    for name, path in installed_backends(weights).items():
+        backend = load_backend(name, path, threads)
+        samples = time_backend(backend, inputs, plan.model_runs, plan.model_warmup)
+        stats = {**summarize(samples), "_samples": samples}
+        precision = "bf16" if name.endswith("bf16") else "fp32"
+        if gmac and precision in rates:
+            stats["floor_ms"] = 2 * gmac / rates[precision] * 1e3  # 2 FLOP per MAC
+            stats["floor_ratio"] = stats["p50_ms"] / stats["floor_ms"]
+            stats["floor_precision"] = precision
+        results[name] = stats
+    floor = {"gmac": gmac, "matmul_gflops": rates}
+    return results, floor
+
+
+# ----------------------------------------------------------------------------------- http
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def start_server(port: int, env: dict) -> tuple[subprocess.Popen, float]:
+    import httpx
+
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "service", "--port", str(port), "--log-level", "warning"],
+        cwd=ROOT,
+        env={**os.environ, **env},
+    )
+    while True:
+        if proc.poll() is not None:
+            raise RuntimeError(f"server exited with {proc.returncode}")
+        with contextlib.suppress(httpx.HTTPError):
+            if httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=1).status_code == 200:
+                return proc, time.perf_counter() - t0
+        if time.perf_counter() - t0 > 120:
+            proc.kill()
+            raise RuntimeError("server did not become ready in 120 s")
+        time.sleep(0.02)
+
+
+def load_clusters(data: Path) -> list[dict]:
+    """Every cluster with its states' JPEG bytes and boxes."""
+    clusters = []
+    for cid in json.loads((data / "dataset.json").read_text())["clusters"]:
+        ann = json.loads((data / cid / "annotations.json").read_text())
+        states = [
+            {
+                "jpeg": (data / cid / st["image"]).read_bytes(),
+                "fruits": [{"id": f["id"], "box": f["box"]} for f in st["fruits"]],
+                "harvested": st["harvested"],
+            }
+            for st in ann["states"]
+        ]
+        clusters.append({"id": cid, "states": states})
+    return clusters
+
+
+def make_clusters(out: Path, n: int) -> Path:
+    """Synthetic clusters at about 640x480 from the project's own generator."""
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "export.synth",
+            "--out",
+            str(out),
+            "--clusters",
+            str(n),
+            "--seed",
+            "777",
+            "--size",
+            "480",
+            "640",
+        ],
+        check=True,
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+    )
+    return out
+
+
+def parse_server_timing(header: str | None) -> dict[str, float]:
+    out = {}
+    for part in (header or "").split(","):
+        name, _, rest = part.strip().partition(";dur=")
+        with contextlib.suppress(ValueError):
+            out[name] = float(rest)
+    return out
+
+
+class Load:
+    """One kind of request: call(client, k) sends request number k and returns the response."""
+
+    def __init__(self, url: str, clusters: list[dict], kind: str):
+        self.url = url
+        self.clusters = clusters
+        self.kind = kind
+
+    def rank(self, client, k: int):
+        st = self.clusters[k % len(self.clusters)]["states"][0 if k % 3 else -1]
+        files = {"image": ("c.jpg", st["jpeg"], "image/jpeg")}
+        return client.post("/rank", files=files, data={"fruits": json.dumps(st["fruits"])})
+
+
+class Worker:
+    """A robot loop: /rank requests, or a session harvested step by step (timed steps only)."""
+
+    def __init__(self, load: Load, seed: int):
+        self.load = load
+        self.k = seed
+        self.session = None
+
+    def _open(self, client):
+        c = self.load.clusters[self.k % len(self.load.clusters)]
+        self.k += 1
+        st = c["states"][0]
+        r = client.post(
+            "/sessions",
+            files={"image": ("c.jpg", st["jpeg"], "image/jpeg")},
+            data={"fruits": json.dumps(st["fruits"])},
+        )
+        r.raise_for_status()
+        self.session = {"cluster": c, "state": r.json()}
+
+    def next_request(self, client):
+        if self.load.kind == "rank":
+            self.k += 1
+            return lambda: self.load.rank(client, self.k)
+        if self.session is None or self.session["state"]["next"] is None:
+            self._open(client)
+        s = self.session
+        state, c = s["state"], s["cluster"]
+        fid, step = state["next"], state["step"]
+        body = {"fruit_id": fid, "step": str(step), "outcome": "picked"}
+        nxt = step + 1
+        use_image = (
+            self.load.kind == "harvest_image"
+            and nxt < len(c["states"])
+            and c["states"][step]["harvested"] == fid
+        )
+
+        def send():
+            if use_image:
+                files = {"image": ("n.jpg", c["states"][nxt]["jpeg"], "image/jpeg")}
+                data = {**body, "fruits": json.dumps(c["states"][nxt]["fruits"])}
+                r = client.post(f"/sessions/{state['session_id']}/harvest", files=files, data=data)
+            else:
+                r = client.post(f"/sessions/{state['session_id']}/harvest", data=body)
+            if r.status_code == 200:
+                s["state"] = r.json()
+            return r
+
+        return send
+
+
+def run_closed(load: Load, concurrency: int, total: int) -> dict:
+    import httpx
+
+    lat, stages, errors = [], [], {}
+    lock = threading.Lock()
+    counter = iter(range(total))
+
+    def loop(seed: int):
+        worker = Worker(load, seed * 7919)
+        with httpx.Client(base_url=load.url, timeout=30) as client:
+            while True:
+                with lock:
+                    if next(counter, None) is None:
+                        return
+                send = worker.next_request(client)
+                t0 = time.perf_counter()
+                try:
+                    r = send()
+                    status = r.status_code
+                except httpx.HTTPError:
+                    status = "exception"
+                    r = None
+                ms = (time.perf_counter() - t0) * 1e3
+                with lock:
+                    if status == 200:
+                        lat.append(ms)
+                        stages.append(parse_server_timing(r.headers.get("server-timing")))
+                    else:
+                        errors[str(status)] = errors.get(str(status), 0) + 1
+
+    t0 = time.perf_counter()
+    threads = [threading.Thread(target=loop, args=(i,)) for i in range(concurrency)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    wall = time.perf_counter() - t0
+    return {
+        **summarize(lat),
+        "rps": len(lat) / wall,
+        "errors": sum(errors.values()),
+        "errors_by_status": errors,
+        "server_timing_p50_ms": stage_medians(stages),
+        "_samples": lat,
+    }
+
+
+def run_open(load: Load, rate: float, seconds: float) -> dict:
+    """Requests sent on a fixed schedule; latency counts from the scheduled time."""
+    import httpx
+
+    n = max(1, int(rate * seconds))
+    lat, errors, stages = [], {}, []
+    lock = threading.Lock()
+    start = time.perf_counter() + 0.05
+    pool_size = 16
+
+    def loop(slot: int):
+        worker = Worker(load, slot * 104729)
+        with httpx.Client(base_url=load.url, timeout=30) as client:
+            for k in range(slot, n, pool_size):
+                due = start + k / rate
+                time.sleep(max(0.0, due - time.perf_counter()))
+                send = worker.next_request(client)
+                try:
+                    r = send()
+                    status = r.status_code
+                except httpx.HTTPError:
+                    status, r = "exception", None
+                ms = (time.perf_counter() - due) * 1e3
+                with lock:
+                    if status == 200:
+                        lat.append(ms)
+                        stages.append(parse_server_timing(r.headers.get("server-timing")))
+                    else:
+                        errors[str(status)] = errors.get(str(status), 0) + 1
+
+    threads = [threading.Thread(target=loop, args=(i,)) for i in range(pool_size)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    wall = time.perf_counter() - start
+    return {
+        **summarize(lat),
+        "rps": len(lat) / wall,
+        "rate": rate,
+        "errors": sum(errors.values()),
+        "errors_by_status": errors,
+        "server_timing_p50_ms": stage_medians(stages),
+        "_samples": lat,
+    }
+
+
+def stage_medians(stages: list[dict]) -> dict:
+    keys = sorted({k for s in stages for k in s})
+    return {k: statistics.median(s[k] for s in stages if k in s) for k in keys}
+
+
+def bench_http(url: str, clusters: list[dict], plan: Plan) -> dict:
+    out = {}
+    for kind in ("rank", "harvest", "harvest_image"):
+        load = Load(url, clusters, kind)
+        run_closed(load, 1, max(4, plan.http_requests // 8))  # warm-up, not reported
+        rows = {f"c{c}": run_closed(load, c, plan.http_requests) for c in plan.concurrency}
+        rows["open"] = run_open(load, plan.open_rate, plan.open_seconds)
+        out[kind] = rows
+    return out
+
+
+def first_request_ms(url: str, clusters: list[dict]) -> float:
+    import httpx
+
+    with httpx.Client(base_url=url, timeout=30) as client:
+        t0 = time.perf_counter()
+        Load(url, clusters, "rank").rank(client, 0).raise_for_status()
+        return (time.perf_counter() - t0) * 1e3
+
+
+# -------------------------------------------------------------------------------- report
+
+
+def environment(threads: int) -> dict:
+    cpu = platform.processor()
+    with contextlib.suppress(OSError):
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    versions = {}
+    for pkg in (
+        "onnxruntime",
+        "numpy",
+        "opencv-python-headless",
+        "fastapi",
+        "uvicorn",
+        "torch",
+        "openvino",
+    ):
+        with contextlib.suppress(metadata.PackageNotFoundError):
+            versions[pkg] = metadata.version(pkg)
+    return {
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "python": platform.python_version(),
+        "versions": versions,
+        "model_threads": threads,
+        "server_env": {k: v for k, v in os.environ.items() if k.startswith("GLSEQ_")},
+    }
+
+
+def verdict(ms: float | None) -> str:
+    return "PASS" if ms is not None and ms <= TARGET_MS else "FAIL"
+
+
+def format_report(rep: dict) -> str:
+    lines = [
+        f"cpu: {rep['environment']['cpu']}, {rep['environment']['cores']} cores; "
+        f"versions: {rep['environment']['versions']}",
+        f"matmul rate: {rep['floor']['matmul_gflops']} GFLOP/s; model {rep['floor']['gmac']}"
+        " GMAC at 112/56 x5",
+        f"{'row':<28}{'p50':>8}{'p90':>8}{'p99':>8}{'max':>8}{'rps':>8}{'err':>5}  vs 22.6 ms",
+    ]
+    for name, s in rep["model"].items():
+        extra = (
+            f"  floor {s['floor_ms']:.2f} ms, x{s['floor_ratio']:.1f}" if "floor_ms" in s else ""
+        )
+        lines.append(
+            f"{'model ' + name:<28}{s['p50_ms']:>8.2f}{s['p90_ms']:>8.2f}"
+            f"{s['p99_ms']:>8.2f}{s['max_ms']:>8.2f}{'':>8}{'':>5}  "
+            f"{verdict(s['p50_ms'])}{extra}"
+        )
+    for kind, rows in rep["http"].items():
+        for level, s in rows.items():
+            lines.append(
+                f"{'http ' + kind + ' ' + level:<28}{s.get('p50_ms', float('nan')):>8.2f}"
+                f"{s.get('p90_ms', float('nan')):>8.2f}{s.get('p99_ms', float('nan')):>8.2f}"
+                f"{s.get('max_ms', float('nan')):>8.2f}{s['rps']:>8.1f}{s['errors']:>5}  "
+                f"{verdict(s.get('p50_ms'))}"
+            )
+    lines.append(
+        f"cold start {rep['cold_start_s']:.2f} s to /readyz, first /rank "
+        f"{rep['first_request_ms']:.1f} ms"
+    )
+    return "\n".join(lines)
+
+
+def pop_samples(rep: dict) -> dict[str, list[float]]:
+    """Removes the raw latencies from the report; returns them keyed by row."""
+    out = {f"model {k}": v.pop("_samples") for k, v in rep["model"].items()}
+    for kind, rows in rep["http"].items():
+        for level, row in rows.items():
+            out[f"http {kind} {level}"] = row.pop("_samples")
+    return out
+
+
+def plot_cdf(samples: dict, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for label, ms in samples.items():
+        if ms:
+            xs = np.sort(ms)
+            ax.plot(xs, np.arange(1, len(xs) + 1) / len(xs), label=label)
+    ax.axvline(TARGET_MS, color="k", ls="--", lw=1, label="paper 22.6 ms")
+    ax.set_xscale("log")
+    ax.set_xlabel("latency, ms")
+    ax.set_ylabel("fraction of requests")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--json", type=Path, default=Path("bench.json"))
+    ap.add_argument("--plot", type=Path, default=None, help="CDF PNG (default: beside --json)")
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--url", default=None, help="a server already running")
+    ap.add_argument("--weights", type=Path, default=REPO_WEIGHTS)
+    ap.add_argument("--data", type=Path, default=None, help="dataset (default: generated)")
+    ap.add_argument("--threads", type=int, default=1, help="model-only intra-op threads")
+    args = ap.parse_args(argv)
+    plan = QUICK if args.quick else FULL
+    model, floor = bench_model(args.weights, plan, args.threads)
+    with tempfile.TemporaryDirectory() as tmp:
+        data = args.data or make_clusters(Path(tmp) / "clusters", 12 if args.quick else 40)
+        clusters = load_clusters(data)
+        proc = None
+        if args.url is None:
+            port = free_port()
+            env = {
+                "GLSEQ_MODEL_PATH": str(args.weights / "glseqnet.onnx"),
+                "GLSEQ_SESSION_DB": str(Path(tmp) / "sessions.db"),
+            }
+            proc, cold = start_server(port, env)
+            url = f"http://127.0.0.1:{port}"
+        else:
+            url, cold = args.url, float("nan")
+        try:
+            first = first_request_ms(url, clusters)
+            http = bench_http(url, clusters, plan)
+        finally:
+            if proc is not None:
+                proc.terminate()
+                proc.wait(timeout=30)
+    rep = {
+        "target_ms": TARGET_MS,
+        "quick": args.quick,
+        "environment": environment(args.threads),
+        "floor": floor,
+        "model": model,
+        "http": http,
+        "cold_start_s": cold,
+        "first_request_ms": first,
+    }
+    samples = pop_samples(rep)
+    plot = args.plot or args.json.with_suffix(".png")
+    plot_cdf(
+        {
+            k: v
+            for k, v in samples.items()
+            if k.startswith("model") or " c1" in k or " c4" in k or "open" in k
+        },
+        plot,
+    )
+    args.json.write_text(json.dumps(rep, indent=1))
+    print(format_report(rep))
+    print(f"wrote {args.json} and {plot}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
