@@ -12,7 +12,7 @@ VAL_SEED ?= 2
 EPOCHS ?= 14
 RUN ?= runs/main
 
-.PHONY: serve test data train export evaluate lint install-serve install-all
+.PHONY: serve test data train export evaluate bench lint install-serve install-all
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -49,6 +49,9 @@ export: $(VENV)/.all
 evaluate: $(VENV)/.all
 	$(BIN)/python -m export.synth --out data/heldout --clusters 150 --seed 4242
 	$(BIN)/python -m export.evaluate --model weights/glseqnet.onnx --data data/heldout
+
+bench: $(VENV)/.all
+	$(BIN)/python -m service.bench --json docs/bench.json
 
 lint: $(VENV)/.all
 	$(BIN)/ruff check .

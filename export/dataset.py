@@ -61,3 +61,272 @@ def load_states(root: str | Path) -> list[State]:
                 )
             )
     return states
+
+
+# ------------------------------------------------------------------------------- checking
+
+
+def _check_fruits(fruits, where: str, width, height) -> list[str]:
+    problems, ids = [], set()
+    ranks = []
+    for k, f in enumerate(fruits):
+        here = f"{where}: fruits[{k}]"
+        fid = f.get("id")
+        if not isinstance(fid, str) or not fid:
+            problems.append(f"{here}.id: missing")
+        elif fid in ids:
+            problems.append(f"{here}.id: duplicate id {fid!r}")
+        else:
+            ids.add(fid)
+        box = f.get("box")
+        ok = (
+            isinstance(box, list)
+            and len(box) == 4
+            and all(isinstance(v, int | float) and np.isfinite(v) for v in box)
+        )
+        if not ok:
+            problems.append(f"{here}.box: expected 4 finite numbers")
+        elif box[2] <= box[0] or box[3] <= box[1]:
+            problems.append(f"{here}.box: zero or negative size")
+        elif (
+            width
+            and height
+            and (box[0] < -0.5 or box[1] < -0.5 or box[2] > width + 0.5 or box[3] > height + 0.5)
+        ):
+            problems.append(f"{here}.box: outside the image ({width}x{height})")
+        rank = f.get("rank")
+        if not isinstance(rank, int) or isinstance(rank, bool):
+            problems.append(f"{here}.rank: missing")
+        else:
+            ranks.append(rank)
+    dup = sorted({r for r in ranks if ranks.count(r) > 1})
+    if dup:
+        problems.append(f"{where}: rank: duplicate ranks {dup}")
+    if ranks and not dup and sorted(ranks) != list(range(1, len(ranks) + 1)):
+        problems.append(f"{where}: rank: gaps, ranks are {sorted(ranks)} not 1..{len(ranks)}")
+    return problems
+
+
+def check(root: str | Path) -> list[str]:
+    """Every problem of a dataset folder, as 'file: field: message' lines."""
+    import cv2
+
+    root = Path(root)
+    try:
+        manifest = read_manifest(root)
+    except (DatasetError, ValueError) as exc:
+        return [str(exc)]
+    problems = []
+    for cid in manifest.get("clusters", []):
+        ann_path = root / cid / "annotations.json"
+        try:
+            ann = json.loads(ann_path.read_text())
+        except (OSError, ValueError) as exc:
+            problems.append(f"{ann_path}: unreadable ({exc.__class__.__name__})")
+            continue
+        for s, st in enumerate(ann.get("states", [])):
+            where = f"{ann_path}: states[{s}]"
+            image = root / cid / str(st.get("image"))
+            if not image.is_file():
+                problems.append(f"{where}.image: missing file {image.name}")
+                w = h = None
+            else:
+                img = cv2.imread(str(image), cv2.IMREAD_COLOR)
+                if img is None:
+                    problems.append(f"{where}.image: unreadable file {image.name}")
+                    w = h = None
+                else:
+                    h, w = img.shape[:2]
+            problems += _check_fruits(st.get("fruits", []), where, w, h)
+    return problems
+
+
+# ------------------------------------------------------------------- import / export / states
+
+
+def _write_dataset(items, out: Path, source: str, origin: dict) -> list[str]:
+    import shutil
+
+    out.mkdir(parents=True, exist_ok=True)
+    ids = []
+    for k, item in enumerate(items):
+        cid = f"c{k:05d}"
+        folder = out / cid
+        folder.mkdir(exist_ok=True)
+        name = f"state_00{Path(item.name).suffix.lower() or '.jpg'}"
+        if item.image.is_file():
+            shutil.copy(item.image, folder / name)
+        fruits = []
+        for f in item.fruits:
+            d = {
+                "id": f.id,
+                "box": [round(float(v), 2) for v in f.box] if f.box else f.box,
+                "rank": f.rank,
+            }
+            if f.polygon:
+                d["polygon"] = [[round(float(x), 2), round(float(y), 2)] for x, y in f.polygon]
+            fruits.append(d)
+        first = next((f["id"] for f in fruits if f["rank"] == 1), None)
+        state = {
+            "state": 0,
+            "image": name,
+            "width": item.width,
+            "height": item.height,
+            "harvested": first,
+            "fruits": fruits,
+            "source": item.where,
+        }
+        (folder / "annotations.json").write_text(
+            json.dumps({"cluster_id": cid, "source_image": item.name, "states": [state]}, indent=1)
+        )
+        ids.append(cid)
+    doc = {
+        "format": FORMAT_NAME,
+        "format_version": FORMAT_VERSION,
+        "source": source,
+        "generator": origin,
+        "clusters": ids,
+    }
+    (out / "dataset.json").write_text(json.dumps(doc, indent=1))
+    return ids
+
+
+def import_annotations(
+    fmt: str,
+    src: Path,
+    out: Path,
+    images: Path | None = None,
+    category: str | None = None,
+    order: Path | None = None,
+) -> list[str]:
+    """Writes the project's format from COCO, LabelMe or CVAT; returns check()'s problems."""
+    from export.formats import READERS
+
+    if fmt == "coco":
+        items = READERS[fmt](src, images, category, order)
+    elif fmt == "cvat":
+        items = READERS[fmt](src, images)
+    else:
+        items = READERS[fmt](src)
+    _write_dataset(
+        items,
+        out,
+        f"import:{fmt}",
+        {"name": f"export.dataset import --from {fmt}", "source": str(src)},
+    )
+    return check(out)
+
+
+def export_annotations(root: Path, fmt: str, out: Path) -> None:
+    """The first state of every cluster in an annotation format, images copied beside it."""
+    import shutil
+
+    from export.formats import WRITERS, Annotated, Fruit
+
+    items = []
+    img_dir = out if fmt == "labelme" else out.parent
+    img_dir.mkdir(parents=True, exist_ok=True)
+    for cid in read_manifest(root)["clusters"]:
+        ann = json.loads((root / cid / "annotations.json").read_text())
+        st = ann["states"][0]
+        name = f"{cid}{Path(st['image']).suffix}"
+        shutil.copy(root / cid / st["image"], img_dir / name)
+        fruits = [Fruit(f["id"], f["box"], f["rank"], f.get("polygon")) for f in st["fruits"]]
+        items.append(Annotated(name, img_dir / name, st.get("width"), st.get("height"), fruits))
+    WRITERS[fmt](items, out)
+
+
+def build_states(root: str | Path) -> dict:
+    """Post-harvest states by inpainting, for clusters annotated with one full order.
+
+    State k+1 is state k with its rank-1 fruit painted out (``service.inpaint``, the service's
+    own removal: the fruit's polygon where given, else the ellipse in its box, dilated). The
+    remaining fruit keep their annotated order, unless ``ranks_override.json`` in the cluster
+    folder gives ``{"<state>": {"<fruit id>": rank, ...}}`` for that state."""
+    import cv2
+
+    from service.inpaint import remove_fruit
+
+    root = Path(root)
+    built = skipped = 0
+    for cid in read_manifest(root)["clusters"]:
+        path = root / cid / "annotations.json"
+        ann = json.loads(path.read_text())
+        first = ann["states"][0]
+        ranks = sorted(f["rank"] for f in first["fruits"])
+        if ranks != list(range(1, len(ranks) + 1)):
+            skipped += 1
+            continue
+        overrides_path = root / cid / "ranks_override.json"
+        overrides = json.loads(overrides_path.read_text()) if overrides_path.is_file() else {}
+        image = cv2.imread(str(root / cid / first["image"]), cv2.IMREAD_COLOR)
+        fruits = sorted(first["fruits"], key=lambda f: f["rank"])
+        states = [first]
+        for k in range(1, len(fruits)):
+            picked = fruits[0]
+            image = remove_fruit(image, picked["box"], picked.get("polygon"))
+            fruits = fruits[1:]
+            override = overrides.get(str(k), {})
+            if override:
+                fruits = sorted(fruits, key=lambda f: override.get(f["id"], 1 << 30))
+            name = f"state_{k:02d}.png"
+            cv2.imwrite(str(root / cid / name), image)
+            states[-1]["harvested"] = picked["id"]
+            states.append(
+                {
+                    "state": k,
+                    "image": name,
+                    "width": first.get("width"),
+                    "height": first.get("height"),
+                    "harvested": None,
+                    "fruits": [{**f, "rank": r + 1} for r, f in enumerate(fruits)],
+                }
+            )
+        states[-1]["harvested"] = fruits[0]["id"]
+        ann["states"] = states
+        path.write_text(json.dumps(ann, indent=1))
+        built += 1
+    return {"clusters_built": built, "clusters_skipped": skipped}
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description="Import, check and extend datasets.")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    im = sub.add_parser("import", help="COCO, LabelMe or CVAT -> the project's format")
+    im.add_argument("src", type=Path)
+    im.add_argument("--from", dest="fmt", choices=["coco", "labelme", "cvat"], required=True)
+    im.add_argument("--out", type=Path, required=True)
+    im.add_argument("--images", type=Path, default=None, help="image folder (COCO, CVAT)")
+    im.add_argument("--category", default=None, help="COCO category of ripe fruit")
+    im.add_argument("--order", type=Path, default=None, help="COCO order file")
+    ck = sub.add_parser("check", help="list every problem; exit 1 if any")
+    ck.add_argument("dir", type=Path)
+    st = sub.add_parser("states", help="post-harvest states by inpainting")
+    st.add_argument("dir", type=Path)
+    ex = sub.add_parser("export", help="first states -> an annotation format")
+    ex.add_argument("dir", type=Path)
+    ex.add_argument("--to", choices=["coco", "labelme", "cvat"], required=True)
+    ex.add_argument("--out", type=Path, required=True)
+    args = ap.parse_args(argv)
+    if args.cmd == "export":
+        export_annotations(args.dir, args.to, args.out)
+        return 0
+    if args.cmd == "states":
+        print(json.dumps(build_states(args.dir)))
+        return 0
+    if args.cmd == "import":
+        problems = import_annotations(
+            args.fmt, args.src, args.out, args.images, args.category, args.order
+        )
+    else:
+        problems = check(args.dir)
+    for p in problems:
+        print(p)
+    print(f"{len(problems)} problem(s)")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

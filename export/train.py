@@ -193,7 +193,13 @@ def train(args: argparse.Namespace) -> dict:
     train_set = StateSet(load_states(args.data), pcfg)
     val_set = StateSet(load_states(args.val), pcfg)
     aug = Augment(box_jitter=args.box_jitter, color_jitter=args.color_jitter)
-    model = GLSeqNet(GLSeqNetConfig()).to(memory_format=torch.channels_last)
+    model = GLSeqNet(GLSeqNetConfig())
+    if args.init:
+        init, init_pcfg, _ = load_checkpoint(args.init)
+        if init_pcfg != pcfg:
+            raise SystemExit(f"--init {args.init} was trained with other preprocessing")
+        model = init.train()
+    model = model.to(memory_format=torch.channels_last)
     bf16 = bf16_supported() and not args.fp32
     loss_fn = LOSSES[args.loss]
     steps_per_epoch = (len(train_set) + args.batch_size - 1) // args.batch_size
@@ -223,6 +229,7 @@ def train(args: argparse.Namespace) -> dict:
         },
         "seed": args.seed,
         "bf16": bf16,
+        "init": str(args.init) if args.init else None,
     }
     rng = np.random.default_rng(args.seed)
     history, best, step = [], None, 0
@@ -308,6 +315,7 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--box-jitter", type=float, default=0.1)
     ap.add_argument("--color-jitter", type=float, default=0.15)
     ap.add_argument("--max-steps", type=int, default=0, help="stop after this many steps")
+    ap.add_argument("--init", type=Path, default=None, help="start from this checkpoint's weights")
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--fp32", action="store_true", help="no bf16 autocast")
     ap.add_argument("--seed", type=int, default=SEED)

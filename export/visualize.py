@@ -1,9 +1,14 @@
-"""Pictures of a dataset: a contact sheet of clusters and their harvest states.
+"""Pictures of a dataset and of what a model decided.
 
     python -m export.visualize sheet --data data/val --out docs/synthetic_examples.png
+    python -m export.visualize rankings --model weights/glseqnet.onnx --data data/val \
+        --out runs/pictures
 
-Each strip is one cluster, left to right its states (a fruit is harvested between two
-states); every mature fruit carries its box and its annotated rank (1 = pick first).
+``sheet``: each strip is one cluster, left to right its states (a fruit is harvested between
+two states); every mature fruit carries its box and its annotated rank (1 = pick first).
+``rankings``: as the paper's Figs. 6-7, per state the global image with each fruit's predicted
+(P) and ground-truth (G) rank, beside the local crops the model saw; one PNG per state and
+``worst.png``, a contact sheet of the states with the most misplaced fruit.
 """
 
 from __future__ import annotations
@@ -66,6 +71,87 @@ def contact_sheet(
     return out
 
 
+def ranking_picture(
+    image: np.ndarray, boxes: np.ndarray, pred: np.ndarray, true: np.ndarray, locals_: np.ndarray
+) -> np.ndarray:
+    """Global image with P/G ranks (red P, green G) and the local crops beside it, in P order."""
+    h, w = image.shape[:2]
+    s = 360 / max(h, w)
+    img = cv2.resize(image, (round(w * s), round(h * s)), interpolation=cv2.INTER_AREA)
+    for b, p, g in zip(boxes, pred, true, strict=True):
+        x1, y1, x2, y2 = (round(v * s) for v in b)
+        ok = p == g
+        cv2.rectangle(img, (x1, y1), (x2, y2), (255, 255, 255) if ok else (0, 0, 255), 1)
+        cv2.putText(img, f"P{p}", (x1 + 2, y1 + 13), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (0, 0, 0), 3)
+        cv2.putText(
+            img, f"P{p}", (x1 + 2, y1 + 13), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (40, 40, 255), 1
+        )
+        cv2.putText(img, f"G{g}", (x1 + 2, y1 + 27), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (0, 0, 0), 3)
+        cv2.putText(
+            img, f"G{g}", (x1 + 2, y1 + 27), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (60, 220, 60), 1
+        )
+    tile = 64
+    crops = np.full((max(img.shape[0], tile), tile * 2 + 6, 3), 255, np.uint8)
+    for k, i in enumerate(np.argsort(pred)):
+        r, c = divmod(k, 2)
+        if (r + 1) * (tile + 14) > crops.shape[0]:
+            break
+        crop = cv2.resize(locals_[i], (tile - 4, tile - 4))
+        y, x = r * (tile + 14), c * (tile + 2)
+        crops[y : y + tile - 4, x : x + tile - 4] = crop
+        cv2.putText(
+            crops,
+            f"P{pred[i]} G{true[i]}",
+            (x, y + tile + 6),
+            cv2.FONT_HERSHEY_SIMPLEX,
+            0.35,
+            (0, 0, 0),
+            1,
+        )
+    canvas = np.full(
+        (max(img.shape[0], crops.shape[0]), img.shape[1] + crops.shape[1] + 8, 3), 255, np.uint8
+    )
+    canvas[: img.shape[0], : img.shape[1]] = img
+    canvas[: crops.shape[0], img.shape[1] + 8 :] = crops
+    return canvas
+
+
+def rankings(model: Path, data: Path, out: Path, worst: int = 12) -> dict:
+    from export.dataset import load_states
+    from export.evaluate import score_encoded
+    from service.preprocess import crop_all
+    from service.ranker import Ranker
+
+    ranker = Ranker.from_files(model)
+    out.mkdir(parents=True, exist_ok=True)
+    scored = []
+    for st in load_states(data):
+        blob = st.image.read_bytes()
+        scores, boxes = score_encoded(ranker, blob, st.ids, st.boxes.astype(np.float64))
+        pred = np.empty(len(scores), np.int64)
+        pred[np.argsort(-scores, kind="stable")] = np.arange(1, len(scores) + 1)
+        image = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
+        _, locs = crop_all(image, boxes, ranker.cfg)
+        picture = ranking_picture(image, boxes, pred, st.ranks, locs)
+        name = f"{st.cluster_id}_state{st.index:02d}.png"
+        cv2.imwrite(str(out / name), picture)
+        scored.append((int((pred != st.ranks).sum()), name, picture))
+    scored.sort(key=lambda t: -t[0])
+    bad = [t for t in scored[:worst] if t[0] > 0]
+    if bad:
+        width = max(p.shape[1] for _, _, p in bad)
+        rows = [
+            np.pad(p, ((0, 8), (0, width - p.shape[1]), (0, 0)), constant_values=255)
+            for _, _, p in bad
+        ]
+        cv2.imwrite(str(out / "worst.png"), np.vstack(rows))
+    return {
+        "states": len(scored),
+        "misranked_states": sum(t[0] > 0 for t in scored),
+        "worst": [n for _, n, _ in bad],
+    }
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -74,8 +160,15 @@ def main(argv: list[str] | None = None) -> None:
     sh.add_argument("--out", type=Path, required=True)
     sh.add_argument("--clusters", type=int, default=12)
     sh.add_argument("--states", type=int, default=5)
+    rk = sub.add_parser("rankings", help="predicted vs ground-truth ranks, per state")
+    rk.add_argument("--model", type=Path, required=True)
+    rk.add_argument("--data", type=Path, required=True)
+    rk.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
-    print(contact_sheet(args.data, args.out, args.clusters, args.states))
+    if args.cmd == "sheet":
+        print(contact_sheet(args.data, args.out, args.clusters, args.states))
+    else:
+        print(json.dumps(rankings(args.model, args.data, args.out)))
 
 
 if __name__ == "__main__":

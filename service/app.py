@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import hmac
 import logging
 import re
@@ -16,7 +17,7 @@ from fastapi.responses import JSONResponse
 
 from service.api import health, rank, sessions
 from service.config import Settings, get_settings
-from service.errors import ServiceError
+from service.errors import ServiceError, SlowBody, TooLarge
 from service.metrics import Metrics
 from service.picking import Limits, Picker
 from service.ranker import Ranker
@@ -75,30 +76,37 @@ class ApiKey:
         return await self.app(scope, receive, send)
 
 
-class BodyLimit:
-    """Refuses a body over ``limit`` bytes before it is read whole (413)."""
+class BodyGuard:
+    """Refuses a body over the byte limit before it is read whole (413), and one whose next
+    chunk takes longer than the timeout to arrive (408): a slow client cannot hold a worker."""
 
-    def __init__(self, app, limit_of):
+    def __init__(self, app, limits_of):
         self.app = app
-        self.limit_of = limit_of
+        self.limits_of = limits_of  # () -> (max_body_bytes, body_timeout_s)
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
-        limit = self.limit_of(scope)
-        detail = f"request body exceeds {limit} bytes"
+        limit, timeout = self.limits_of()
+        too_big = TooLarge(f"request body exceeds {limit} bytes")
         declared = dict(scope.get("headers") or []).get(b"content-length")
         if declared is not None and declared.isdigit() and int(declared) > limit:
-            return await JSONResponse({"detail": detail}, 413)(scope, receive, send)
-        seen = 0
+            return await JSONResponse({"detail": too_big.detail}, 413)(scope, receive, send)
+        seen, done = 0, False
 
-        async def limited_receive():
-            nonlocal seen
-            message = await receive()
+        async def guarded_receive():
+            nonlocal seen, done
+            if done:
+                return await receive()
+            try:
+                message = await asyncio.wait_for(receive(), timeout)
+            except TimeoutError:
+                raise SlowBody(f"request body not received within {timeout:g} s") from None
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
+                done = not message.get("more_body", False)
                 if seen > limit:
-                    raise ServiceError(detail)
+                    raise too_big
             return message
 
         started = False
@@ -110,10 +118,10 @@ class BodyLimit:
             await send(message)
 
         try:
-            await self.app(scope, limited_receive, tracking_send)
-        except ServiceError:
+            await self.app(scope, guarded_receive, tracking_send)
+        except ServiceError as exc:
             if not started:
-                await JSONResponse({"detail": detail}, 413)(scope, receive, send)
+                await JSONResponse({"detail": exc.detail}, exc.status)(scope, receive, send)
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -164,8 +172,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     def current() -> Settings:
         return app.dependency_overrides.get(get_settings, get_settings)()
 
-    def body_limit(scope) -> int:
-        return current().max_body_bytes
+    def body_limits() -> tuple[int, float]:
+        return current().max_body_bytes, current().body_timeout_s
 
     worker = secrets.token_hex(4)  # tells apart the worker processes, reveals nothing
 
@@ -182,7 +190,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             metrics.errors.labels(label, str(response.status_code)).inc()
         return response
 
-    app.add_middleware(BodyLimit, limit_of=body_limit)
+    app.add_middleware(BodyGuard, limits_of=body_limits)
     app.add_middleware(ApiKey, key_of=lambda: current().api_key)
     origins = (settings or get_settings()).cors_origins
     if origins:

@@ -30,6 +30,7 @@ class Settings(BaseSettings):
     max_image_bytes: int = Field(16 * 1024 * 1024, ge=1024, description="encoded image size")
     max_image_pixels: int = Field(4096 * 4096, ge=64 * 64, description="decoded width x height")
     max_body_bytes: int = Field(24 * 1024 * 1024, ge=4096, description="whole request body")
+    body_timeout_s: float = Field(10.0, gt=0, description="longest wait for the next body chunk")
 
     session_db: str = Field("var/sessions.db", description="SQLite file, or ':memory:'")
     session_ttl_s: float = Field(15 * 60, gt=0, description="idle time before a session expires")

@@ -35,3 +35,7 @@ class Conflict(ServiceError):
 
 class StoreFull(ServiceError):
     status = 503
+
+
+class SlowBody(ServiceError):
+    status = 408

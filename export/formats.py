@@ -1,0 +1,263 @@
+"""Annotation formats annotators already use, read into (and written from) one record type.
+
+COCO instance JSON: every annotation of the ripe-fruit category is a fruit; its box is
+``bbox`` [x, y, w, h], its polygon the first ``segmentation`` ring, its rank
+``attributes.rank`` (CVAT's COCO export) or ``rank``, or its position in an order file
+``{"<file_name>": [annotation ids, first pick first]}``. Fruit ids are ``attributes.id`` when
+set, else the annotation ids.
+
+LabelMe JSON (one file per image): each ``rectangle`` or ``polygon`` shape is a fruit; its
+rank is ``group_id``; its id is ``description`` when set, else its index.
+
+CVAT for images 1.1 XML: each ``<box>`` or ``<polygon>`` is a fruit with
+``<attribute name="rank">`` and optionally ``<attribute name="id">``.
+"""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+
+
+@dataclass
+class Fruit:
+    id: str | None
+    box: list[float] | None  # x1 y1 x2 y2
+    rank: int | None
+    polygon: list[list[float]] | None = None
+    where: str = ""  # file and field, for error messages
+
+
+@dataclass
+class Annotated:
+    name: str  # image file name
+    image: Path  # where the image is
+    width: int | None
+    height: int | None
+    fruits: list[Fruit] = field(default_factory=list)
+    where: str = ""
+
+
+def _poly_box(points: list[list[float]]) -> list[float]:
+    xs, ys = [p[0] for p in points], [p[1] for p in points]
+    return [min(xs), min(ys), max(xs), max(ys)]
+
+
+def _int_or_none(v):
+    try:
+        return int(v)
+    except (TypeError, ValueError):
+        return None
+
+
+# ------------------------------------------------------------------------------------ COCO
+
+
+def read_coco(
+    src: Path,
+    images_dir: Path | None = None,
+    category: str | None = None,
+    order_file: Path | None = None,
+) -> list[Annotated]:
+    doc = json.loads(src.read_text())
+    images_dir = images_dir or src.parent
+    cats = {c["id"]: c["name"] for c in doc.get("categories", [])}
+    wanted = {cid for cid, name in cats.items() if category is None or name == category}
+    orders = json.loads(order_file.read_text()) if order_file else {}
+    out = {}
+    for img in doc.get("images", []):
+        out[img["id"]] = Annotated(
+            img["file_name"],
+            images_dir / img["file_name"],
+            img.get("width"),
+            img.get("height"),
+            where=f"{src.name}: image {img['id']}",
+        )
+    for ann in doc.get("annotations", []):
+        if ann.get("category_id") not in wanted or ann.get("image_id") not in out:
+            continue
+        target = out[ann["image_id"]]
+        seg = ann.get("segmentation")
+        poly = None
+        if isinstance(seg, list) and seg and isinstance(seg[0], list) and len(seg[0]) >= 6:
+            ring = seg[0]
+            poly = [[float(ring[i]), float(ring[i + 1])] for i in range(0, len(ring) - 1, 2)]
+        bbox = ann.get("bbox")
+        if bbox and len(bbox) == 4:
+            box = [bbox[0], bbox[1], bbox[0] + bbox[2], bbox[1] + bbox[3]]
+        else:
+            box = _poly_box(poly) if poly else None
+        rank = _int_or_none((ann.get("attributes") or {}).get("rank", ann.get("rank")))
+        order = orders.get(target.name)
+        if order is not None and ann.get("id") in order:
+            rank = order.index(ann["id"]) + 1
+        fid = (ann.get("attributes") or {}).get("id", ann.get("id"))
+        fid = None if fid is None else str(fid)
+        target.fruits.append(
+            Fruit(fid, box, rank, poly, where=f"{src.name}: annotation {ann.get('id')}")
+        )
+    return list(out.values())
+
+
+def write_coco(items: list[Annotated], out: Path, category: str = "ripe_tomato") -> None:
+    images, anns = [], []
+    for k, item in enumerate(items, 1):
+        images.append({"id": k, "file_name": item.name, "width": item.width, "height": item.height})
+        for f in item.fruits:
+            x1, y1, x2, y2 = f.box
+            ann = {
+                "id": int(f.id) if f.id and f.id.isdigit() else len(anns) + 1,
+                "image_id": k,
+                "category_id": 1,
+                "bbox": [x1, y1, x2 - x1, y2 - y1],
+                "area": (x2 - x1) * (y2 - y1),
+                "iscrowd": 0,
+                "attributes": {"rank": f.rank, "id": f.id},
+            }
+            if f.polygon:
+                ann["segmentation"] = [[v for p in f.polygon for v in p]]
+            anns.append(ann)
+    out.write_text(
+        json.dumps(
+            {"images": images, "annotations": anns, "categories": [{"id": 1, "name": category}]},
+            indent=1,
+        )
+    )
+
+
+# --------------------------------------------------------------------------------- LabelMe
+
+
+def read_labelme(src: Path) -> list[Annotated]:
+    files = sorted(src.glob("*.json")) if src.is_dir() else [src]
+    out = []
+    for path in files:
+        doc = json.loads(path.read_text())
+        item = Annotated(
+            Path(doc.get("imagePath", "")).name,
+            path.parent / doc.get("imagePath", ""),
+            doc.get("imageWidth"),
+            doc.get("imageHeight"),
+            where=path.name,
+        )
+        for k, shape in enumerate(doc.get("shapes", [])):
+            pts = [[float(x), float(y)] for x, y in shape.get("points", [])]
+            kind = shape.get("shape_type", "polygon")
+            if kind not in ("rectangle", "polygon") or len(pts) < 2:
+                continue
+            fid = shape.get("description") or str(k)
+            item.fruits.append(
+                Fruit(
+                    fid,
+                    _poly_box(pts),
+                    _int_or_none(shape.get("group_id")),
+                    pts if kind == "polygon" else None,
+                    where=f"{path.name}: shapes[{k}]",
+                )
+            )
+        out.append(item)
+    return out
+
+
+def write_labelme(items: list[Annotated], out: Path) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    for item in items:
+        shapes = []
+        for f in item.fruits:
+            x1, y1, x2, y2 = f.box
+            pts, kind = (f.polygon, "polygon") if f.polygon else ([[x1, y1], [x2, y2]], "rectangle")
+            shapes.append(
+                {
+                    "label": "ripe_tomato",
+                    "points": pts,
+                    "group_id": f.rank,
+                    "description": f.id,
+                    "shape_type": kind,
+                    "flags": {},
+                }
+            )
+        doc = {
+            "version": "5.4.1",
+            "flags": {},
+            "shapes": shapes,
+            "imagePath": item.name,
+            "imageData": None,
+            "imageWidth": item.width,
+            "imageHeight": item.height,
+        }
+        (out / (Path(item.name).stem + ".json")).write_text(json.dumps(doc, indent=1))
+
+
+# ------------------------------------------------------------------------------------ CVAT
+
+
+def read_cvat(src: Path, images_dir: Path | None = None) -> list[Annotated]:
+    root = ET.parse(src).getroot()
+    images_dir = images_dir or src.parent
+    out = []
+    for img in root.iter("image"):
+        item = Annotated(
+            img.get("name"),
+            images_dir / img.get("name"),
+            _int_or_none(img.get("width")),
+            _int_or_none(img.get("height")),
+            where=f"{src.name}: image {img.get('id')}",
+        )
+        for k, el in enumerate(e for e in img if e.tag in ("box", "polygon")):
+            attrs = {a.get("name"): (a.text or "").strip() for a in el.iter("attribute")}
+            if el.tag == "box":
+                box = [float(el.get(c)) for c in ("xtl", "ytl", "xbr", "ybr")]
+                poly = None
+            else:
+                poly = [
+                    [float(v) for v in p.split(",")] for p in el.get("points", "").split(";") if p
+                ]
+                box = _poly_box(poly)
+            item.fruits.append(
+                Fruit(
+                    attrs.get("id") or str(k),
+                    box,
+                    _int_or_none(attrs.get("rank")),
+                    poly,
+                    where=f"{src.name}: image {img.get('id')} {el.tag} {k}",
+                )
+            )
+        out.append(item)
+    return out
+
+
+def write_cvat(items: list[Annotated], out: Path) -> None:
+    root = ET.Element("annotations")
+    ET.SubElement(root, "version").text = "1.1"
+    for k, item in enumerate(items):
+        img = ET.SubElement(
+            root, "image", id=str(k), name=item.name, width=str(item.width), height=str(item.height)
+        )
+        for f in item.fruits:
+            if f.polygon:
+                el = ET.SubElement(
+                    img,
+                    "polygon",
+                    label="ripe_tomato",
+                    points=";".join(f"{x},{y}" for x, y in f.polygon),
+                )
+            else:
+                x1, y1, x2, y2 = f.box
+                el = ET.SubElement(
+                    img,
+                    "box",
+                    label="ripe_tomato",
+                    xtl=str(x1),
+                    ytl=str(y1),
+                    xbr=str(x2),
+                    ybr=str(y2),
+                )
+            ET.SubElement(el, "attribute", name="rank").text = str(f.rank)
+            ET.SubElement(el, "attribute", name="id").text = str(f.id)
+    ET.ElementTree(root).write(out, encoding="utf-8", xml_declaration=True)
+
+
+READERS = {"coco": read_coco, "labelme": read_labelme, "cvat": read_cvat}
+WRITERS = {"coco": write_coco, "labelme": write_labelme, "cvat": write_cvat}
