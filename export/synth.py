@@ -497,63 +497,128 @@ class Renderer:
         cv2.randn(noise, 0, scene["noise"])
         self.noise = cv2.resize(noise, (w, h), interpolation=cv2.INTER_NEAREST)
 
-    def render(self, present: set[str]) -> np.ndarray:
-        """BGR uint8 image of the truss with only the ``present`` fruit."""
+    def _pedicel_line(self, f: dict) -> tuple[np.ndarray, int]:
+        top = (f["cx"], f["cy"] - f["r"] * f["aspect"] * 0.7)
+        thick = max(1, round(self.scene["stem_width"] * 0.6))
+        return np.round(np.array([f["pedicel"], top]) * 4).astype(np.int32), thick
+
+    def _before_blur(self, present: set[str], rect: tuple[int, int, int, int] | None = None):
+        """Background, pedicels, fruit, leaves and illumination, before blur and noise: the
+        whole image, or only the rectangle (x0, y0, x1, y1)."""
         s = self.scene
         img = self.background.copy()
         col = np.array(s["stem_rgb"], np.float32)[::-1].tolist()
-        thick = max(1, round(s["stem_width"] * 0.6))
         fruits = s["fruits"]
         for f in fruits:
             if f["id"] in present:
-                top = (f["cx"], f["cy"] - f["r"] * f["aspect"] * 0.7)
-                p = np.round(np.array([f["pedicel"], top]) * 4).astype(np.int32)
+                p, thick = self._pedicel_line(f)
                 cv2.line(img, tuple(p[0]), tuple(p[1]), col, thick, cv2.LINE_AA, 2)
+        ox, oy = 0, 0
+        gain = self.gain
+        if rect is not None:
+            ox, oy, x1, y1 = rect
+            img = img[oy:y1, ox:x1].copy()
+            gain = gain[oy:y1, ox:x1]
         for i in self.geometry.order:
             if fruits[i]["id"] in present:
                 x0, y0 = self.geometry.fruit[i][:2]
                 dx, dy, keep = self.shadows[i]
-                _composite(img, x0 + dx, y0 + dy, keep)
-                _composite(img, x0, y0, *self.fruit_layers[i])
+                _composite(img, x0 + dx - ox, y0 + dy - oy, keep)
+                _composite(img, x0 - ox, y0 - oy, *self.fruit_layers[i])
         for x0, y0, keep, add in self.leaf_patches:
-            _composite(img, x0, y0, keep, add)
-        img *= self.gain
-        if s["blur"] > 0.3:
-            img = cv2.GaussianBlur(img, (0, 0), s["blur"])
+            _composite(img, x0 - ox, y0 - oy, keep, add)
+        img *= gain
+        return img
+
+    def render(self, present: set[str]) -> np.ndarray:
+        """BGR uint8 image of the truss with only the ``present`` fruit."""
+        img = self._before_blur(present)
+        if self.scene["blur"] > 0.3:
+            img = cv2.GaussianBlur(img, (0, 0), self.scene["blur"])
         img += self.noise
         return np.clip(img, 0, 255).astype(np.uint8)
+
+    def render_after(self, previous: np.ndarray, present: set[str], removed: str) -> np.ndarray:
+        """``render(present)``, given ``previous`` = the render with ``removed`` also present:
+        only the pixels that removing it can change are computed again."""
+        s = self.scene
+        i = next(k for k, f in enumerate(s["fruits"]) if f["id"] == removed)
+        x0, y0 = self.geometry.fruit[i][:2]
+        dx, dy, keep = self.shadows[i]
+        p, thick = self._pedicel_line(s["fruits"][i])
+        xs = [
+            x0 + dx,
+            x0 + dx + keep.shape[1],
+            *(p[:, 0] // 4 - thick - 2),
+            *(p[:, 0] // 4 + thick + 3),
+        ]
+        ys = [
+            y0 + dy,
+            y0 + dy + keep.shape[0],
+            *(p[:, 1] // 4 - thick - 2),
+            *(p[:, 1] // 4 + thick + 3),
+        ]
+        h, w = previous.shape[:2]
+        # The blur spreads a change over its kernel radius, and needs as much again around it.
+        radius = (round(s["blur"] * 8 + 1) | 1) // 2 + 1 if s["blur"] > 0.3 else 0
+
+        def grow(k: int) -> tuple[int, int, int, int]:
+            return (
+                max(0, int(min(xs)) - k),
+                max(0, int(min(ys)) - k),
+                min(w, int(max(xs)) + k),
+                min(h, int(max(ys)) + k),
+            )
+
+        out_rect, in_rect = grow(radius), grow(2 * radius)
+        region = self._before_blur(present, in_rect)
+        if s["blur"] > 0.3:
+            region = cv2.GaussianBlur(region, (0, 0), s["blur"])
+        ax0, ay0, ax1, ay1 = out_rect
+        bx0, by0 = ax0 - in_rect[0], ay0 - in_rect[1]
+        inner = region[by0 : by0 + ay1 - ay0, bx0 : bx0 + ax1 - ax0] + self.noise[ay0:ay1, ax0:ax1]
+        out = previous.copy()
+        out[ay0:ay1, ax0:ax1] = np.clip(inner, 0, 255).astype(np.uint8)
+        return out
 
 
 # ---------------------------------------------------------------------------------------------
 # Clusters and states
 
 
-def _states(scene: dict, geometry: SceneGeometry) -> list[dict]:
+def _iter_states(scene: dict, geometry: SceneGeometry):
+    """The states of a cluster, first to last: each harvests the previous state's first pick."""
     present = {f["id"] for f in scene["fruits"]}
-    states = []
     while True:
         pr = priorities(scene, present, geometry)
         if not pr:
-            return states
+            return
         order = sorted(pr, key=lambda k: (-pr[k]["score"], pr[k]["depth"], k))
-        states.append({"present": sorted(present), "order": order, "priorities": pr})
+        yield {"present": sorted(present), "order": order, "priorities": pr}
         present = present - {order[0]}
 
 
-def _is_crisp(states: list[dict], params: SynthParams) -> bool:
-    if not states or len(states[0]["priorities"]) < params.mature[0]:
-        return False
-    for st in states:
-        pr = st["priorities"]
-        for m in pr.values():
-            if m["box"] is None or m["visible"] < MIN_VISIBLE:
-                return False
-            if CRISP_BAND[0] < m["cover"] < CRISP_BAND[1]:
-                return False
-        scores = sorted((m["score"] for m in pr.values()), reverse=True)
-        if len(scores) > 1 and scores[0] - scores[1] < MIN_TOP_GAP:
+def _state_is_crisp(st: dict) -> bool:
+    pr = st["priorities"]
+    for m in pr.values():
+        if m["box"] is None or m["visible"] < MIN_VISIBLE:
             return False
-    return True
+        if CRISP_BAND[0] < m["cover"] < CRISP_BAND[1]:
+            return False
+    scores = sorted((m["score"] for m in pr.values()), reverse=True)
+    return len(scores) < 2 or scores[0] - scores[1] >= MIN_TOP_GAP
+
+
+def _crisp_states(scene: dict, geometry: SceneGeometry, params: SynthParams) -> list | None:
+    """All states, or None as soon as one is not crisp (the scene is then re-drawn)."""
+    states = []
+    for st in _iter_states(scene, geometry):
+        if not states and len(st["priorities"]) < params.mature[0]:
+            return None
+        if not _state_is_crisp(st):
+            return None
+        states.append(st)
+    return states or None
 
 
 def make_cluster(
@@ -564,10 +629,10 @@ def make_cluster(
         rng = np.random.default_rng([seed, index, attempt])
         scene = sample_scene(rng, params)
         geometry = SceneGeometry(scene)
-        states = _states(scene, geometry)
-        if _is_crisp(states, params):
+        states = _crisp_states(scene, geometry, params)
+        if states is not None:
             return scene, states, attempt + 1, geometry
-    return scene, states, params.max_attempts, geometry
+    return scene, list(_iter_states(scene, geometry)), params.max_attempts, geometry
 
 
 def _noisy_annotations(states, params: SynthParams, rng) -> list[dict]:
@@ -604,8 +669,13 @@ def write_cluster(out: Path, seed: int, index: int, params: SynthParams) -> dict
     folder.mkdir(parents=True, exist_ok=True)
     renderer = Renderer(scene, geometry)
     ann_states = _noisy_annotations(states, params, np.random.default_rng([seed, index, 99991]))
-    for st, ann in zip(states, ann_states, strict=True):
-        img = renderer.render(set(st["present"]))
+    img = None
+    for k, (st, ann) in enumerate(zip(states, ann_states, strict=True)):
+        present = set(st["present"])
+        if img is None:
+            img = renderer.render(present)
+        else:  # only the region the last harvest changed is rendered again
+            img = renderer.render_after(img, present, states[k - 1]["order"][0])
         ok, buf = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, scene["jpeg_quality"]])
         if not ok:
             raise RuntimeError(f"JPEG encoding failed for {cid}")

@@ -31,10 +31,17 @@ def main(argv: list[str] | None = None) -> int:
 
     import uvicorn
 
-    from service.app import create_app
-
+    if args.workers < 1:
+        print("glseqnet: --workers must be at least 1", file=sys.stderr)
+        return 2
     uvicorn.run(
-        create_app(), host=args.host, port=args.port, log_level=args.log_level, access_log=False
+        "service.app:create_app",
+        factory=True,
+        host=args.host,
+        port=args.port,
+        workers=args.workers,
+        log_level=args.log_level,
+        access_log=False,
     )
     return 0
 

@@ -48,6 +48,37 @@ _KNOWN = {
 }
 
 
+class Observe:
+    """Counts and times every answer by route and status; tags it with the worker."""
+
+    def __init__(self, app, metrics: Metrics, worker: str):
+        self.app = app
+        self.metrics = metrics
+        self.worker = worker.encode()  # tells the worker processes apart, reveals nothing
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        t0 = time.perf_counter()
+        status = 500
+
+        async def tagged_send(message):
+            nonlocal status
+            if message["type"] == "http.response.start":
+                status = message["status"]
+                message["headers"] = [*message.get("headers", []), (b"x-worker", self.worker)]
+            await send(message)
+
+        try:
+            await self.app(scope, receive, tagged_send)
+        finally:
+            label = route_label(scope["path"])
+            self.metrics.requests.labels(label, scope["method"], str(status)).inc()
+            self.metrics.latency.labels(label).observe(time.perf_counter() - t0)
+            if status >= 400:
+                self.metrics.errors.labels(label, str(status)).inc()
+
+
 class ApiKey:
     """With a key configured, every route but /healthz needs it (compared in constant time)."""
 
@@ -175,23 +206,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     def body_limits() -> tuple[int, float]:
         return current().max_body_bytes, current().body_timeout_s
 
-    worker = secrets.token_hex(4)  # tells apart the worker processes, reveals nothing
-
-    @app.middleware("http")
-    async def observe(request: Request, call_next):
-        t0 = time.perf_counter()
-        response = await call_next(request)
-        response.headers["X-Worker"] = worker
-        label = route_label(request.url.path)
-        metrics = app.state.metrics
-        metrics.requests.labels(label, request.method, str(response.status_code)).inc()
-        metrics.latency.labels(label).observe(time.perf_counter() - t0)
-        if response.status_code >= 400:
-            metrics.errors.labels(label, str(response.status_code)).inc()
-        return response
-
+    # Added inner first: Observe sees every answer, the API key is checked before the body.
     app.add_middleware(BodyGuard, limits_of=body_limits)
     app.add_middleware(ApiKey, key_of=lambda: current().api_key)
+    app.add_middleware(Observe, metrics=app.state.metrics, worker=secrets.token_hex(4))
     origins = (settings or get_settings()).cors_origins
     if origins:
         from fastapi.middleware.cors import CORSMiddleware

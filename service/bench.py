@@ -102,13 +102,13 @@ def time_backend(backend, inputs, runs: int, warmup: int) -> list[float]:
     return out
 
 
-def matmul_gflops(dtype: str = "fp32", n: int = 1024, repeats: int = 10) -> float:
-    """Measured dense matrix-multiply rate on this machine, GFLOP/s (2 n^3 per product).
-
-    torch (oneDNN) when installed, else numpy's BLAS; bf16 needs torch."""
+def matmul_gflops(dtype: str = "fp32", threads: int = 1, n: int = 1024, repeats: int = 10) -> float:
+    """Measured dense matrix-multiply rate on this machine with ``threads`` threads, GFLOP/s
+    (2 n^3 per product): torch (oneDNN) when installed, else numpy's BLAS; bf16 needs torch."""
     if importlib.util.find_spec("torch") is not None:
         import torch
 
+        torch.set_num_threads(threads)
         kind = torch.bfloat16 if dtype == "bf16" else torch.float32
         a, b = torch.randn(n, n).to(kind), torch.randn(n, n).to(kind)
     else:
@@ -129,9 +129,9 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     card = ModelCard.load(weights / "model.json")
     inputs = paper_inputs(card)
     gmac = card.raw.get("flops_gmac", {}).get("one_global_five_local")
-    rates = {"fp32": matmul_gflops("fp32")}
+    rates = {"fp32": matmul_gflops("fp32", threads)}
     if importlib.util.find_spec("torch") is not None:
-        rates["bf16"] = matmul_gflops("bf16")
+        rates["bf16"] = matmul_gflops("bf16", threads)
     results = {}
     for name, path in installed_backends(weights).items():
         backend = load_backend(name, path, threads)
@@ -270,7 +270,7 @@ class Worker:
         s = self.session
         state, c = s["state"], s["cluster"]
         fid, step = state["next"], state["step"]
-        body = {"fruit_id": fid, "step": str(step), "outcome": "picked"}
+        body = {"fruit_id": fid, "step": step, "outcome": "picked"}
         nxt = step + 1
         use_image = (
             self.load.kind == "harvest_image"
@@ -281,10 +281,10 @@ class Worker:
         def send():
             if use_image:
                 files = {"image": ("n.jpg", c["states"][nxt]["jpeg"], "image/jpeg")}
-                data = {**body, "fruits": json.dumps(c["states"][nxt]["fruits"])}
+                data = {**body, "step": str(step), "fruits": json.dumps(c["states"][nxt]["fruits"])}
                 r = client.post(f"/sessions/{state['session_id']}/harvest", files=files, data=data)
             else:
-                r = client.post(f"/sessions/{state['session_id']}/harvest", data=body)
+                r = client.post(f"/sessions/{state['session_id']}/harvest", json=body)
             if r.status_code == 200:
                 s["state"] = r.json()
             return r

@@ -1,0 +1,430 @@
+"""The HTTP API through TestClient, on the shipped weights: every route and error class."""
+
+from __future__ import annotations
+
+import base64
+import json
+import struct
+import zlib
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+from fastapi.testclient import TestClient
+
+from export.evaluate import score_encoded
+from export.synth import SynthParams, generate
+from service.app import create_app
+from service.config import Settings
+from service.ranker import Ranker
+
+WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
+
+
+@pytest.fixture(scope="module")
+def clusters(tmp_path_factory):
+    root = tmp_path_factory.mktemp("api_clusters")
+    generate(root, clusters=4, seed=31, params=SynthParams(mature=(3, 6)), workers=1)
+    out = []
+    for cid in json.loads((root / "dataset.json").read_text())["clusters"]:
+        ann = json.loads((root / cid / "annotations.json").read_text())
+        st = ann["states"][0]
+        out.append(
+            {
+                "jpeg": (root / cid / st["image"]).read_bytes(),
+                "fruits": [{"id": f["id"], "box": f["box"]} for f in st["fruits"]],
+                "path": root / cid / st["image"],
+            }
+        )
+    return out
+
+
+def make_settings(**kw) -> Settings:
+    return Settings(model_path=WEIGHTS / "glseqnet.onnx", session_db=":memory:", **kw)
+
+
+@pytest.fixture(scope="module")
+def client():
+    with TestClient(create_app(make_settings(max_fruits=8))) as c:
+        yield c
+
+
+def b64(data: bytes) -> str:
+    return base64.b64encode(data).decode()
+
+
+def rank_json(c, cluster, **extra):
+    return c.post(
+        "/rank", json={"image": b64(cluster["jpeg"]), "fruits": cluster["fruits"], **extra}
+    )
+
+
+def open_session(c, cluster):
+    return c.post(
+        "/sessions",
+        files={"image": ("c.jpg", cluster["jpeg"], "image/jpeg")},
+        data={"fruits": json.dumps(cluster["fruits"])},
+    )
+
+
+# ------------------------------------------------------------------------------------- /rank
+
+
+def test_rank_json_returns_order_scores_and_timing(client, clusters):
+    r = rank_json(client, clusters[0])
+    assert r.status_code == 200
+    body = r.json()
+    ids = {f["id"] for f in clusters[0]["fruits"]}
+    assert set(body["order"]) == ids and body["next"] == body["order"][0]
+    assert [f["rank"] for f in body["fruits"]] == list(range(1, len(ids) + 1))
+    scores = [f["score"] for f in body["fruits"]]
+    assert scores == sorted(scores, reverse=True)
+    assert body["model"]["backend"] == "onnxruntime"
+    assert set(body["timing_ms"]) == {"decode", "preprocess", "inference", "total"}
+    assert "inference;dur=" in r.headers["server-timing"]
+
+
+def test_rank_multipart_equals_json(client, clusters):
+    c = clusters[1]
+    multi = client.post(
+        "/rank",
+        files={"image": ("c.jpg", c["jpeg"], "image/jpeg")},
+        data={"fruits": json.dumps(c["fruits"])},
+    )
+    assert multi.status_code == 200
+    assert multi.json()["order"] == rank_json(client, c).json()["order"]
+
+
+def test_rank_matches_evaluate_path(client, clusters):
+    """The service ranks exactly as export.evaluate's Ranker does on the same input."""
+    ranker = Ranker.from_files(WEIGHTS / "glseqnet.onnx")
+    for c in clusters:
+        boxes = np.array([f["box"] for f in c["fruits"]])
+        scores, _ = score_encoded(ranker, c["jpeg"], [f["id"] for f in c["fruits"]], boxes)
+        expected = [c["fruits"][i]["id"] for i in np.argsort(-scores, kind="stable")]
+        body = rank_json(client, c).json()
+        assert body["order"] == expected
+        served = {f["id"]: f["score"] for f in body["fruits"]}
+        assert np.allclose([served[f["id"]] for f in c["fruits"]], scores, atol=1e-5)
+
+
+def test_rank_without_ids_uses_indices(client, clusters):
+    fruits = [{"box": f["box"]} for f in clusters[0]["fruits"]]
+    body = client.post("/rank", json={"image": b64(clusters[0]["jpeg"]), "fruits": fruits}).json()
+    assert sorted(body["order"]) == [str(i) for i in range(len(fruits))]
+
+
+def test_rank_clips_partly_outside_box_and_says_so(client, clusters):
+    c = clusters[0]
+    fruits = [dict(f) for f in c["fruits"]]
+    _, y1, x2, y2 = fruits[0]["box"]
+    fruits[0]["box"] = [-30.0, y1, x2, y2]
+    body = client.post("/rank", json={"image": b64(c["jpeg"]), "fruits": fruits}).json()
+    clipped = {f["id"]: f for f in body["fruits"]}[fruits[0]["id"]]
+    assert clipped["clipped"] is True and clipped["box"][0] == 0.0
+    others = [f for f in body["fruits"] if f["id"] != fruits[0]["id"]]
+    assert not any(f["clipped"] for f in others)
+
+
+def test_rank_with_cluster_box_cuts_global_view(client, clusters):
+    c = clusters[2]
+    img = cv2.imdecode(np.frombuffer(c["jpeg"], np.uint8), cv2.IMREAD_COLOR)
+    h, w = img.shape[:2]
+    frame = np.zeros((h + 200, w + 300, 3), np.uint8)
+    frame[100 : 100 + h, 150 : 150 + w] = img
+    _, buf = cv2.imencode(".png", frame)
+    fruits = [
+        {
+            "id": f["id"],
+            "box": [f["box"][0] + 150, f["box"][1] + 100, f["box"][2] + 150, f["box"][3] + 100],
+        }
+        for f in c["fruits"]
+    ]
+    r = client.post(
+        "/rank",
+        json={
+            "image": b64(buf.tobytes()),
+            "fruits": fruits,
+            "cluster_box": [150, 100, 150 + w, 100 + h],
+        },
+    )
+    assert r.status_code == 200
+    assert set(r.json()["order"]) == {f["id"] for f in c["fruits"]}
+
+
+# ------------------------------------------------------------------------------- bad input
+
+
+def png_claiming(width: int, height: int) -> bytes:
+    """A tiny PNG whose header declares a huge picture (decompression bomb)."""
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    chunk = b"IHDR" + ihdr
+    data = b"\x89PNG\r\n\x1a\n" + struct.pack(">I", len(ihdr)) + chunk
+    data += struct.pack(">I", zlib.crc32(chunk))
+    idat = zlib.compress(b"\x00" * 64)
+    data += (
+        struct.pack(">I", len(idat))
+        + b"IDAT"
+        + idat
+        + struct.pack(">I", zlib.crc32(b"IDAT" + idat))
+    )
+    return data + struct.pack(">I", 0) + b"IEND" + struct.pack(">I", zlib.crc32(b"IEND"))
+
+
+BAD_BOXES = [
+    ([0, 0, 0, 10], "fruits[0].box: must have positive width and height"),
+    ([30, 30, 10, 40], "fruits[0].box: must have positive width and height"),
+    ([5000, 5000, 5100, 5100], "fruits[0].box: entirely outside the image"),
+    ([1, 2, 3], "fruits[0].box: expected 4 numbers [x1, y1, x2, y2]"),
+    (["a", 2, 3, 4], "fruits[0].box: expected 4 numbers [x1, y1, x2, y2]"),
+]
+
+
+@pytest.mark.parametrize(("box", "detail"), BAD_BOXES)
+def test_rank_bad_box_is_422(client, clusters, box, detail):
+    r = client.post(
+        "/rank", json={"image": b64(clusters[0]["jpeg"]), "fruits": [{"id": "x", "box": box}]}
+    )
+    assert (r.status_code, r.json()["detail"]) == (422, detail)
+
+
+@pytest.mark.parametrize("number", ["NaN", "Infinity", "-Infinity", "1e999"])
+def test_rank_non_finite_box_is_422(client, clusters, number):
+    image = b64(clusters[0]["jpeg"])
+    body = f'{{"image": "{image}", "fruits": [{{"box": [{number}, 0, 10, 10]}}]}}'
+    r = client.post("/rank", content=body, headers={"content-type": "application/json"})
+    assert (r.status_code, r.json()["detail"]) == (422, "fruits[0].box: must be finite numbers")
+
+
+def test_rank_fruit_count_limits_are_422(client, clusters):
+    for fruits in ([], [{"box": [1, 1, 20, 20]}] * 9):
+        r = client.post("/rank", json={"image": b64(clusters[0]["jpeg"]), "fruits": fruits})
+        assert (r.status_code, r.json()["detail"]) == (422, "fruits: expected 1 to 8 fruits")
+
+
+def test_rank_duplicate_ids_are_422(client, clusters):
+    fruits = [{"id": "a", "box": [1, 1, 20, 20]}, {"id": "a", "box": [30, 30, 50, 50]}]
+    r = client.post("/rank", json={"image": b64(clusters[0]["jpeg"]), "fruits": fruits})
+    assert (r.status_code, r.json()["detail"]) == (422, "fruits: duplicate id 'a'")
+
+
+@pytest.mark.parametrize(
+    ("make", "status", "detail"),
+    [
+        (lambda j: j[: len(j) // 2], 422, "image is corrupt or truncated"),
+        (lambda j: j[:4] + b"\x00" * 200 + j[204:], 422, "image is corrupt or truncated"),
+        (lambda j: b"GIF89a" + j[6:], 415, "image must be JPEG or PNG"),
+        (lambda j: png_claiming(100_000, 100_000), 413, "image exceeds 16777216 pixels"),
+        (lambda j: b"", 422, "image must be a non-empty base64 string"),
+    ],
+)
+def test_rank_bad_image(client, clusters, make, status, detail):
+    data = make(clusters[0]["jpeg"])
+    r = client.post("/rank", json={"image": b64(data), "fruits": clusters[0]["fruits"]})
+    assert (r.status_code, r.json()["detail"]) == (status, detail)
+
+
+def test_rank_bad_base64_json_and_type(client, clusters):
+    fruits = clusters[0]["fruits"]
+    r = client.post("/rank", json={"image": "not base64 !!", "fruits": fruits})
+    assert (r.status_code, r.json()["detail"]) == (422, "image is not valid base64")
+    r = client.post("/rank", content=b"{nope", headers={"content-type": "application/json"})
+    assert (r.status_code, r.json()["detail"]) == (422, "body: invalid JSON")
+    r = client.post("/rank", content=b"x", headers={"content-type": "text/plain"})
+    assert r.status_code == 415
+    r = client.post(
+        "/rank",
+        files={"image": ("c.jpg", clusters[0]["jpeg"], "image/jpeg")},
+        data={"fruits": "[{"},
+    )
+    assert (r.status_code, r.json()["detail"]) == (422, "fruits: invalid JSON")
+    r = client.post("/rank", json={"image": b64(clusters[0]["jpeg"])})
+    assert (r.status_code, r.json()["detail"]) == (422, "fruits: required")
+
+
+def test_body_over_limit_is_413():
+    with TestClient(create_app(make_settings(max_body_bytes=8192))) as c:
+        r = c.post("/rank", content=b"x" * 10_000, headers={"content-type": "application/json"})
+        assert (r.status_code, r.json()["detail"]) == (413, "request body exceeds 8192 bytes")
+        assert c.get("/healthz").status_code == 200
+
+
+def test_image_over_byte_limit_is_413(clusters):
+    with TestClient(create_app(make_settings(max_image_bytes=2048))) as c:
+        r = rank_json(c, clusters[0])
+        assert (r.status_code, r.json()["detail"]) == (413, "image exceeds 2048 bytes")
+
+
+# ---------------------------------------------------------------------------------- sessions
+
+
+def test_session_open_harvest_to_the_end(client, clusters):
+    c = clusters[0]
+    r = open_session(client, c)
+    assert r.status_code == 201
+    st = r.json()
+    assert st["step"] == 0 and st["harvested"] == [] and st["remaining"] == len(c["fruits"])
+    assert st["next"] == st["order"][0] and st["expires_at"] > 0
+    sid = st["session_id"]
+    assert len(sid) >= 22  # 128 random bits, URL-safe base64
+    picked = []
+    while st["next"] is not None:
+        nxt = st["next"]
+        r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": nxt, "step": st["step"]})
+        assert r.status_code == 200
+        st = r.json()
+        picked.append(nxt)
+        assert nxt not in st["order"] and st["harvested"] == picked
+    assert st["done"] and st["remaining"] == 0 and len(picked) == len(c["fruits"])
+    assert client.get(f"/sessions/{sid}").json()["harvested"] == picked
+    r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": picked[0], "step": st["step"]})
+    assert (r.status_code, r.json()["detail"]) == (409, "nothing left to harvest")
+
+
+def test_session_retry_same_step_returns_same_answer(client, clusters):
+    st = open_session(client, clusters[1]).json()
+    sid, nxt = st["session_id"], st["next"]
+    first = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": nxt, "step": 0})
+    again = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": nxt, "step": 0})
+    assert first.status_code == again.status_code == 200
+    assert again.json() == first.json()
+    assert client.get(f"/sessions/{sid}").json()["step"] == 1
+    other = next(f for f in first.json()["order"])
+    r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": other, "step": 0})
+    assert r.status_code == 409
+    assert r.json()["detail"] == f"step 0 was already applied to fruit {nxt!r} (picked)"
+    r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": other, "step": 5})
+    assert (r.status_code, r.json()["detail"]) == (
+        409,
+        "step 5 is ahead of the session, which is at step 1",
+    )
+
+
+def test_session_unknown_fruit_is_422_and_changes_nothing(client, clusters):
+    st = open_session(client, clusters[1]).json()
+    sid = st["session_id"]
+    r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": "nope", "step": 0})
+    assert (r.status_code, r.json()["detail"]) == (422, "fruit_id: 'nope' is not on the cluster")
+    after = client.get(f"/sessions/{sid}").json()
+    assert after["step"] == 0 and after["order"] == st["order"]
+
+
+def test_session_failed_pick_moves_fruit_behind(client, clusters):
+    st = open_session(client, clusters[2]).json()
+    sid, first = st["session_id"], st["next"]
+    r = client.post(
+        f"/sessions/{sid}/harvest", json={"fruit_id": first, "step": 0, "outcome": "failed"}
+    )
+    st2 = r.json()
+    assert st2["order"][-1] == first and st2["order"][:-1] == st["order"][1:]
+    assert {f["id"]: f["failed_picks"] for f in st2["fruits"]}[first] == 1
+    assert st2["harvested"] == [] and st2["remaining"] == st["remaining"]
+    assert st2["history"] == [{"step": 0, "fruit_id": first, "outcome": "failed"}]
+
+
+def test_session_harvest_with_new_image_reranks_on_it(client, clusters):
+    c = clusters[3]
+    st = open_session(client, c).json()
+    sid, nxt = st["session_id"], st["next"]
+    rest = [f for f in c["fruits"] if f["id"] != nxt]
+    r = client.post(
+        f"/sessions/{sid}/harvest",
+        files={"image": ("n.jpg", c["jpeg"], "image/jpeg")},
+        data={"fruit_id": nxt, "step": "0", "fruits": json.dumps(rest)},
+    )
+    assert r.status_code == 200
+    body = r.json()
+    expected = rank_json(client, {"jpeg": c["jpeg"], "fruits": rest}).json()["order"]
+    assert body["order"] == expected and body["harvested"] == [nxt]
+
+
+def test_session_get_delete_and_unknown(client, clusters):
+    sid = open_session(client, clusters[0]).json()["session_id"]
+    assert client.get(f"/sessions/{sid}").status_code == 200
+    assert client.delete(f"/sessions/{sid}").status_code == 204
+    r = client.get(f"/sessions/{sid}")
+    assert (r.status_code, r.json()["detail"]) == (404, f"session {sid} not found")
+    r = client.post("/sessions/zzz/harvest", json={"fruit_id": "a", "step": 0})
+    assert (r.status_code, r.json()["detail"]) == (404, "session zzz not found")
+
+
+def test_session_expired_is_404_saying_expired(clusters):
+    with TestClient(create_app(make_settings(session_ttl_s=0.05))) as c:
+        sid = open_session(c, clusters[0]).json()["session_id"]
+        import time
+
+        time.sleep(0.1)
+        r = c.get(f"/sessions/{sid}")
+        assert (r.status_code, r.json()["detail"]) == (404, f"session {sid} expired")
+
+
+def test_session_store_full_is_503(clusters):
+    with TestClient(create_app(make_settings(max_sessions=2))) as c:
+        assert open_session(c, clusters[0]).status_code == 201
+        assert open_session(c, clusters[0]).status_code == 201
+        r = open_session(c, clusters[0])
+        assert (r.status_code, r.json()["detail"]) == (503, "session store is full (2 sessions)")
+
+
+def test_session_bad_harvest_fields(client, clusters):
+    sid = open_session(client, clusters[0]).json()["session_id"]
+    r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": "a", "step": -1})
+    assert (r.status_code, r.json()["detail"]) == (422, "step: expected a non-negative integer")
+    r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": "a", "step": 0, "outcome": "x"})
+    assert (r.status_code, r.json()["detail"]) == (422, "outcome: expected 'picked' or 'failed'")
+    assert client.get(f"/sessions/{sid}").json()["step"] == 0
+
+
+# ----------------------------------------------------------------------------- operations
+
+
+def test_health_ready_model_metrics_openapi(client, clusters):
+    assert client.get("/healthz").json() == {"status": "ok"}
+    assert client.get("/readyz").json() == {"status": "ready"}
+    card = client.get("/model").json()
+    assert card["backend"] == "onnxruntime" and card["preprocess"]["global_size"] == 112
+    rank_json(client, clusters[0])
+    text = client.get("/metrics").text
+    assert 'glseq_requests_total{method="POST",route="/rank",status="200"}' in text
+    assert "glseq_stage_seconds_bucket" in text and "glseq_active_sessions" in text
+    spec = client.get("/openapi.json").json()
+    body = spec["paths"]["/rank"]["post"]["requestBody"]["content"]
+    assert {"application/json", "multipart/form-data"} <= set(body)
+    assert client.get("/docs").status_code == 200
+
+
+def test_missing_model_stops_start_with_one_line(tmp_path):
+    import subprocess
+    import sys
+
+    env = {"GLSEQ_MODEL_PATH": str(tmp_path / "missing.onnx"), "PATH": "/usr/bin:/bin"}
+    p = subprocess.run(
+        [sys.executable, "-m", "service", "--port", "1"],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=Path(__file__).resolve().parent.parent,
+        timeout=60,
+    )
+    assert p.returncode == 2
+    assert p.stderr.strip().splitlines() == [
+        f"glseqnet: configuration error: model file {tmp_path / 'missing.onnx'} does not exist"
+    ]
+
+
+def test_rank_render_png_draws_the_ranking(client, clusters):
+    c = clusters[0]
+    r = client.post(
+        "/rank?render=png",
+        files={"image": ("c.jpg", c["jpeg"], "image/jpeg")},
+        data={"fruits": json.dumps(c["fruits"])},
+    )
+    assert r.status_code == 200 and r.headers["content-type"] == "image/png"
+    drawn = cv2.imdecode(np.frombuffer(r.content, np.uint8), cv2.IMREAD_COLOR)
+    plain = cv2.imdecode(np.frombuffer(c["jpeg"], np.uint8), cv2.IMREAD_COLOR)
+    scale = drawn.shape[1] / plain.shape[1]  # drawn on the image as decoded for the model
+    assert scale in (1.0, 0.5, 0.25, 0.125)
+    first = rank_json(client, c).json()["fruits"][0]["box"]
+    x1, y1 = round(first[0] * scale), round(first[1] * scale)
+    assert tuple(drawn[y1, x1 + 3]) == (0, 230, 255)  # the yellow box of the first pick

@@ -1,0 +1,37 @@
+"""The benchmark runs and reports every field of its schema (never how fast the machine is)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_bench_quick_reports_full_schema(tmp_path, repo_env):
+    out = tmp_path / "bench.json"
+    p = subprocess.run(
+        [sys.executable, "-m", "service.bench", "--quick", "--json", str(out)],
+        cwd=ROOT,
+        env=repo_env,
+        capture_output=True,
+        text=True,
+        timeout=180,
+    )
+    assert p.returncode == 0, p.stderr[-2000:]
+    rep = json.loads(out.read_text())
+    assert rep["model"]["onnxruntime"]["p50_ms"] > 0
+    assert rep["model"]["onnxruntime"]["floor_ms"] > 0
+    for kind in ("rank", "harvest", "harvest_image"):
+        for level in ("c1", "c2", "c4", "c8", "open"):
+            row = rep["http"][kind][level]
+            assert row["n"] > 0 and row["p99_ms"] >= row["p50_ms"] > 0
+            assert row["errors"] == 0
+    assert rep["http"]["rank"]["c4"]["rps"] > 0
+    assert set(rep["http"]["rank"]["c1"]["server_timing_p50_ms"]) >= {"decode", "inference"}
+    assert rep["cold_start_s"] > 0 and rep["first_request_ms"] > 0
+    assert rep["environment"]["cores"] >= 1 and "onnxruntime" in rep["environment"]["versions"]
+    assert out.with_suffix(".png").stat().st_size > 1000
+    assert "PASS" in p.stdout or "FAIL" in p.stdout

@@ -1,0 +1,66 @@
+"""Several worker processes share the SQLite session store."""
+
+from __future__ import annotations
+
+import json
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import httpx
+
+from export.synth import SynthParams, generate
+from tests.test_live_server import free_port, start_server
+
+
+def clients_per_worker(url: str, want: int = 2, deadline_s: float = 60) -> dict:
+    """Keep-alive connections stay with the worker that accepted them: collect one per worker."""
+    found, spare = {}, []
+    deadline = time.monotonic() + deadline_s
+    with ThreadPoolExecutor(16) as pool:
+        while len(found) < want and time.monotonic() < deadline:
+            batch = [httpx.Client(base_url=url, timeout=30) for _ in range(16)]
+            tags = pool.map(lambda c: c.get("/healthz").headers["x-worker"], batch)
+            for client, tag in zip(batch, tags, strict=True):
+                if tag not in found:
+                    found[tag] = client
+                else:
+                    spare.append(client)
+    for client in spare:
+        client.close()
+    return found
+
+
+def test_session_continues_through_another_worker(tmp_path):
+    generate(tmp_path / "d", clusters=1, seed=91, params=SynthParams(mature=(8, 8)), workers=1)
+    st = json.loads((tmp_path / "d" / "c00000" / "annotations.json").read_text())["states"][0]
+    jpeg = (tmp_path / "d" / "c00000" / st["image"]).read_bytes()
+    fruits = [{"id": f["id"], "box": f["box"]} for f in st["fruits"]]
+    port = free_port()
+    server = start_server(port, tmp_path / "sessions.db", workers=2)
+    try:
+        by_worker = clients_per_worker(f"http://127.0.0.1:{port}")
+        assert len(by_worker) == 2, "did not reach two workers"
+        (w1, c1), (w2, c2) = by_worker.items()
+        r = c1.post(
+            "/sessions",
+            files={"image": ("c.jpg", jpeg, "image/jpeg")},
+            data={"fruits": json.dumps(fruits)},
+        )
+        assert r.headers["x-worker"] == w1
+        state = r.json()
+        sid, turn = state["session_id"], 0
+        while state["next"] is not None:
+            client, tag = (c2, w2) if turn % 2 == 0 else (c1, w1)  # alternate workers
+            r = client.post(
+                f"/sessions/{sid}/harvest", json={"fruit_id": state["next"], "step": state["step"]}
+            )
+            assert r.status_code == 200 and r.headers["x-worker"] == tag
+            state = r.json()
+            turn += 1
+        assert state["done"] and len(state["harvested"]) == len(fruits)
+        assert c1.get(f"/sessions/{sid}").json() == c2.get(f"/sessions/{sid}").json()
+        for c in (c1, c2):
+            c.close()
+    finally:
+        server.kill()
+        server.wait(timeout=10)
