@@ -264,7 +264,8 @@ def build_states(root: str | Path) -> dict:
         states = [first]
         for k in range(1, len(fruits)):
             picked = fruits[0]
-            image = remove_fruit(image, picked["box"], picked.get("polygon"))
+            # Full resolution: a training image is made once, its quality matters more.
+            image = remove_fruit(image, picked["box"], picked.get("polygon"), max_hole_px=None)
             fruits = fruits[1:]
             override = overrides.get(str(k), {})
             if override:

@@ -346,34 +346,41 @@ def run_open(load: Load, rate: float, seconds: float) -> dict:
     n = max(1, int(rate * seconds))
     lat, errors, stages = [], {}, []
     lock = threading.Lock()
-    start = time.perf_counter() + 0.05
     pool_size = 16
+    # Clients are made (and connected) before the clock starts: a sender's own set-up is not
+    # the server's latency.
+    clients = [httpx.Client(base_url=load.url, timeout=30) for _ in range(pool_size)]
+    for c in clients:
+        c.get("/healthz")
+    start = time.perf_counter() + 0.2
 
     def loop(slot: int):
         worker = Worker(load, slot * 104729)
-        with httpx.Client(base_url=load.url, timeout=30) as client:
-            for k in range(slot, n, pool_size):
-                due = start + k / rate
-                time.sleep(max(0.0, due - time.perf_counter()))
-                send = worker.next_request(client)
-                try:
-                    r = send()
-                    status = r.status_code
-                except httpx.HTTPError:
-                    status, r = "exception", None
-                ms = (time.perf_counter() - due) * 1e3
-                with lock:
-                    if status == 200:
-                        lat.append(ms)
-                        stages.append(parse_server_timing(r.headers.get("server-timing")))
-                    else:
-                        errors[str(status)] = errors.get(str(status), 0) + 1
+        client = clients[slot]
+        for k in range(slot, n, pool_size):
+            send = worker.next_request(client)  # may open a new session: not timed
+            due = start + k / rate
+            time.sleep(max(0.0, due - time.perf_counter()))
+            try:
+                r = send()
+                status = r.status_code
+            except httpx.HTTPError:
+                status, r = "exception", None
+            ms = (time.perf_counter() - due) * 1e3
+            with lock:
+                if status == 200:
+                    lat.append(ms)
+                    stages.append(parse_server_timing(r.headers.get("server-timing")))
+                else:
+                    errors[str(status)] = errors.get(str(status), 0) + 1
 
     threads = [threading.Thread(target=loop, args=(i,)) for i in range(pool_size)]
     for t in threads:
         t.start()
     for t in threads:
         t.join()
+    for c in clients:
+        c.close()
     wall = time.perf_counter() - start
     return {
         **summarize(lat),

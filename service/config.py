@@ -20,8 +20,11 @@ class Settings(BaseSettings):
     backend: Literal["onnxruntime", "torchscript", "openvino", "openvino-bf16", "auto"] = Field(
         "onnxruntime", description="auto: the fastest installed backend that passed parity"
     )
-    # One intra-op thread by default: the second core serves HTTP, decoding and cropping.
-    intra_threads: int = Field(1, ge=0, le=64, description="onnxruntime intra-op threads")
+    # Two: measured on the 2-core box, one inference at a time (the ranker's lock) on both
+    # cores beat one core per inference at concurrency 1 and matched it at 4 (README, Latency).
+    intra_threads: int = Field(
+        2, ge=0, le=64, description="inference threads (onnxruntime, OpenVINO, torch)"
+    )
     inter_threads: int = Field(1, ge=1, le=64, description="onnxruntime inter-op threads")
     spin_wait: bool = Field(False, description="let idle onnxruntime threads spin")
     warmup_runs: int = Field(3, ge=1, le=100)

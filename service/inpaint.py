@@ -11,6 +11,9 @@ import numpy as np
 
 INPAINT_RADIUS = 5  # pixels of neighbourhood OpenCV's Telea method looks at
 DILATE = 0.12  # the ellipse in the box is grown by this fraction to cover the fruit's rim
+# Telea's cost grows with the hole's area: holes wider than this are filled at reduced scale
+# (the filled pixels are smooth anyway) and only the masked pixels are pasted back.
+MAX_HOLE_PX = 48
 
 
 def fruit_mask(shape: tuple[int, int], box, polygon=None, dilate: float = DILATE) -> np.ndarray:
@@ -29,8 +32,17 @@ def fruit_mask(shape: tuple[int, int], box, polygon=None, dilate: float = DILATE
     return mask
 
 
-def remove_fruit(image: np.ndarray, box, polygon=None, dilate: float = DILATE) -> np.ndarray:
-    """A copy of ``image`` with the fruit in ``box`` (or ``polygon``) painted over."""
+def remove_fruit(
+    image: np.ndarray,
+    box,
+    polygon=None,
+    dilate: float = DILATE,
+    max_hole_px: int | None = MAX_HOLE_PX,
+) -> np.ndarray:
+    """A copy of ``image`` with the fruit in ``box`` (or ``polygon``) painted over.
+
+    ``max_hole_px``: a hole wider than this is filled at the scale that makes it this wide;
+    None fills at full resolution."""
     h, w = image.shape[:2]
     x1, y1, x2, y2 = (float(v) for v in box)
     pad = max(x2 - x1, y2 - y1) * (0.25 + dilate) + 2 * INPAINT_RADIUS
@@ -45,5 +57,20 @@ def remove_fruit(image: np.ndarray, box, polygon=None, dilate: float = DILATE) -
         local_poly = np.asarray(polygon, np.float64).reshape(-1, 2) - [rx0, ry0]
     roi = np.ascontiguousarray(out[ry0:ry1, rx0:rx1])
     mask = fruit_mask(roi.shape, local_box, local_poly, dilate)
-    out[ry0:ry1, rx0:rx1] = cv2.inpaint(roi, mask, INPAINT_RADIUS, cv2.INPAINT_TELEA)
+    side = max(x2 - x1, y2 - y1) * (1 + dilate)
+    if max_hole_px is None or side <= max_hole_px:
+        out[ry0:ry1, rx0:rx1] = cv2.inpaint(roi, mask, INPAINT_RADIUS, cv2.INPAINT_TELEA)
+        return out
+    s = max_hole_px / side
+    size = (max(1, round(roi.shape[1] * s)), max(1, round(roi.shape[0] * s)))
+    small = cv2.inpaint(
+        cv2.resize(roi, size, interpolation=cv2.INTER_AREA),
+        cv2.resize(mask, size, interpolation=cv2.INTER_NEAREST),
+        INPAINT_RADIUS,
+        cv2.INPAINT_TELEA,
+    )
+    filled = cv2.resize(small, (roi.shape[1], roi.shape[0]), interpolation=cv2.INTER_LINEAR)
+    hole = mask > 0
+    roi[hole] = filled[hole]
+    out[ry0:ry1, rx0:rx1] = roi
     return out

@@ -17,8 +17,8 @@ from service.sessions import (
     Session,
     SessionStore,
     conflict_for_retry,
-    decode_png,
-    encode_png,
+    decode_image,
+    encode_image,
     order_with_failures,
     working_scale,
 )
@@ -156,7 +156,7 @@ class Picker:
             "history": [],
             "model": self.ranker.info,
         }
-        s = self.store.insert(doc, encode_png(work))
+        s = self.store.insert(doc, encode_image(work))
         r.timing["total"] = _ms(t_start)
         return self.state(s, r.timing)
 
@@ -216,11 +216,13 @@ class Picker:
             raise Conflict("nothing left to harvest")
         if fruit_id not in doc["remaining"]:
             raise BadInput(f"fruit_id: {fruit_id!r} is not on the cluster")
-        doc, work_png = self._apply(s, fruit_id, outcome, cluster, t_start)
-        new = self.store.advance(s, doc, work_png)
+        doc, work_blob = self._apply(s, fruit_id, outcome, cluster, t_start)
+        new = self.store.advance(s, doc, work_blob)
         if new is None:  # another request applied this step first
             latest = self.store.get(sid)
             return conflict_for_retry(latest.doc["history"], step, fruit_id, outcome)
+        # The answer is the stored one, so a retry gets it byte for byte; its total timing
+        # stops before the session write.
         return new.doc["history"][-1]["response"]
 
     def _apply(
@@ -232,23 +234,25 @@ class Picker:
         if outcome == "failed":
             fruits[fruit_id]["failed"] += 1
         timing = {"decode": 0.0, "preprocess": 0.0, "inference": 0.0, "total": 0.0}
-        work_png = s.image
+        work_blob = s.image
         if cluster is not None and cluster.image is not None:
-            remaining, work_png, timing = self._rerank_new_image(
+            remaining, work_blob, timing = self._rerank_new_image(
                 doc, fruit_id, outcome, remaining, cluster, t_start
             )
         elif outcome == "picked" and remaining:
-            work = decode_png(s.image)
+            t0 = time.perf_counter()
+            work = decode_image(s.image)
             scale = doc["scale"]
             box = np.array(fruits[fruit_id]["box"]) * scale
             work = remove_fruit(work, box)
-            work_png = encode_png(work)
+            work_blob = encode_image(work)
+            inpaint_ms = _ms(t0)
             live = [Fruit(fid, np.array(fruits[fid]["box"])) for fid in remaining]
             cb = None if doc["cluster_box"] is None else np.array(doc["cluster_box"])
             r = self._score(work, scale, live, cb, 0.0, t_start)
             for fid, sc in r.scores.items():
                 fruits[fid]["score"] = sc
-            timing = r.timing
+            timing = {"inpaint": inpaint_ms, **r.timing}
         failed = {fid: fruits[fid]["failed"] for fid in remaining}
         doc["remaining"] = order_with_failures(
             {fid: fruits[fid]["score"] for fid in remaining}, failed
@@ -258,9 +262,9 @@ class Picker:
         timing["total"] = _ms(t_start)
         entry = {"step": s.step, "fruit_id": fruit_id, "outcome": outcome}
         doc["history"] = [*doc["history"], entry]
-        after = Session(s.id, s.step + 1, time.time() + self.store.ttl_s, doc, work_png)
+        after = Session(s.id, s.step + 1, time.time() + self.store.ttl_s, doc, work_blob)
         entry["response"] = self.state(after, timing)
-        return doc, work_png
+        return doc, work_blob
 
     def _rerank_new_image(
         self,
@@ -298,4 +302,4 @@ class Picker:
         doc["size"] = [w, h]
         doc["cluster_box"] = None if cb is None else [float(v) for v in cb]
         work, doc["scale"] = self._working_image(r)
-        return [f.id for f in live], encode_png(work), r.timing
+        return [f.id for f in live], encode_image(work), r.timing

@@ -75,6 +75,7 @@ class ModelInfo(BaseModel):
 
 
 class Timing(BaseModel):
+    inpaint: float | None = Field(None, description="harvest without a new image: removal")
     decode: float
     preprocess: float
     inference: float

@@ -1,7 +1,7 @@
 """Picking sessions: a SQLite store and the harvest-step logic.
 
 A session holds one cluster: its fruit (boxes in the client's image), the working image
-(the client's image scaled down to what the model needs, PNG), the current order and the
+(the client's image scaled down to what the model needs), the current order and the
 log of applied steps. Each harvest report names the ``step`` it acted on:
 
 - ``step`` == the session's step: applied; the session moves to ``step + 1``.
@@ -21,15 +21,15 @@ from __future__ import annotations
 import json
 import secrets
 import sqlite3
+import struct
 import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
-import cv2
 import numpy as np
 
-from service.errors import BadInput, Conflict, NotFound, StoreFull
+from service.errors import Conflict, NotFound, StoreFull
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS sessions (
@@ -49,7 +49,7 @@ class Session:
     step: int
     expires: float
     doc: dict  # fruits, order, history, scale, cluster_box, model
-    image: bytes  # PNG of the working image
+    image: bytes  # the working image, raw (encode_image)
 
 
 class SessionStore:
@@ -142,15 +142,20 @@ def working_scale(
     return min(1.0, need)
 
 
-def encode_png(image: np.ndarray) -> bytes:
-    ok, buf = cv2.imencode(".png", image, [cv2.IMWRITE_PNG_COMPRESSION, 1])
-    if not ok:
-        raise BadInput("image could not be stored")
-    return buf.tobytes()
+_RAW = struct.Struct(">4sII")  # tag, height, width
 
 
-def decode_png(data: bytes) -> np.ndarray:
-    return cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR)
+def encode_image(image: np.ndarray) -> bytes:
+    """The working image as raw BGR bytes: it is small, and PNG would cost ~14 ms a step."""
+    h, w = image.shape[:2]
+    return _RAW.pack(b"BGR1", h, w) + np.ascontiguousarray(image, np.uint8).tobytes()
+
+
+def decode_image(data: bytes) -> np.ndarray:
+    tag, h, w = _RAW.unpack_from(data)
+    if tag != b"BGR1" or len(data) != _RAW.size + h * w * 3:
+        raise ValueError("stored session image is damaged")
+    return np.frombuffer(data, np.uint8, offset=_RAW.size).reshape(h, w, 3).copy()
 
 
 def order_with_failures(scores: dict[str, float], failed: dict[str, int]) -> list[str]:

@@ -32,7 +32,13 @@ def server_timing(timing: dict) -> str:
     return ", ".join(f"{k};dur={v:.3f}" for k, v in timing.items())
 
 
-@router.post("/rank", response_model=RankResponse, responses=ERRORS, openapi_extra=RANK_BODY)
+@router.post(
+    "/rank",
+    response_model=RankResponse,
+    response_model_exclude_unset=True,
+    responses=ERRORS,
+    openapi_extra=RANK_BODY,
+)
 async def rank(
     request: Request,
     response: Response,

@@ -30,6 +30,7 @@ def _timed(response: Response, state: dict, metrics) -> dict:
     "",
     status_code=201,
     response_model=SessionState,
+    response_model_exclude_unset=True,
     openapi_extra=RANK_BODY,
     responses={**INPUT_ERRORS, 503: {"model": Problem}},
 )
@@ -48,7 +49,12 @@ async def open_session(
     return _timed(response, state, metrics)
 
 
-@router.get("/{session_id}", response_model=SessionState, responses=NOT_FOUND)
+@router.get(
+    "/{session_id}",
+    response_model=SessionState,
+    response_model_exclude_unset=True,
+    responses=NOT_FOUND,
+)
 async def get_session(session_id: str, picker: PickerDep) -> dict:
     """The session's current state."""
     return await run_in_threadpool(picker.get, session_id)
@@ -65,6 +71,7 @@ async def delete_session(session_id: str, picker: PickerDep, metrics: MetricsDep
 @router.post(
     "/{session_id}/harvest",
     response_model=SessionState,
+    response_model_exclude_unset=True,
     openapi_extra=HARVEST_BODY,
     responses={**NOT_FOUND, **INPUT_ERRORS, 409: {"model": Problem}},
 )
