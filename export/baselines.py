@@ -6,6 +6,7 @@ they are judged by the same metrics as the model.
 
 from __future__ import annotations
 
+import zlib
 from collections.abc import Callable
 
 import numpy as np
@@ -16,7 +17,10 @@ def _boxes(boxes) -> np.ndarray:
 
 
 def random_order(image: np.ndarray, boxes, seed: int = 0) -> np.ndarray:
-    return np.random.default_rng(seed).random(len(_boxes(boxes)))
+    """Random scores, seeded by the boxes so that a state always gets the same draw but the
+    order fruit are listed in does not decide which wins."""
+    b = _boxes(boxes)
+    return np.random.default_rng([seed, zlib.crc32(np.round(b, 1).tobytes())]).random(len(b))
 
 
 def lowest_first(image: np.ndarray, boxes) -> np.ndarray:
