@@ -122,6 +122,10 @@ class Ranker:
         model_path = Path(model_path)
         card = ModelCard.load(card_path or model_path.parent / "model.json")
         kind = backend or ("torchscript" if model_path.suffix == ".ts" else "onnxruntime")
+        wanted = "torchscript" if kind == "torchscript" else "onnx"
+        artifact = card.artifacts.get(wanted)
+        if artifact and model_path.suffix != (".ts" if wanted == "torchscript" else ".onnx"):
+            model_path = model_path.parent / artifact  # the card's file for this backend
         if kind == "auto":
             return cls(card, auto_backend(card, model_path, threads))
         return cls(card, load_backend(kind, model_path, threads))

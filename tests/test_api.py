@@ -215,6 +215,11 @@ def test_rank_duplicate_ids_are_422(client, clusters):
         (lambda j: j[: len(j) // 2], 422, "image is corrupt or truncated"),
         (lambda j: j[:4] + b"\x00" * 200 + j[204:], 422, "image is corrupt or truncated"),
         (lambda j: b"GIF89a" + j[6:], 415, "image must be JPEG or PNG"),
+        (
+            lambda j: cv2.imencode(".png", np.zeros((40, 40, 3), np.uint8))[1].tobytes()[:-20],
+            422,
+            "image is corrupt or truncated",
+        ),
         (lambda j: png_claiming(100_000, 100_000), 413, "image exceeds 16777216 pixels"),
         (lambda j: b"", 422, "image must be a non-empty base64 string"),
     ],
@@ -428,3 +433,12 @@ def test_rank_render_png_draws_the_ranking(client, clusters):
     first = rank_json(client, c).json()["fruits"][0]["box"]
     x1, y1 = round(first[0] * scale), round(first[1] * scale)
     assert tuple(drawn[y1, x1 + 3]) == (0, 230, 255)  # the yellow box of the first pick
+
+
+def test_torchscript_backend_serves_the_same_order(clusters):
+    settings = make_settings(backend="torchscript")
+    with TestClient(create_app(settings)) as c:
+        body = rank_json(c, clusters[0]).json()
+        assert body["model"]["backend"] == "torchscript"
+    with TestClient(create_app(make_settings())) as c:
+        assert rank_json(c, clusters[0]).json()["order"] == body["order"]
