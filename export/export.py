@@ -25,7 +25,7 @@ from export.dataset import load_states
 from export.flops import gmacs
 from export.metrics import ranking_metrics
 from export.model import GLSeqNet
-from export.train import load_checkpoint
+from export.train import load_checkpoint, save_checkpoint
 from service.backends import (
     INPUT_NAMES,
     OUTPUT_NAMES,
@@ -232,7 +232,9 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
         data = candidate if (candidate / "dataset.json").is_file() else None
     report = parity_check(model, pcfg, ts_path, onnx_path, data, atol)
     gates = precision_gates(onnx_path, pcfg, data) if data is not None else {}
-    digests = {p.name: sha256(p) for p in (ts_path, onnx_path)}
+    pt_path = out / f"{MODEL_NAME}.pt"  # the weights alone, to fine-tune from (--init)
+    save_checkpoint(pt_path, model, pcfg, {"loss": ckpt.get("loss"), "val": ckpt.get("val")})
+    digests = {p.name: sha256(p) for p in (ts_path, onnx_path, pt_path)}
     g, loc = pcfg.global_size, pcfg.local_size
     card = {
         "name": MODEL_NAME,
@@ -266,7 +268,11 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
         "validation": {k: ckpt["val"][k] for k in ("top1", "pmr", "n")} if "val" in ckpt else None,
         "flops_gmac": {"one_global_five_local": round(gmacs(model.cfg, g, loc, 5), 4)},
         "params": sum(p.numel() for p in model.parameters()),
-        "artifacts": {"onnx": onnx_path.name, "torchscript": ts_path.name},
+        "artifacts": {
+            "onnx": onnx_path.name,
+            "torchscript": ts_path.name,
+            "checkpoint": pt_path.name,
+        },
         "sha256": digests,
         "parity": report.to_dict(),
         "precision_gates": gates,

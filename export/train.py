@@ -1,7 +1,9 @@
 """Train GL-SeqNet on a dataset folder.
 
     python -m export.train --data data/train --val data/val --out runs/main \
-        --loss ranknet --global-size 112 --local-size 56 --epochs 30
+        --loss ranknet --global-size 112 --local-size 56 --epochs 14
+    python -m export.train --init weights/glseqnet.pt --data data/mine data/train \
+        --data-weight 3 1 --out runs/mine --epochs 4    # fine-tune on your own clusters
 
 Writes into ``--out``: ``best.pt`` (best validation Top-1, then PMR), ``last.pt``,
 ``metrics.json`` (one entry per epoch) and ``curves.png`` (loss and validation metrics).
@@ -184,14 +186,57 @@ def load_checkpoint(path: str | Path) -> tuple[GLSeqNet, PreprocessConfig, dict]
     return model, PreprocessConfig.from_dict(ckpt["preprocess"]), ckpt
 
 
+def split_datasets(
+    paths: list[Path], weights: list[float] | None, val: Path | None, val_fraction: float, seed: int
+):
+    """(train states, sampling probabilities or None, validation states, sources).
+
+    Without ``val``, each dataset gives ``val_fraction`` of its clusters (whole clusters,
+    never states of a cluster split between the two) to validation."""
+    weights = weights or [1.0] * len(paths)
+    if len(weights) != len(paths):
+        raise SystemExit("--data-weight needs one weight per --data")
+    train_states, per_state, val_states, sources = [], [], [], []
+    for k, (path, w) in enumerate(zip(paths, weights, strict=True)):
+        states = load_states(path)
+        if val is None:
+            clusters = sorted({s.cluster_id for s in states})
+            n_held = min(len(clusters) - 1, max(1, round(len(clusters) * val_fraction)))
+            rng = np.random.default_rng([seed, k])
+            held = set(rng.choice(clusters, size=n_held, replace=False)) if n_held > 0 else set()
+            val_states += [s for s in states if s.cluster_id in held]
+            states = [s for s in states if s.cluster_id not in held]
+        train_states += states
+        per_state += [w / max(1, len(states))] * len(states)
+        sources.append(
+            {
+                "path": str(path),
+                "states": len(states),
+                "weight": w,
+                "generator": read_manifest(path).get("generator"),
+            }
+        )
+    if val is not None:
+        val_states = load_states(val)
+    probs = None
+    if len(paths) > 1 or len(set(weights)) > 1:
+        probs = np.asarray(per_state) / np.sum(per_state)
+    if len(sources) == 1:
+        sources[0].pop("weight")
+    return train_states, probs, val_states, sources
+
+
 def train(args: argparse.Namespace) -> dict:
     seed_everything(args.seed)
     torch.set_num_threads(args.threads or torch.get_num_threads())
     pcfg = PreprocessConfig(
         global_size=args.global_size, local_size=args.local_size, box_margin=args.box_margin
     )
-    train_set = StateSet(load_states(args.data), pcfg)
-    val_set = StateSet(load_states(args.val), pcfg)
+    train_states, probs, val_states, sources = split_datasets(
+        args.data, args.data_weight, args.val, args.val_fraction, args.seed
+    )
+    train_set = StateSet(train_states, pcfg)
+    val_set = StateSet(val_states, pcfg)
     aug = Augment(box_jitter=args.box_jitter, color_jitter=args.color_jitter)
     model = GLSeqNet(GLSeqNetConfig())
     if args.init:
@@ -212,15 +257,12 @@ def train(args: argparse.Namespace) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     meta = {
         "loss": args.loss,
-        "train_data": {
-            "path": str(args.data),
-            "states": len(train_set),
-            "generator": read_manifest(args.data).get("generator"),
-        },
+        "train_data": sources[0] if len(sources) == 1 else sources,
         "val_data": {
-            "path": str(args.val),
+            "path": str(args.val or args.data[0]),
             "states": len(val_set),
-            "generator": read_manifest(args.val).get("generator"),
+            "generator": read_manifest(args.val or args.data[0]).get("generator"),
+            "held_out_clusters": None if args.val else sorted({s.cluster_id for s in val_states}),
         },
         "augment": {
             "box_jitter": aug.box_jitter,
@@ -236,7 +278,10 @@ def train(args: argparse.Namespace) -> dict:
     t0 = time.perf_counter()
     for epoch in range(1, args.epochs + 1):
         model.train()
-        perm = rng.permutation(len(train_set))
+        if probs is None:
+            perm = rng.permutation(len(train_set))
+        else:  # several datasets mixed by weight
+            perm = rng.choice(len(train_set), size=len(train_set), p=probs)
         running, seen = 0.0, 0
         bar = tqdm(
             range(steps_per_epoch),
@@ -301,8 +346,27 @@ def train(args: argparse.Namespace) -> dict:
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--data", type=Path, required=True, help="training dataset folder")
-    ap.add_argument("--val", type=Path, required=True, help="validation dataset folder")
+    ap.add_argument(
+        "--data",
+        type=Path,
+        nargs="+",
+        required=True,
+        help="training dataset folder(s), mixed by --data-weight",
+    )
+    ap.add_argument(
+        "--data-weight",
+        type=float,
+        nargs="+",
+        default=None,
+        help="sampling weight of each --data (default: equal)",
+    )
+    ap.add_argument(
+        "--val",
+        type=Path,
+        default=None,
+        help="validation dataset (default: --val-fraction of each --data's clusters)",
+    )
+    ap.add_argument("--val-fraction", type=float, default=0.2)
     ap.add_argument("--out", type=Path, required=True, help="run folder")
     ap.add_argument("--loss", choices=sorted(LOSSES), default="ranknet")
     ap.add_argument("--global-size", type=int, default=112)

@@ -22,7 +22,7 @@ def _card(weights) -> dict:
 
 
 def test_export_writes_torchscript_onnx_and_model_card(exported_weights):
-    for name in ("glseqnet.ts", "glseqnet.onnx", "model.json"):
+    for name in ("glseqnet.ts", "glseqnet.onnx", "glseqnet.pt", "model.json"):
         assert (exported_weights / name).is_file(), name
         assert (exported_weights / name).stat().st_size > 0, name
 
@@ -36,10 +36,14 @@ def test_model_card_describes_preprocess_inputs_and_digests(exported_weights):
     assert [o["name"] for o in card["outputs"]] == ["scores"]
     assert card["parity"]["passed"] is True
     assert card["parity"]["cases"] > 5  # random cases plus the dataset's real states
-    assert set(card["sha256"]) == {"glseqnet.ts", "glseqnet.onnx"}
+    assert set(card["sha256"]) == {"glseqnet.ts", "glseqnet.onnx", "glseqnet.pt"}
     for name, digest in card["sha256"].items():
         assert hashlib.sha256((exported_weights / name).read_bytes()).hexdigest() == digest
-    assert card["artifacts"] == {"onnx": "glseqnet.onnx", "torchscript": "glseqnet.ts"}
+    assert card["artifacts"] == {
+        "onnx": "glseqnet.onnx",
+        "torchscript": "glseqnet.ts",
+        "checkpoint": "glseqnet.pt",
+    }
     assert card["version"].endswith("+" + card["sha256"]["glseqnet.onnx"][:8])
 
 
