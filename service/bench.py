@@ -292,51 +292,72 @@ class Worker:
         return send
 
 
+class Tally:
+    """Latencies, server stage timings and errors of one run, shared by its sender threads."""
+
+    def __init__(self):
+        self.lat: list[float] = []
+        self.stages: list[dict] = []
+        self.errors: dict[str, int] = {}
+        self.lock = threading.Lock()
+
+    def send(self, send, since: float) -> None:
+        """Sends one request; its latency counts from ``since`` (a perf_counter time)."""
+        import httpx
+
+        try:
+            r = send()
+            status = r.status_code
+        except httpx.HTTPError:
+            r, status = None, "exception"
+        ms = (time.perf_counter() - since) * 1e3
+        with self.lock:
+            if status == 200:
+                self.lat.append(ms)
+                self.stages.append(parse_server_timing(r.headers.get("server-timing")))
+            else:
+                self.errors[str(status)] = self.errors.get(str(status), 0) + 1
+
+    def report(self, wall_s: float, **extra) -> dict:
+        return {
+            **summarize(self.lat),
+            "rps": len(self.lat) / wall_s,
+            **extra,
+            "errors": sum(self.errors.values()),
+            "errors_by_status": self.errors,
+            "server_timing_p50_ms": stage_medians(self.stages),
+            "_samples": self.lat,
+        }
+
+
+def run_threads(target, n: int) -> None:
+    threads = [threading.Thread(target=target, args=(i,)) for i in range(n)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+
+
 def run_closed(load: Load, concurrency: int, total: int) -> dict:
+    """``concurrency`` senders, each sending its next request when the last one answered."""
     import httpx
 
-    lat, stages, errors = [], [], {}
-    lock = threading.Lock()
+    tally = Tally()
     counter = iter(range(total))
 
     def loop(seed: int):
         worker = Worker(load, seed * 7919)
         with httpx.Client(base_url=load.url, timeout=30) as client:
             while True:
-                with lock:
+                with tally.lock:
                     if next(counter, None) is None:
                         return
                 send = worker.next_request(client)
-                t0 = time.perf_counter()
-                try:
-                    r = send()
-                    status = r.status_code
-                except httpx.HTTPError:
-                    status = "exception"
-                    r = None
-                ms = (time.perf_counter() - t0) * 1e3
-                with lock:
-                    if status == 200:
-                        lat.append(ms)
-                        stages.append(parse_server_timing(r.headers.get("server-timing")))
-                    else:
-                        errors[str(status)] = errors.get(str(status), 0) + 1
+                tally.send(send, time.perf_counter())
 
     t0 = time.perf_counter()
-    threads = [threading.Thread(target=loop, args=(i,)) for i in range(concurrency)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    wall = time.perf_counter() - t0
-    return {
-        **summarize(lat),
-        "rps": len(lat) / wall,
-        "errors": sum(errors.values()),
-        "errors_by_status": errors,
-        "server_timing_p50_ms": stage_medians(stages),
-        "_samples": lat,
-    }
+    run_threads(loop, concurrency)
+    return tally.report(time.perf_counter() - t0)
 
 
 def run_open(load: Load, rate: float, seconds: float) -> dict:
@@ -344,8 +365,7 @@ def run_open(load: Load, rate: float, seconds: float) -> dict:
     import httpx
 
     n = max(1, int(rate * seconds))
-    lat, errors, stages = [], {}, []
-    lock = threading.Lock()
+    tally = Tally()
     pool_size = 16
     # Clients are made (and connected) before the clock starts: a sender's own set-up is not
     # the server's latency.
@@ -356,41 +376,16 @@ def run_open(load: Load, rate: float, seconds: float) -> dict:
 
     def loop(slot: int):
         worker = Worker(load, slot * 104729)
-        client = clients[slot]
         for k in range(slot, n, pool_size):
-            send = worker.next_request(client)  # may open a new session: not timed
+            send = worker.next_request(clients[slot])  # may open a new session: not timed
             due = start + k / rate
             time.sleep(max(0.0, due - time.perf_counter()))
-            try:
-                r = send()
-                status = r.status_code
-            except httpx.HTTPError:
-                status, r = "exception", None
-            ms = (time.perf_counter() - due) * 1e3
-            with lock:
-                if status == 200:
-                    lat.append(ms)
-                    stages.append(parse_server_timing(r.headers.get("server-timing")))
-                else:
-                    errors[str(status)] = errors.get(str(status), 0) + 1
+            tally.send(send, due)
 
-    threads = [threading.Thread(target=loop, args=(i,)) for i in range(pool_size)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
+    run_threads(loop, pool_size)
     for c in clients:
         c.close()
-    wall = time.perf_counter() - start
-    return {
-        **summarize(lat),
-        "rps": len(lat) / wall,
-        "rate": rate,
-        "errors": sum(errors.values()),
-        "errors_by_status": errors,
-        "server_timing_p50_ms": stage_medians(stages),
-        "_samples": lat,
-    }
+    return tally.report(time.perf_counter() - start, rate=rate)
 
 
 def stage_medians(stages: list[dict]) -> dict:
