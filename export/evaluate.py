@@ -22,9 +22,8 @@ import numpy as np
 from export.baselines import BASELINES
 from export.dataset import load_states
 from export.metrics import ranking_metrics
-from service.imageio import check_image
 from service.ranker import Ranker
-from service.requests import Fruit, clip_to_image
+from service.requests import Fruit
 
 
 def jitter_boxes(boxes: np.ndarray, fraction: float, rng: np.random.Generator) -> np.ndarray:
@@ -36,11 +35,9 @@ def jitter_boxes(boxes: np.ndarray, fraction: float, rng: np.random.Generator) -
 
 def score_encoded(ranker: Ranker, blob: bytes, ids, boxes: np.ndarray):
     """(scores, clipped boxes) for an encoded image, exactly as POST /rank computes them."""
-    _, w, h = check_image(blob, len(blob), 1 << 62)
     fruits = [Fruit(fid, b) for fid, b in zip(ids, boxes, strict=True)]
-    clip_to_image(fruits, None, w, h)
+    image, scale, _, _ = ranker.load_cluster(blob, fruits)
     boxes = np.stack([f.box for f in fruits])
-    image, scale = ranker.load_image(blob, boxes)
     return ranker.score(image, boxes * scale), boxes
 
 

@@ -90,7 +90,11 @@ def check_image(data: bytes, max_bytes: int, max_pixels: int) -> tuple[str, int,
 
 def decode_image(data: bytes, max_bytes: int, max_pixels: int, reduce: int = 1) -> np.ndarray:
     """BGR uint8 image (JPEGs optionally decoded at 1/reduce scale), or a ServiceError."""
-    kind, w, h = check_image(data, max_bytes, max_pixels)
+    return decode_checked(data, *check_image(data, max_bytes, max_pixels), reduce)
+
+
+def decode_checked(data: bytes, kind: str, w: int, h: int, reduce: int = 1) -> np.ndarray:
+    """Decodes an image that check_image has passed as (kind, w, h)."""
     if kind != "jpeg":
         reduce = 1
     img = cv2.imdecode(np.frombuffer(data, np.uint8), _REDUCED[reduce])

@@ -9,10 +9,9 @@ import cv2
 import numpy as np
 
 from service.errors import BadInput, Conflict
-from service.imageio import check_image
 from service.inpaint import remove_fruit
 from service.ranker import Ranker
-from service.requests import ClusterInput, Fruit, clip_to_image
+from service.requests import ClusterInput, Fruit
 from service.sessions import (
     Session,
     SessionStore,
@@ -54,19 +53,16 @@ class Picker:
     # ------------------------------------------------------------------------------ ranking
 
     def decode(self, data: bytes, fruits: list[Fruit], cluster_box):
-        """(image, scale, clipped cluster box, ms): boxes are clipped to the image in place."""
+        """(image, scale, clipped cluster box, (w, h), ms): boxes are clipped in place."""
         t0 = time.perf_counter()
         lim = self.limits
-        _, w, h = check_image(data, lim.max_image_bytes, lim.max_image_pixels)
-        cb = clip_to_image(fruits, cluster_box, w, h)
-        boxes = np.stack([f.box for f in fruits])
-        image, scale = self.ranker.load_image(
-            data, boxes, cb, lim.max_image_bytes, lim.max_image_pixels
+        image, scale, cb, size = self.ranker.load_cluster(
+            data, fruits, cluster_box, lim.max_image_bytes, lim.max_image_pixels
         )
-        return image, scale, cb, _ms(t0)
+        return image, scale, cb, size, _ms(t0)
 
     def rank(self, cluster: ClusterInput, t_start: float) -> Ranked:
-        image, scale, cb, decode_ms = self.decode(
+        image, scale, cb, _, decode_ms = self.decode(
             cluster.image, cluster.fruits, cluster.cluster_box
         )
         return self._score(image, scale, cluster.fruits, cb, decode_ms, t_start)
@@ -287,15 +283,12 @@ class Picker:
             if not remaining:
                 raise BadInput("fruits: nothing is left to rank on the new image")
             live = [Fruit(fid, np.array(fruits[fid]["box"])) for fid in remaining]
-        _, w, h = check_image(
-            cluster.image, self.limits.max_image_bytes, self.limits.max_image_pixels
-        )
-        if cluster.fruits is None and [w, h] != doc["size"]:
-            raise BadInput("fruits: required when the new image has another size")
         cb = cluster.cluster_box
         if cb is None and doc["cluster_box"] is not None:
             cb = np.array(doc["cluster_box"])
-        image, scale, cb, decode_ms = self.decode(cluster.image, live, cb)
+        image, scale, cb, (w, h), decode_ms = self.decode(cluster.image, live, cb)
+        if cluster.fruits is None and [w, h] != doc["size"]:
+            raise BadInput("fruits: required when the new image has another size")
         r = self._score(image, scale, live, cb, decode_ms, t_start)
         for f in live:
             fruits[f.id].update(box=f.box.tolist(), clipped=f.clipped, score=r.scores[f.id])

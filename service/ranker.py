@@ -17,8 +17,9 @@ from service.backends import (
     OpenVinoBackend,
     TorchScriptBackend,
 )
-from service.imageio import check_image, decode_image, reduction
+from service.imageio import check_image, decode_checked, reduction
 from service.preprocess import PreprocessConfig, prepare
+from service.requests import Fruit, clip_to_image
 
 REDUCED_PRECISION = ("openvino-bf16",)  # used only after passing the export's parity gate
 
@@ -130,28 +131,28 @@ class Ranker:
             return cls(card, auto_backend(card, model_path, threads))
         return cls(card, load_backend(kind, model_path, threads))
 
-    def load_image(
+    def load_cluster(
         self,
         data: bytes,
-        boxes: np.ndarray,
+        fruits: list[Fruit],
         cluster_box=None,
-        max_bytes: int = 1 << 26,
-        max_pixels: int = 1 << 26,
-    ) -> tuple[np.ndarray, float]:
-        """(BGR image, scale): a JPEG is decoded at 1/2, 1/4 or 1/8 size when every fruit crop
-        and the global view stay at or above the model's input size; ``scale`` maps the
-        caller's pixel coordinates to the decoded image's."""
-        _, w, h = check_image(data, max_bytes, max_pixels)
-        if cluster_box is None:
-            side = float(max(w, h))
-        else:
-            side = float(max(cluster_box[2] - cluster_box[0], cluster_box[3] - cluster_box[1]))
+        max_bytes: int = 1 << 62,
+        max_pixels: int = 1 << 62,
+    ) -> tuple[np.ndarray, float, np.ndarray | None, tuple[int, int]]:
+        """(BGR image, scale, clipped cluster box, (width, height)) for an encoded image.
+
+        The header is checked once; fruit boxes (and the cluster box) are clipped to the image
+        in place. A JPEG is decoded at 1/2, 1/4 or 1/8 size when every fruit crop and the
+        global view stay at or above the model's input size; ``scale`` maps the caller's
+        pixel coordinates to the decoded image's."""
+        kind, w, h = check_image(data, max_bytes, max_pixels)
+        cb = clip_to_image(fruits, cluster_box, w, h)
+        side = float(max(w, h)) if cb is None else float(max(cb[2] - cb[0], cb[3] - cb[1]))
         cfg = self.cfg
-        factor = reduction(
-            np.asarray(boxes, np.float64), side, cfg.global_size, cfg.local_size, cfg.box_margin
-        )
-        image = decode_image(data, max_bytes, max_pixels, factor)
-        return image, image.shape[1] / w
+        boxes = np.stack([f.box for f in fruits])
+        factor = reduction(boxes, side, cfg.global_size, cfg.local_size, cfg.box_margin)
+        image = decode_checked(data, kind, w, h, factor)
+        return image, image.shape[1] / w, cb, (w, h)
 
     def timed_score(self, image: np.ndarray, boxes, cluster_box=None):
         """(scores [N], preprocess ms, inference ms) for the N boxes of one BGR image."""
