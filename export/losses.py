@@ -6,6 +6,10 @@ value in padded slots), ``mask`` [B, N] (1 real, 0 padding).
 Rank to gain: in a list of L real fruit, the fruit ranked r has gain ``g = L - r``, so the
 first pick has gain L - 1 and the last 0. RankNet only uses the sign of gain differences;
 ListNet and MSE use the gains themselves.
+
+Beyond the paper: ListMLE (the likelihood of the annotated order under a Plackett-Luce
+model of the scores) and LambdaLoss (RankNet's pairs, each weighted by how much swapping the
+pair would change the NDCG of the current predicted order, so the first picks count most).
 """
 
 from __future__ import annotations
@@ -53,4 +57,61 @@ def mse_loss(scores: torch.Tensor, ranks: torch.Tensor, mask: torch.Tensor) -> t
     return ((scores.float() - g) ** 2)[valid].mean()
 
 
-LOSSES = {"ranknet": ranknet_loss, "listnet": listnet_loss, "mse": mse_loss}
+def listmle_loss(scores: torch.Tensor, ranks: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """Mean over lists of -log P(annotated order | scores) under Plackett-Luce."""
+    valid = mask > 0
+    big = torch.iinfo(torch.int32).max
+    order = torch.argsort(ranks.masked_fill(~valid, big), dim=1, stable=True)
+    s = torch.gather(scores.float(), 1, order)
+    v = torch.gather(valid, 1, order)
+    s = s.masked_fill(~v, torch.finfo(torch.float32).min)
+    # log of the sum of exp over the fruit still unpicked at each position (suffix sums)
+    tail = torch.logcumsumexp(s.flip(1), dim=1).flip(1)
+    per_pos = (tail - s).masked_fill(~v, 0.0)
+    keep = valid.any(dim=1)
+    return per_pos.sum(dim=1)[keep].mean()
+
+
+def lambda_loss(scores: torch.Tensor, ranks: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """Pairwise logistic loss weighted by |delta NDCG| of swapping the pair (LambdaRank);
+    a weighted mean within each list, then the mean over lists.
+
+    Gains 2^g - 1, discounts 1 / log2(1 + position) with positions taken from the current
+    scores (no gradient through the weights), normalized by each list's ideal DCG."""
+    g = gains_from_ranks(ranks, mask)
+    s = scores.float()
+    valid = mask > 0
+    n = s.shape[1]
+    with torch.no_grad():
+        masked = s.masked_fill(~valid, torch.finfo(torch.float32).min)
+        pos = torch.argsort(torch.argsort(masked, dim=1, descending=True), dim=1) + 1
+        disc = 1.0 / torch.log2(1.0 + pos.float())
+        gain = (2.0**g - 1.0) * valid
+        ideal_disc = 1.0 / torch.log2(2.0 + torch.arange(n, dtype=torch.float32))
+        ideal = (torch.sort(gain, dim=1, descending=True).values * ideal_disc).sum(1)
+        weight = (gain.unsqueeze(2) - gain.unsqueeze(1)).abs() * (
+            disc.unsqueeze(2) - disc.unsqueeze(1)
+        ).abs()
+        weight = weight / ideal.clamp_min(1e-9).view(-1, 1, 1)
+    upper = torch.triu(torch.ones(n, n, dtype=torch.bool, device=s.device), diagonal=1)
+    dg = g.unsqueeze(2) - g.unsqueeze(1)
+    pairs = valid.unsqueeze(2) & valid.unsqueeze(1) & upper & (dg != 0)
+    if not pairs.any():
+        return s.sum() * 0.0
+    ds = s.unsqueeze(2) - s.unsqueeze(1)
+    weight = weight * pairs
+    per_list = (F.softplus(-torch.sign(dg) * ds) * weight).sum((1, 2))
+    norm = weight.sum((1, 2))
+    keep = norm > 0
+    if not keep.any():  # only pairs the current order already has at equal discount
+        return F.softplus(-torch.sign(dg) * ds)[pairs].mean()
+    return (per_list[keep] / norm[keep]).mean()
+
+
+LOSSES = {
+    "ranknet": ranknet_loss,
+    "listnet": listnet_loss,
+    "mse": mse_loss,
+    "listmle": listmle_loss,
+    "lambda": lambda_loss,
+}

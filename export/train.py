@@ -31,7 +31,7 @@ from export.dataset import State, load_states, read_manifest
 from export.losses import LOSSES
 from export.metrics import ranking_metrics
 from export.model import GLSeqNet, GLSeqNetConfig
-from service.preprocess import PreprocessConfig, crop_all, normalize
+from service.preprocess import PreprocessConfig, crop_all, global_boxes, normalize
 
 log = logging.getLogger(__name__)
 
@@ -70,7 +70,8 @@ class StateSet:
         return len(self.states)
 
     def sample(self, i: int, rng: np.random.Generator | None, aug: Augment | None):
-        """(global uint8 [G,G,3], locals uint8 [N,L,L,3], ranks [N]) for state ``i``."""
+        """(global uint8 [G,G,3], locals uint8 [N,L,L,3], ranks [N], boxes [N,4]) for state
+        ``i``; the boxes are fractions of the global view (for the global-stream ablation)."""
         st = self.states[i]
         image = cv2.imdecode(self.jpegs[i], cv2.IMREAD_COLOR)
         boxes = st.boxes.astype(np.float64)
@@ -78,12 +79,13 @@ class StateSet:
             wh = np.tile(boxes[:, 2:] - boxes[:, :2], 2)
             boxes = boxes + rng.uniform(-aug.box_jitter, aug.box_jitter, boxes.shape) * wh
         g, locs = crop_all(image, boxes, self.pcfg)
+        gbox = global_boxes(image.shape, boxes)
         if aug is not None:
-            g, locs = _photometric(g, locs, rng, aug)
-        return g, locs, st.ranks
+            g, locs, gbox = _photometric(g, locs, gbox, rng, aug)
+        return g, locs, st.ranks, gbox
 
 
-def _photometric(g: np.ndarray, locs: np.ndarray, rng, aug: Augment):
+def _photometric(g: np.ndarray, locs: np.ndarray, gbox: np.ndarray, rng, aug: Augment):
     """One colour change and one optional flip, applied alike to all views of a state."""
     j = aug.color_jitter
     gain = rng.uniform(1 - j, 1 + j) * rng.uniform(1 - j / 2, 1 + j / 2, 3)
@@ -98,23 +100,26 @@ def _photometric(g: np.ndarray, locs: np.ndarray, rng, aug: Augment):
     g, locs = apply(g), apply(locs)
     if aug.flip and rng.random() < 0.5:
         g, locs = g[:, ::-1], locs[:, :, ::-1]
-    return g, locs
+        gbox = np.stack([1 - gbox[:, 2], gbox[:, 1], 1 - gbox[:, 0], gbox[:, 3]], 1)
+    return g, locs, gbox
 
 
 def collate(samples, pcfg: PreprocessConfig):
-    """Pads candidates to the longest list: tensors global, local, mask, ranks."""
-    n = max(len(r) for _, _, r in samples)
+    """Pads candidates to the longest list: tensors global, local, mask, ranks, boxes."""
+    n = max(len(s[2]) for s in samples)
     b, size = len(samples), pcfg.local_size
     g = torch.from_numpy(np.stack([normalize(s[0], pcfg) for s in samples]))
     loc = torch.zeros(b, n, 3, size, size)
     mask = torch.zeros(b, n)
     ranks = torch.zeros(b, n, dtype=torch.long)
-    for k, (_, locs, r) in enumerate(samples):
+    boxes = torch.zeros(b, n, 4)
+    for k, (_, locs, r, gbox) in enumerate(samples):
         m = len(r)
         loc[k, :m] = torch.from_numpy(normalize(locs, pcfg))
         mask[k, :m] = 1
         ranks[k, :m] = torch.from_numpy(r)
-    return g, loc, mask, ranks
+        boxes[k, :m] = torch.from_numpy(gbox)
+    return g, loc, mask, ranks, boxes
 
 
 def _autocast(enabled: bool):
@@ -129,12 +134,13 @@ def evaluate_set(model: GLSeqNet, data: StateSet, loss_fn, bf16: bool, batch: in
     pairs, losses = [], []
     for start in range(0, len(data), batch):
         samples = [data.sample(i, None, None) for i in range(start, min(start + batch, len(data)))]
-        g, loc, mask, ranks = collate(samples, data.pcfg)
+        g, loc, mask, ranks, boxes = collate(samples, data.pcfg)
         with _autocast(bf16):
-            scores = model(g.contiguous(memory_format=torch.channels_last), loc, mask).float()
+            g = g.contiguous(memory_format=torch.channels_last)
+            scores = model(g, loc, mask, boxes).float()
         losses.append(float(loss_fn(scores, ranks, mask)) * len(samples))
-        for k, (_, _, r) in enumerate(samples):
-            pairs.append((scores[k, : len(r)].numpy(), r))
+        for k, s in enumerate(samples):
+            pairs.append((scores[k, : len(s[2])].numpy(), s[2]))
     out = ranking_metrics(pairs)
     out["loss"] = sum(losses) / max(len(data), 1)
     return out
@@ -238,7 +244,7 @@ def train(args: argparse.Namespace) -> dict:
     train_set = StateSet(train_states, pcfg)
     val_set = StateSet(val_states, pcfg)
     aug = Augment(box_jitter=args.box_jitter, color_jitter=args.color_jitter)
-    model = GLSeqNet(GLSeqNetConfig())
+    model = GLSeqNet(GLSeqNetConfig(streams=args.streams, fusion=args.fusion))
     if args.init:
         init, init_pcfg, _ = load_checkpoint(args.init)
         if init_pcfg != pcfg:
@@ -292,9 +298,9 @@ def train(args: argparse.Namespace) -> dict:
         for k in bar:
             idx = perm[k * args.batch_size : (k + 1) * args.batch_size]
             samples = [train_set.sample(int(i), rng, aug) for i in idx]
-            g, loc, mask, ranks = collate(samples, pcfg)
+            g, loc, mask, ranks, boxes = collate(samples, pcfg)
             with _autocast(bf16):
-                scores = model(g.contiguous(memory_format=torch.channels_last), loc, mask)
+                scores = model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
             loss = loss_fn(scores.float(), ranks, mask)
             opt.zero_grad(set_to_none=True)
             loss.backward()
@@ -371,6 +377,8 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--loss", choices=sorted(LOSSES), default="ranknet")
     ap.add_argument("--global-size", type=int, default=112)
     ap.add_argument("--local-size", type=int, default=56)
+    ap.add_argument("--streams", choices=["both", "global", "local"], default="both")
+    ap.add_argument("--fusion", choices=["concat", "sum"], default="concat")
     ap.add_argument("--box-margin", type=float, default=PreprocessConfig.box_margin)
     ap.add_argument("--epochs", type=int, default=30)
     ap.add_argument("--batch-size", type=int, default=32)

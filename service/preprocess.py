@@ -79,6 +79,18 @@ def crop_global(image: np.ndarray, size: int, cluster_box=None) -> np.ndarray:
     return _square_crop(image, (x1 + x2) / 2, (y1 + y2) / 2, max(x2 - x1, y2 - y1), size)
 
 
+def global_boxes(shape, boxes, cluster_box=None) -> np.ndarray:
+    """Fruit boxes [N, 4] as fractions (0..1) of the global view that ``crop_global`` makes."""
+    if cluster_box is None:
+        x1, y1, x2, y2 = 0.0, 0.0, float(shape[1]), float(shape[0])
+    else:
+        x1, y1, x2, y2 = (float(v) for v in cluster_box)
+    side = max(1, round(max(x2 - x1, y2 - y1)))
+    x0, y0 = round((x1 + x2) / 2 - side / 2), round((y1 + y2) / 2 - side / 2)
+    b = np.asarray(boxes, dtype=np.float32).reshape(-1, 4)
+    return (b - np.array([x0, y0, x0, y0], np.float32)) / side
+
+
 def crop_fruit(image: np.ndarray, box, size: int, margin: float) -> np.ndarray:
     """One fruit's square crop with ``margin`` context, as a ``size`` x ``size`` uint8 patch."""
     x1, y1, x2, y2 = (float(v) for v in box)

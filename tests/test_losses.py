@@ -79,7 +79,7 @@ def test_batch_loss_ignores_a_padded_second_list_row(name):
     got = fn(scores, ranks, mask).item()
     if name == "ranknet":  # mean over pairs: 3 + 1
         want = (3 * first.item() + unpadded_second.item()) / 4
-    elif name == "listnet":  # mean over lists
+    elif name in ("listnet", "listmle", "lambda"):  # mean over lists
         want = (first.item() + unpadded_second.item()) / 2
     else:  # mean over real fruit: 3 + 2
         want = (3 * first.item() + 2 * unpadded_second.item()) / 5

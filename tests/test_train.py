@@ -42,7 +42,7 @@ def test_loss_goes_down_on_one_fixed_batch(tiny_dataset):
     states = [s for s in load_states(tiny_dataset) if len(s.ranks) >= 3][:4]
     assert len(states) == 4
     data = StateSet(states, pcfg)
-    g, loc, mask, ranks = collate([data.sample(i, None, None) for i in range(4)], pcfg)
+    g, loc, mask, ranks, _ = collate([data.sample(i, None, None) for i in range(4)], pcfg)
     assert mask.sum(1).tolist() == [float(len(s.ranks)) for s in states]
     model = GLSeqNet().train()
     opt = torch.optim.AdamW(model.parameters(), lr=3e-3)
