@@ -47,6 +47,21 @@ class SynthParams:
     label_noise: float = 0.0  # probability that a state's ranks get one adjacent swap
     box_noise: float = 0.0  # boxes jittered by up to this fraction of their size
     max_attempts: int = 60  # scenes re-drawn until they pass the crispness checks
+    # Appearance ranges; the defaults are the training distribution, ``SHIFTED`` leaves it.
+    fruit_scale: tuple[float, float] = (0.85, 1.15)  # fruit radius relative to the cluster's
+    exposure: tuple[float, float] = (0.75, 1.2)  # overall brightness gain
+    cast: tuple[float, float] = (0.88, 1.12)  # per-channel colour gain
+    backgrounds: tuple[str, ...] = ("film", "pipes", "soil", "foliage")
+
+
+# A test distribution outside every training range: dim light with a strong colour cast,
+# a dark background never seen in training, and smaller fruit.
+SHIFTED = {
+    "fruit_scale": (0.6, 0.8),
+    "exposure": (0.45, 0.7),
+    "cast": (0.72, 1.28),
+    "backgrounds": ("night",),
+}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -148,7 +163,12 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
     strata = iter(lo + (rng.permutation(n_m) + rng.uniform(0.15, 0.85, n_m)) / n_m * (hi - lo))
     for kind in kinds:
         depth = _u(rng, 0.0, 1.0)
-        r = r0 * _u(rng, 0.85, 1.15) * (1.12 - 0.24 * depth) * (0.85 if kind == "g" else 1.0)
+        r = (
+            r0
+            * _u(rng, *params.fruit_scale)
+            * (1.12 - 0.24 * depth)
+            * (0.85 if kind == "g" else 1.0)
+        )
         for _ in range(40):
             fx = cx + rng.normal(0, spread * 0.55)
             fy = cy + rng.normal(0, spread * 0.45)
@@ -200,7 +220,7 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
             }
         )
 
-    bg_kind = str(rng.choice(["film", "pipes", "soil", "foliage"]))
+    bg_kind = str(rng.choice(list(params.backgrounds)))
     return {
         "width": w,
         "height": h,
@@ -211,9 +231,9 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
         "leaves": leaves,
         "background": {"kind": bg_kind, "seed": int(rng.integers(2**31))},
         "light": [round(v, 3) for v in (_u(rng, -0.6, 0.6), _u(rng, -0.8, -0.2), 0.8)],
-        "exposure": round(_u(rng, 0.75, 1.2), 3),
+        "exposure": round(_u(rng, *params.exposure), 3),
         "gradient": [round(_u(rng, -0.15, 0.15), 3), round(_u(rng, -0.15, 0.15), 3)],
-        "cast": [round(_u(rng, 0.88, 1.12), 3) for _ in range(3)],
+        "cast": [round(_u(rng, *params.cast), 3) for _ in range(3)],
         "blur": round(_u(rng, 0.0, 1.3), 2),
         "noise": round(_u(rng, 0.0, 7.0), 2),
         "jpeg_quality": int(rng.integers(60, 96)),
@@ -374,6 +394,8 @@ def _background(scene: dict) -> np.ndarray:
             t = int(rng.uniform(6, 18))
             cv2.line(img, (0, int(y)), (w, int(y)), (170, 175, 180), t)
             cv2.line(img, (0, int(y - t / 4)), (w, int(y - t / 4)), (225, 230, 235), max(1, t // 4))
+    elif kind == "night":  # only in the shifted test set
+        img = blobs([4, 6, 5], [28, 30, 26], 25)
     elif kind == "soil":
         img = blobs([60, 75, 95], [110, 125, 150], 8)
     else:
@@ -748,9 +770,18 @@ def main(argv: list[str] | None = None) -> None:
         metavar=("MIN", "MAX"),
         help="image side range in pixels",
     )
+    ap.add_argument(
+        "--shifted",
+        action="store_true",
+        help="appearance outside the training ranges (dim light, colour cast, dark "
+        "background, smaller fruit), for robustness tests",
+    )
     args = ap.parse_args(argv)
     params = SynthParams(
-        label_noise=args.label_noise, box_noise=args.box_noise, size=tuple(args.size)
+        label_noise=args.label_noise,
+        box_noise=args.box_noise,
+        size=tuple(args.size),
+        **(SHIFTED if args.shifted else {}),
     )
     t0 = time.perf_counter()
     summary = generate(args.out, args.clusters, args.seed, params, args.workers)

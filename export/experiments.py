@@ -1,0 +1,704 @@
+"""Experiments on the synthetic benchmark: the paper's Tables 1 and 2, and past them.
+
+    python -m export.experiments table1|table2|losses|ablation --budget smoke|full
+    python -m export.experiments closedloop|robustness|inpainting|latency --budget full
+    python -m export.experiments report             # docs/results.md from the cached rows
+
+Every trained row uses the same synthetic split (training clusters seed 1024, validation seed
+1025), the same training code as the shipped model (``export.train``) and is scored on the
+same held-out clusters (seed 4242) with the service's crop / normalize code. A row's result is
+cached as ``<results>/<row>.json`` (``docs/results/`` for the full budget) and skipped when it
+is already there, so a grid can be completed over several runs; each command then rewrites
+``docs/results.md`` and the figures from whatever rows exist.
+
+``closedloop`` lets each policy (the shipped model, the picking rule itself, every heuristic)
+pick a whole cluster on its own, the scene re-rendered after every pick, right or wrong, and
+counts picks of fruit that another fruit still blocks. ``robustness`` scores the shipped model
+and the heuristics under box jitter and on a shifted test set (``export.synth.SHIFTED``).
+``inpainting`` fine-tunes the shipped weights on exact and on inpainted post-harvest states and
+scores both kinds of test state. ``latency`` re-times every row's model (run it on a quiet
+machine; training rows do not time themselves, as the machine is busy training then).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import platform
+import shutil
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from export.baselines import BASELINES
+from export.synth import SHIFTED, SynthParams, generate, make_cluster, priorities
+from export.synth import Renderer as SceneRenderer
+
+log = logging.getLogger(__name__)
+
+ROOT = Path(__file__).resolve().parent.parent
+SEEDS = {"train": 1024, "val": 1025, "test": 4242, "shifted": 4243, "inpaint": 11}
+PAPER = {  # Tables 1 and 2 of the paper: Top-1, PMR, time per inference (ms), GFLOPs
+    "ranknet-g224-l224": (0.925, 0.950, 22.8, None),
+    "ranknet-g112-l112": (0.925, 0.960, 22.6, None),
+    "ranknet-g56-l56": (0.950, 0.970, 22.3, 0.734),
+    "listnet-g224-l224": (0.925, 0.950, 22.9, None),
+    "listnet-g112-l112": (0.925, 0.950, 22.7, None),
+    "listnet-g56-l56": (0.925, 0.950, 22.2, None),
+    "mse-g224-l224": (0.850, 0.920, 23.0, None),
+    "mse-g112-l112": (0.850, 0.925, 22.8, None),
+    "mse-g56-l56": (0.900, 0.945, 22.3, None),
+    "ranknet-g224-l56": (0.950, 0.970, 22.7, 2.567),
+    "ranknet-g112-l56": (0.950, 0.970, 22.6, 1.100),
+}
+
+
+@dataclass(frozen=True)
+class Budget:
+    train_clusters: int
+    val_clusters: int
+    test_clusters: int
+    epochs: int
+    batch_size: int
+    max_steps: int = 0  # 0: every step of every epoch
+    latency_runs: int = 200
+    inpaint_clusters: int = 500  # training clusters of the inpainting experiment
+    inpaint_epochs: int = 3
+
+
+BUDGETS = {
+    # Small enough for `make test`: every command, every row, a few steps each.
+    "smoke": Budget(
+        6,
+        3,
+        4,
+        epochs=1,
+        batch_size=8,
+        max_steps=2,
+        latency_runs=10,
+        inpaint_clusters=4,
+        inpaint_epochs=1,
+    ),
+    # One working session on a 2-core CPU with bf16, except the 224x224-local rows.
+    "full": Budget(400, 60, 150, epochs=5, batch_size=32),
+}
+
+
+@dataclass(frozen=True)
+class Row:
+    loss: str = "ranknet"
+    global_size: int = 56
+    local_size: int = 56
+    streams: str = "both"
+    fusion: str = "concat"
+
+    @property
+    def name(self) -> str:
+        tail = "" if self.streams == "both" else f"-{self.streams}-only"
+        tail += "" if self.fusion == "concat" else f"-{self.fusion}"
+        return f"{self.loss}-g{self.global_size}-l{self.local_size}{tail}"
+
+
+GRIDS = {
+    "table1": [Row(loss, r, r) for loss in ("ranknet", "listnet", "mse") for r in (224, 112, 56)],
+    "table2": [Row("ranknet", g, 56) for g in (224, 112, 56)],
+    "losses": [Row(loss) for loss in ("ranknet", "listnet", "mse", "listmle", "lambda")],
+    "ablation": [Row(), Row(streams="global"), Row(streams="local"), Row(fusion="sum")],
+}
+
+
+# ------------------------------------------------------------------------------------ data
+
+
+def _dataset(root: Path, split: str, clusters: int, params: SynthParams | None = None) -> Path:
+    """The split's folder under ``root``, generated once (deterministic from its seed)."""
+    path = root / split
+    if not (path / "dataset.json").is_file():
+        if path.exists():
+            shutil.rmtree(path)
+        summary = generate(path, clusters, SEEDS[split], params or SynthParams())
+        log.info("generated %s: %s", path, summary)
+    return path
+
+
+def datasets(budget_name: str, data_root: Path) -> dict[str, Path]:
+    b = BUDGETS[budget_name]
+    root = data_root / budget_name
+    return {
+        "train": _dataset(root, "train", b.train_clusters),
+        "val": _dataset(root, "val", b.val_clusters),
+        "test": _dataset(root, "test", b.test_clusters),
+    }
+
+
+# ------------------------------------------------------------------------------ trained rows
+
+
+def _env() -> dict:
+    import torch
+
+    return {
+        "cpu": platform.processor() or platform.machine(),
+        "torch": torch.__version__,
+        "threads": torch.get_num_threads(),
+    }
+
+
+def row_gmac(row: Row) -> float:
+    import torch
+
+    from export.flops import count_macs
+    from export.model import GLSeqNet, GLSeqNetConfig
+
+    model = GLSeqNet(GLSeqNetConfig(streams=row.streams, fusion=row.fusion))
+    g = torch.zeros(1, 3, row.global_size, row.global_size)
+    loc = torch.zeros(1, 5, 3, row.local_size, row.local_size)
+    boxes = torch.tensor([[[0.1 * k, 0.1 * k, 0.1 * k + 0.2, 0.1 * k + 0.2] for k in range(5)]])
+    return count_macs(model, g, loc, torch.ones(1, 5), boxes) / 1e9
+
+
+def run_row(row: Row, budget_name: str, data: dict[str, Path], runs: Path, results: Path) -> dict:
+    """Train, score and cache one row; a cached row is returned as it is."""
+    from export.dataset import load_states
+    from export.losses import LOSSES
+    from export.train import StateSet, evaluate_set, load_checkpoint, parse_args, train
+
+    path = results / f"{row.name}.json"
+    if path.is_file():
+        return json.loads(path.read_text())
+    b = BUDGETS[budget_name]
+    out = runs / row.name
+    args = parse_args(
+        [
+            "--data", str(data["train"]), "--val", str(data["val"]), "--out", str(out),
+            "--loss", row.loss, "--global-size", str(row.global_size),
+            "--local-size", str(row.local_size), "--streams", row.streams,
+            "--fusion", row.fusion, "--epochs", str(b.epochs),
+            "--batch-size", str(b.batch_size), "--max-steps", str(b.max_steps), "--quiet",
+        ]
+    )  # fmt: skip
+    log.info("training %s", row.name)
+    summary = train(args)
+    model, pcfg, ckpt = load_checkpoint(out / "best.pt")
+    test = StateSet(load_states(data["test"]), pcfg)
+    t0 = time.perf_counter()
+    scored = evaluate_set(model, test, LOSSES[row.loss], bf16=False)
+    history = ckpt["history"]
+    best = max(history, key=lambda h: (h["val"]["top1"], h["val"]["pmr"]))
+    result = {
+        "row": {"name": row.name, **asdict(row)},
+        "budget": {"name": budget_name, **asdict(b)},
+        "data": {k: _describe(v) for k, v in data.items()},
+        "top1": scored["top1"],
+        "pmr": scored["pmr"],
+        "test_states": scored["n"],
+        "test_seconds": round(time.perf_counter() - t0, 1),
+        "gmac": round(row_gmac(row), 4),
+        "params": sum(p.numel() for p in model.parameters()),
+        "train_seconds": summary["train_seconds"],
+        "epochs": summary["epochs"],
+        "epochs_to_best": best["epoch"],
+        "history": [
+            {
+                "epoch": h["epoch"],
+                "train_loss": h["train_loss"],
+                "val_loss": h["val"]["loss"],
+                "val_top1": h["val"]["top1"],
+                "val_pmr": h["val"]["pmr"],
+            }
+            for h in history
+        ],
+        "bf16": summary["bf16"],
+        "env": _env(),
+        "latency_ms": {},
+    }
+    results.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(result, indent=1))
+    log.info("%s: Top-1 %.3f PMR %.3f", row.name, result["top1"], result["pmr"])
+    return result
+
+
+def _describe(path: Path) -> dict:
+    from export.dataset import read_manifest
+
+    doc = read_manifest(path)
+    n_states = sum(
+        len(json.loads((path / c / "annotations.json").read_text())["states"])
+        for c in doc["clusters"]
+    )
+    gen = doc.get("generator") or {}
+    return {"clusters": len(doc["clusters"]), "states": n_states, "seed": gen.get("seed")}
+
+
+def time_row(row: Row, runs_dir: Path, n_runs: int, threads: int = 2) -> dict:
+    """Model-only median ms (one global, five local, batch 1) per installed backend.
+
+    The row's trained weights are used when its run folder still holds them, else an
+    untrained model of the same shape (the cost is the same)."""
+    import torch
+
+    from export.export import export_onnx
+    from export.model import GLSeqNet, GLSeqNetConfig
+    from export.train import load_checkpoint
+    from service.backends import BackendError
+    from service.bench import time_backend
+    from service.preprocess import PreprocessConfig
+    from service.ranker import REDUCED_PRECISION, load_backend
+
+    if row.streams == "global":
+        return {}  # needs the boxes as an input, which the service's model has not
+    ckpt = runs_dir / row.name / "best.pt"
+    if ckpt.is_file():
+        model, pcfg, _ = load_checkpoint(ckpt)
+        source = "trained"
+    else:
+        model = GLSeqNet(GLSeqNetConfig(streams=row.streams, fusion=row.fusion)).eval()
+        pcfg = PreprocessConfig(global_size=row.global_size, local_size=row.local_size)
+        source = "untrained, same shape"
+    onnx_path = runs_dir / row.name / "model.onnx"
+    onnx_path.parent.mkdir(parents=True, exist_ok=True)
+    export_onnx(model, pcfg, onnx_path)
+    rng = np.random.default_rng(0)
+    inputs = (
+        rng.standard_normal((1, 3, row.global_size, row.global_size), np.float32),
+        rng.standard_normal((1, 5, 3, row.local_size, row.local_size), np.float32),
+        np.ones((1, 5), np.float32),
+    )
+    out = {"source": source, "threads": threads, "runs": n_runs}
+    for kind in ("onnxruntime", *REDUCED_PRECISION):
+        try:
+            backend = load_backend(kind, onnx_path, threads)
+        except BackendError:
+            continue
+        try:
+            samples = time_backend(backend, inputs, n_runs, max(5, n_runs // 10))
+        except (RuntimeError, ValueError) as exc:  # the local-only model has no global input
+            log.info("%s on %s: %s", row.name, kind, str(exc).splitlines()[-1])
+            continue
+        out[kind] = float(np.median(samples))
+    torch.set_num_threads(threads)
+    return out
+
+
+def run_grid(grid: str, budget_name: str, paths: dict) -> list[dict]:
+    data = datasets(budget_name, paths["data"])
+    cheapest_first = sorted(GRIDS[grid], key=lambda r: r.global_size**2 + 5 * r.local_size**2)
+    return [run_row(r, budget_name, data, paths["runs"], paths["results"]) for r in cheapest_first]
+
+
+def run_latency(budget_name: str, paths: dict) -> None:
+    b = BUDGETS[budget_name]
+    for path in sorted(paths["results"].glob("*.json")):
+        doc = json.loads(path.read_text())
+        if "row" not in doc:
+            continue
+        row = Row(**{k: v for k, v in doc["row"].items() if k != "name"})
+        doc["latency_ms"] = time_row(row, paths["runs"], b.latency_runs)
+        path.write_text(json.dumps(doc, indent=1))
+        log.info("latency %s: %s", row.name, doc["latency_ms"])
+
+
+# ------------------------------------------------------------------------------ closed loop
+
+
+def closed_loop(model: Path, clusters: int, seed: int = SEEDS["test"]) -> dict:
+    """Each policy picks every cluster to the end on its own; per policy the blocked-pick rate
+    and the share of clusters cleared without a blocked pick."""
+    from export.evaluate import score_encoded
+    from service.ranker import Ranker
+
+    ranker = Ranker.from_files(model)
+    policies = {"model": None, "rule": None, **BASELINES}
+    tally = {name: {"picks": 0, "blocked": 0, "clean": 0, "first_blocked": 0} for name in policies}
+    unavoidable = 0
+    for index in range(clusters):
+        scene, _, _, geometry = make_cluster(seed, index, SynthParams())
+        for name, fn in policies.items():
+            renderer = SceneRenderer(scene, geometry)
+            present = {f["id"] for f in scene["fruits"]}
+            image, removed, blocked_picks, step = None, None, 0, 0
+            while True:
+                pr = priorities(scene, present, geometry)
+                seen = sorted(fid for fid, m in pr.items() if m["box"] is not None)
+                if not seen:
+                    break
+                image = (
+                    renderer.render(present)
+                    if image is None
+                    else renderer.render_after(image, present, removed)
+                )
+                if name == "rule":
+                    choice = min(seen, key=lambda k: (-pr[k]["score"], pr[k]["depth"], k))
+                else:
+                    boxes = np.array([pr[k]["box"] for k in seen], np.float64)
+                    _, buf = cv2.imencode(
+                        ".jpg", image, [cv2.IMWRITE_JPEG_QUALITY, scene["jpeg_quality"]]
+                    )
+                    if name == "model":
+                        scores, _ = score_encoded(ranker, buf.tobytes(), seen, boxes)
+                    else:
+                        decoded = cv2.imdecode(buf, cv2.IMREAD_COLOR)
+                        scores = fn(decoded, boxes)
+                    choice = seen[int(np.argmax(scores))]
+                blocked = pr[choice]["blocked"]
+                if name == "rule" and blocked:
+                    unavoidable += 1
+                blocked_picks += blocked
+                if step == 0 and blocked:
+                    tally[name]["first_blocked"] += 1
+                tally[name]["picks"] += 1
+                present.discard(choice)
+                removed, step = choice, step + 1
+            tally[name]["blocked"] += blocked_picks
+            tally[name]["clean"] += blocked_picks == 0
+    out = {}
+    for name, t in tally.items():
+        out[name] = {
+            "picks": t["picks"],
+            "blocked_picks": t["blocked"],
+            "blocked_pick_rate": t["blocked"] / max(1, t["picks"]),
+            "clusters_cleared_clean": t["clean"] / clusters,
+            "first_pick_blocked": t["first_blocked"] / clusters,
+        }
+    return {"model": str(model), "clusters": clusters, "seed": seed, "policies": out,
+            "rule_blocked_picks": unavoidable}  # fmt: skip
+
+
+# ------------------------------------------------------------------------------- robustness
+
+
+def robustness(model: Path, budget_name: str, paths: dict) -> dict:
+    from export.evaluate import evaluate
+
+    b = BUDGETS[budget_name]
+    root = paths["data"] / budget_name
+    test = _dataset(root, "test", b.test_clusters)
+    shifted = _dataset(root, "shifted", b.test_clusters, SynthParams(**SHIFTED))
+    rows = {}
+    for jitter in (0.0, 0.05, 0.1, 0.2):
+        rows[f"jitter {jitter:.2f}"] = evaluate(model, test, box_jitter=jitter)
+    rows["shifted"] = evaluate(model, shifted)
+    return {"model": str(model), "shifted_params": {k: list(v) for k, v in SHIFTED.items()},
+            "sets": rows}  # fmt: skip
+
+
+# ------------------------------------------------------------------------------ inpainting
+
+
+def inpainted_copy(src: Path, dst: Path) -> Path:
+    """``src`` rebuilt from its first states by inpainting, with the exact ranks kept as
+    annotator overrides (so only the images differ from the exact renders)."""
+    from export.dataset import build_states
+
+    if (dst / "dataset.json").is_file():
+        return dst
+    if dst.exists():
+        shutil.rmtree(dst)
+    doc = json.loads((src / "dataset.json").read_text())
+    dst.mkdir(parents=True)
+    for cid in doc["clusters"]:
+        ann = json.loads((src / cid / "annotations.json").read_text())
+        (dst / cid).mkdir()
+        shutil.copy(src / cid / ann["states"][0]["image"], dst / cid)
+        overrides = {
+            str(st["state"]): {f["id"]: f["rank"] for f in st["fruits"]} for st in ann["states"][1:]
+        }
+        (dst / cid / "ranks_override.json").write_text(json.dumps(overrides))
+        ann["states"] = ann["states"][:1]
+        ann.pop("scene", None)
+        (dst / cid / "annotations.json").write_text(json.dumps(ann))
+    doc["source"] = f"inpainted from {src.name}"
+    (dst / "dataset.json").write_text(json.dumps(doc, indent=1))
+    build_states(dst)
+    return dst
+
+
+def inpainting(init: Path, budget_name: str, paths: dict) -> dict:
+    """Fine-tune ``init`` on exact and on inpainted states; score both on both test kinds."""
+    from export.evaluate import evaluate
+    from export.export import export_all
+    from export.train import parse_args, train
+
+    b = BUDGETS[budget_name]
+    root = paths["data"] / budget_name
+    exact = _dataset(root, "inpaint", b.inpaint_clusters)
+    tests = {"exact": _dataset(root, "test", b.test_clusters)}
+    tests["inpainted"] = inpainted_copy(tests["exact"], root / "test-inpainted")
+    val = _dataset(root, "val", b.val_clusters)
+    trained_on = {"exact": exact, "inpainted": inpainted_copy(exact, root / "inpaint-inpainted")}
+    out = {"init": str(init), "clusters": b.inpaint_clusters, "epochs": b.inpaint_epochs,
+           "val": _describe(val), "rows": {}}  # fmt: skip
+    for kind, data in trained_on.items():
+        run = paths["runs"] / f"inpainting-{kind}"
+        args = parse_args(
+            ["--init", str(init), "--data", str(data), "--val", str(val), "--out", str(run),
+             "--epochs", str(b.inpaint_epochs), "--lr", "1e-3", "--batch-size",
+             str(b.batch_size), "--max-steps", str(b.max_steps), "--quiet"]
+        )  # fmt: skip
+        summary = train(args)
+        export_all(run / "best.pt", run / "export", None)
+        scores = {}
+        for test_kind, test in tests.items():
+            r = evaluate(run / "export" / "glseqnet.onnx", test)
+            scores[test_kind] = {"top1": r["top1"], "pmr": r["pmr"], "states": r["n_states"]}
+        out["rows"][kind] = {"train": _describe(data), "train_seconds": summary["train_seconds"],
+                             "test": scores}  # fmt: skip
+    shipped = {}
+    for test_kind, test in tests.items():
+        r = evaluate(ROOT / "weights" / "glseqnet.onnx", test)
+        shipped[test_kind] = {"top1": r["top1"], "pmr": r["pmr"], "states": r["n_states"]}
+    out["shipped"] = shipped
+    return out
+
+
+# ---------------------------------------------------------------------------------- report
+
+
+def _load(results: Path) -> tuple[dict[str, dict], dict[str, dict]]:
+    rows, extra = {}, {}
+    for path in sorted(results.glob("*.json")):
+        doc = json.loads(path.read_text())
+        (rows if "row" in doc else extra)[path.stem] = doc
+    return rows, extra
+
+
+def _f(v, spec: str = ".3f") -> str:
+    return "—" if v is None else format(v, spec)
+
+
+def _grid_table(grid: str, rows: dict[str, dict]) -> list[str]:
+    lines = [
+        "| row | global | local | loss | Top-1 | PMR | paper Top-1 | paper PMR | "
+        "ORT fp32 ms | fastest ms | GMAC | train s | epochs to best |",
+        "|" + " --- |" * 13,
+    ]
+    for row in GRIDS[grid]:
+        r = rows.get(row.name)
+        paper = PAPER.get(row.name, (None,) * 4)
+        label = row.name
+        if r is None:
+            lines.append(
+                f"| {label} | {row.global_size} | {row.local_size} | {row.loss} | not run yet "
+                f"| | {_f(paper[0])} | {_f(paper[1])} | | | | | |"
+            )
+            continue
+        lat = r.get("latency_ms") or {}
+        fast = [(v, k) for k, v in lat.items() if k not in ("source", "threads", "runs")]
+        fastest = min(fast)[0] if fast else None
+        fast_name = min(fast)[1] if fast else ""
+        lines.append(
+            f"| {label} | {row.global_size} | {row.local_size} | {row.loss} | {r['top1']:.3f} "
+            f"| {r['pmr']:.3f} | {_f(paper[0])} | {_f(paper[1])} "
+            f"| {_f(lat.get('onnxruntime'), '.2f')} "
+            f"| {_f(fastest, '.2f')} {fast_name} | {r['gmac']:.3f} | {r['train_seconds']:.0f} "
+            f"| {r['epochs_to_best']}/{r['epochs']} |"
+        )
+    return lines
+
+
+def _plot_curves(rows: dict[str, dict], names: list[str], key: str, path: Path, title: str):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    have = [n for n in names if n in rows]
+    if not have:
+        return False
+    keys = [key] if isinstance(key, str) else list(key)
+    fig, axes = plt.subplots(1, len(keys), figsize=(5 * len(keys), 3.6), squeeze=False)
+    for ax, k in zip(axes[0], keys, strict=True):
+        for n in have:
+            h = rows[n]["history"]
+            ax.plot([e["epoch"] for e in h], [e[k] for e in h], marker="o", label=n)
+        ax.set_xlabel("epoch")
+        ax.set_title(k.replace("_", " "))
+        ax.legend(fontsize=7)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return True
+
+
+def report(results: Path, out_md: Path) -> str:
+    rows, extra = _load(results)
+    figs = out_md.parent / (out_md.stem + "_figures")
+    figs.mkdir(parents=True, exist_ok=True)
+    any_row = next(iter(rows.values()), None)
+    lines = ["# Experiments on the synthetic benchmark", ""]
+    lines += [
+        "Generated by `python -m export.experiments report` from the JSON files in "
+        f"`{results.relative_to(ROOT) if results.is_relative_to(ROOT) else results}`; "
+        "each table command trains the rows it is missing and rewrites this page.",
+        "",
+    ]
+    if any_row:
+        b, d = any_row["budget"], any_row["data"]
+        lines += [
+            f"Budget `{b['name']}`: {d['train']['clusters']} training clusters "
+            f"({d['train']['states']} states, seed {d['train']['seed']}), "
+            f"{d['val']['clusters']} validation clusters ({d['val']['states']} states) to pick "
+            f"the best epoch, {b['epochs']} epochs of batch {b['batch_size']}, bf16 autocast, "
+            f"the augmentation of `export.train`. Test: {d['test']['clusters']} held-out "
+            f"clusters ({d['test']['states']} states, seed {d['test']['seed']}), scored in fp32. "
+            f"The shipped model had 2400 clusters and 14 epochs, so these rows are far less "
+            "trained than it is: compare them with each other, not with it. "
+            f"Machine: {any_row['env']['cpu']}, torch {any_row['env']['torch']}, "
+            f"{any_row['env']['threads']} threads.",
+            "",
+            "Latency: model only, one global and five local images, batch 1, median of "
+            "`python -m export.experiments latency` (2 threads); the fastest backend is "
+            "OpenVINO bf16 where installed, timed without the parity gate.",
+            "",
+        ]
+    sections = [
+        ("table1", "Table 1: loss x resolution (global = local)"),
+        ("table2", "Table 2: global resolution, local 56, RankNet"),
+        ("losses", "Losses at 56/56, with ListMLE and LambdaLoss"),
+        ("ablation", "Ablation at 56/56, RankNet"),
+    ]
+    for grid, title in sections:
+        lines += [f"## {title}", "", *_grid_table(grid, rows), ""]
+    t1 = [r.name for r in GRIDS["table1"]]
+    t2 = [r.name for r in GRIDS["table2"]]
+    pics = [
+        ("fig4_training_loss.png", t1, "train_loss", "Training loss, Table 1 rows (cf. Fig. 4)"),
+        ("fig5_validation.png", t1, ("val_top1", "val_pmr"), "Validation, Table 1 (cf. Fig. 5)"),
+        ("fig8_global_resolution.png", t2, ("val_top1", "val_pmr"),
+         "Validation, Table 2 (cf. Fig. 8)"),
+        ("losses_validation.png", [r.name for r in GRIDS["losses"]], ("val_top1", "val_pmr"),
+         "Validation, losses"),
+    ]  # fmt: skip
+    for name, names, key, title in pics:
+        if _plot_curves(rows, names, key, figs / name, title):
+            lines += [f"![{title}]({figs.name}/{name})", ""]
+    if "closedloop" in extra:
+        c = extra["closedloop"]
+        lines += [
+            "## Closed-loop picking",
+            "",
+            f"`python -m export.experiments closedloop`: {c['clusters']} scenes (seed "
+            f"{c['seed']}), each picked to the end by each policy on its own, re-rendered after "
+            f"every pick. Model: `{c['model']}`. A blocked pick takes a fruit that another "
+            "fruit still covers by at least 12 % (where a gripper collides). The rule itself "
+            f"makes {c['rule_blocked_picks']} blocked picks: those are unavoidable (every "
+            "fruit left was blocked, often by a green fruit that is never picked).",
+            "",
+            "| policy | picks | blocked picks | blocked-pick rate | clusters cleared clean | "
+            "first pick blocked |",
+            "|" + " --- |" * 6,
+        ]
+        for name, p in c["policies"].items():
+            lines.append(
+                f"| {name} | {p['picks']} | {p['blocked_picks']} | {p['blocked_pick_rate']:.3f} "
+                f"| {p['clusters_cleared_clean']:.3f} | {p['first_pick_blocked']:.3f} |"
+            )
+        lines.append("")
+    if "robustness" in extra:
+        r = extra["robustness"]
+        names = ["GL-SeqNet", *BASELINES]
+        lines += [
+            "## Robustness",
+            "",
+            f"`python -m export.experiments robustness`, model `{r['model']}`: Top-1 / PMR "
+            "with each box edge moved by up to the given fraction of the box size, and on a "
+            f"shifted test set ({', '.join(f'{k} {v}' for k, v in r['shifted_params'].items())}).",
+            "",
+            "| set | " + " | ".join(names) + " |",
+            "|" + " --- |" * (len(names) + 1),
+        ]
+        for label, s in r["sets"].items():
+            cells = [f"{s['top1']:.3f} / {s['pmr']:.3f}"]
+            cells += [f"{s['baselines'][n]['top1']:.3f} / {s['baselines'][n]['pmr']:.3f}"
+                      for n in BASELINES]  # fmt: skip
+            lines.append(f"| {label} ({s['n_states']} states) | " + " | ".join(cells) + " |")
+        lines.append("")
+    if "inpainting" in extra:
+        p = extra["inpainting"]
+        lines += [
+            "## Inpainted vs exact post-harvest states",
+            "",
+            f"`python -m export.experiments inpainting`: the shipped weights fine-tuned "
+            f"{p['epochs']} epochs on {p['clusters']} clusters (seed {SEEDS['inpaint']}), once "
+            "on exactly re-rendered states and once on states rebuilt by inpainting (exact "
+            "ranks kept), both scored on exact and on inpainted held-out states.",
+            "",
+            "| trained on | exact test Top-1 / PMR | inpainted test Top-1 / PMR |",
+            "| --- | --- | --- |",
+        ]
+        for kind, v in [("shipped model (no fine-tune)", {"test": p["shipped"]}),
+                        *[(f"{k} states", v) for k, v in p["rows"].items()]]:  # fmt: skip
+            e, i = v["test"]["exact"], v["test"]["inpainted"]
+            lines.append(
+                f"| {kind} | {e['top1']:.3f} / {e['pmr']:.3f} | {i['top1']:.3f} / {i['pmr']:.3f} |"
+            )
+        lines.append("")
+    discussion = results / "discussion.md"
+    if discussion.is_file():
+        lines += [discussion.read_text().strip(), ""]
+    text = "\n".join(lines)
+    out_md.write_text(text)
+    return text
+
+
+# ------------------------------------------------------------------------------------ main
+
+
+def _paths(budget: str, results: Path | None) -> dict:
+    base = ROOT / "runs" / "experiments" / budget
+    default = ROOT / "docs" / "results" if budget == "full" else base / "results"
+    return {
+        "data": ROOT / "data" / "experiments",
+        "runs": base,
+        "results": results or default,
+    }
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument(
+        "command",
+        choices=[*GRIDS, "closedloop", "robustness", "inpainting", "latency", "report"],
+    )
+    ap.add_argument("--budget", choices=sorted(BUDGETS), default="full")
+    ap.add_argument("--results", type=Path, default=None, help="folder of cached row results")
+    ap.add_argument("--data-root", type=Path, default=None, help="generated datasets")
+    ap.add_argument("--runs", type=Path, default=None, help="training run folders")
+    ap.add_argument("--md", type=Path, default=None, help="report path (default: results.md)")
+    ap.add_argument("--model", type=Path, default=ROOT / "weights" / "glseqnet.onnx")
+    ap.add_argument("--init", type=Path, default=ROOT / "weights" / "glseqnet.pt")
+    args = ap.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    paths = _paths(args.budget, args.results)
+    if args.data_root:
+        paths["data"] = args.data_root
+    if args.runs:
+        paths["runs"] = args.runs
+    paths["results"].mkdir(parents=True, exist_ok=True)
+    b = BUDGETS[args.budget]
+    if args.command in GRIDS:
+        run_grid(args.command, args.budget, paths)
+    elif args.command == "latency":
+        run_latency(args.budget, paths)
+    elif args.command != "report":
+        if args.command == "closedloop":
+            doc = closed_loop(args.model, b.test_clusters)
+        elif args.command == "robustness":
+            doc = robustness(args.model, args.budget, paths)
+        else:
+            doc = inpainting(args.init, args.budget, paths)
+        (paths["results"] / f"{args.command}.json").write_text(json.dumps(doc, indent=1))
+    md = args.md or (
+        ROOT / "docs" / "results.md" if args.budget == "full" else paths["results"] / "results.md"
+    )
+    report(paths["results"], md)
+    print(json.dumps({"command": args.command, "results": str(paths["results"]), "md": str(md)}))
+
+
+if __name__ == "__main__":
+    main()
