@@ -313,8 +313,8 @@ def closed_loop(model: Path, clusters: int, seed: int = SEEDS["test"]) -> dict:
 
     ranker = Ranker.from_files(model)
     policies = {"model": None, "rule": None, **BASELINES}
-    tally = {name: {"picks": 0, "blocked": 0, "clean": 0, "first_blocked": 0} for name in policies}
-    unavoidable = 0
+    keys = ("picks", "blocked", "avoidable", "clean", "first_blocked")
+    tally = {name: dict.fromkeys(keys, 0) for name in policies}
     for index in range(clusters):
         scene, _, _, geometry = make_cluster(seed, index, SynthParams())
         for name, fn in policies.items():
@@ -345,9 +345,9 @@ def closed_loop(model: Path, clusters: int, seed: int = SEEDS["test"]) -> dict:
                         scores = fn(decoded, boxes)
                     choice = seen[int(np.argmax(scores))]
                 blocked = pr[choice]["blocked"]
-                if name == "rule" and blocked:
-                    unavoidable += 1
                 blocked_picks += blocked
+                # Avoidable: a fruit nothing blocked was there to be picked instead.
+                tally[name]["avoidable"] += blocked and not all(pr[k]["blocked"] for k in seen)
                 if step == 0 and blocked:
                     tally[name]["first_blocked"] += 1
                 tally[name]["picks"] += 1
@@ -361,11 +361,11 @@ def closed_loop(model: Path, clusters: int, seed: int = SEEDS["test"]) -> dict:
             "picks": t["picks"],
             "blocked_picks": t["blocked"],
             "blocked_pick_rate": t["blocked"] / max(1, t["picks"]),
+            "avoidable_blocked_picks": t["avoidable"],
             "clusters_cleared_clean": t["clean"] / clusters,
             "first_pick_blocked": t["first_blocked"] / clusters,
         }
-    return {"model": str(model), "clusters": clusters, "seed": seed, "policies": out,
-            "rule_blocked_picks": unavoidable}  # fmt: skip
+    return {"model": str(model), "clusters": clusters, "seed": seed, "policies": out}
 
 
 # ------------------------------------------------------------------------------- robustness
@@ -417,6 +417,40 @@ def inpainted_copy(src: Path, dst: Path) -> Path:
     return dst
 
 
+def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) -> dict:
+    """Top-1 / PMR when each state is made as a harvest without a new image makes it: the
+    first state's image with every harvested fruit removed by ``service.inpaint`` at each
+    ``max_hole_px`` (None: full resolution), boxes as annotated in the first state."""
+    from export.metrics import ranking_metrics
+    from service.inpaint import remove_fruit
+    from service.ranker import Ranker
+
+    ranker = Ranker.from_files(model)
+    doc = json.loads((test / "dataset.json").read_text())
+    out = {}
+    for hole in holes:
+        pairs = []
+        for cid in doc["clusters"]:
+            ann = json.loads((test / cid / "annotations.json").read_text())
+            image = cv2.imread(str(test / cid / ann["states"][0]["image"]), cv2.IMREAD_COLOR)
+            first = {f["id"]: f["box"] for f in ann["states"][0]["fruits"]}
+            for k, st in enumerate(ann["states"]):
+                if k > 0:
+                    picked = first[ann["states"][k - 1]["harvested"]]
+                    image = remove_fruit(image, picked, max_hole_px=hole)
+                boxes = np.array([first[f["id"]] for f in st["fruits"]], np.float64)
+                pairs.append(
+                    (ranker.score(image, boxes), np.array([f["rank"] for f in st["fruits"]]))
+                )
+        m = ranking_metrics(pairs)
+        out["full" if hole is None else str(hole)] = {
+            "top1": m["top1"],
+            "pmr": m["pmr"],
+            "states": m["n"],
+        }
+    return out
+
+
 def inpainting(init: Path, budget_name: str, paths: dict) -> dict:
     """Fine-tune ``init`` on exact and on inpainted states; score both on both test kinds."""
     from export.evaluate import evaluate
@@ -452,6 +486,9 @@ def inpainting(init: Path, budget_name: str, paths: dict) -> dict:
         r = evaluate(ROOT / "weights" / "glseqnet.onnx", test)
         shipped[test_kind] = {"top1": r["top1"], "pmr": r["pmr"], "states": r["n_states"]}
     out["shipped"] = shipped
+    out["service_max_hole_px"] = service_inpaint_scores(
+        ROOT / "weights" / "glseqnet.onnx", tests["exact"]
+    )
     return out
 
 
@@ -585,17 +622,18 @@ def report(results: Path, out_md: Path) -> str:
             f"`python -m export.experiments closedloop`: {c['clusters']} scenes (seed "
             f"{c['seed']}), each picked to the end by each policy on its own, re-rendered after "
             f"every pick. Model: `{c['model']}`. A blocked pick takes a fruit that another "
-            "fruit still covers by at least 12 % (where a gripper collides). The rule itself "
-            f"makes {c['rule_blocked_picks']} blocked picks: those are unavoidable (every "
-            "fruit left was blocked, often by a green fruit that is never picked).",
+            "fruit still covers by at least 12 % (where a gripper collides); it is avoidable "
+            "when a free fruit was there to pick instead. When every fruit left is blocked "
+            "(often by a green fruit, never picked), any policy must make a blocked pick.",
             "",
-            "| policy | picks | blocked picks | blocked-pick rate | clusters cleared clean | "
-            "first pick blocked |",
-            "|" + " --- |" * 6,
+            "| policy | picks | blocked picks | of them avoidable | blocked-pick rate "
+            "| clusters cleared clean | first pick blocked |",
+            "|" + " --- |" * 7,
         ]
         for name, p in c["policies"].items():
             lines.append(
-                f"| {name} | {p['picks']} | {p['blocked_picks']} | {p['blocked_pick_rate']:.3f} "
+                f"| {name} | {p['picks']} | {p['blocked_picks']} "
+                f"| {p['avoidable_blocked_picks']} | {p['blocked_pick_rate']:.3f} "
                 f"| {p['clusters_cleared_clean']:.3f} | {p['first_pick_blocked']:.3f} |"
             )
         lines.append("")
@@ -638,6 +676,18 @@ def report(results: Path, out_md: Path) -> str:
                 f"| {kind} | {e['top1']:.3f} / {e['pmr']:.3f} | {i['top1']:.3f} / {i['pmr']:.3f} |"
             )
         lines.append("")
+        if "service_max_hole_px" in p:
+            lines += [
+                "The service's harvest without a new image fills holes wider than "
+                "`service.inpaint.MAX_HOLE_PX` at reduced scale, which is faster. The shipped "
+                "model on the held-out states made that way, by hole width:",
+                "",
+                "| max hole px | Top-1 | PMR |",
+                "| --- | --- | --- |",
+            ]
+            for hole, v in p["service_max_hole_px"].items():
+                lines.append(f"| {hole} | {v['top1']:.3f} | {v['pmr']:.3f} |")
+            lines.append("")
     discussion = results / "discussion.md"
     if discussion.is_file():
         lines += [discussion.read_text().strip(), ""]

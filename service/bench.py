@@ -32,6 +32,8 @@ from pathlib import Path
 
 import numpy as np
 
+from service import loadgen
+from service.backends import OnnxRuntimeBackend
 from service.config import REPO_WEIGHTS
 from service.ranker import ModelCard, load_backend
 
@@ -133,8 +135,17 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     if importlib.util.find_spec("torch") is not None:
         rates["bf16"] = matmul_gflops("bf16", threads)
     results = {}
-    for name, path in installed_backends(weights).items():
-        backend = load_backend(name, path, threads)
+    backends = {
+        name: (lambda n=name, p=path: load_backend(n, p, threads))
+        for name, path in installed_backends(weights).items()
+    }
+    # onnxruntime with spinning worker threads: faster alone, slower inside the server,
+    # where the spinning takes the cores the HTTP stack needs (GLSEQ_SPIN_WAIT, default off).
+    backends["onnxruntime-spin"] = lambda: OnnxRuntimeBackend(
+        weights / "glseqnet.onnx", intra_threads=threads, spin_wait=True
+    )
+    for name, make in backends.items():
+        backend = make()
         samples = time_backend(backend, inputs, plan.model_runs, plan.model_warmup)
         stats = {**summarize(samples), "_samples": samples}
         precision = "bf16" if name.endswith("bf16") else "fp32"
@@ -157,9 +168,8 @@ def free_port() -> int:
 
 
 def start_server(port: int, env: dict) -> tuple[subprocess.Popen, float]:
-    import httpx
-
     t0 = time.perf_counter()
+    url = f"http://127.0.0.1:{port}"
     proc = subprocess.Popen(
         [sys.executable, "-m", "service", "--port", str(port), "--log-level", "warning"],
         cwd=ROOT,
@@ -168,8 +178,8 @@ def start_server(port: int, env: dict) -> tuple[subprocess.Popen, float]:
     while True:
         if proc.poll() is not None:
             raise RuntimeError(f"server exited with {proc.returncode}")
-        with contextlib.suppress(httpx.HTTPError):
-            if httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=1).status_code == 200:
+        with contextlib.suppress(loadgen.LoadError), loadgen.Client(url, timeout=1) as client:
+            if client.get("/readyz").status_code == 200:
                 return proc, time.perf_counter() - t0
         if time.perf_counter() - t0 > 120:
             proc.kill()
@@ -230,10 +240,19 @@ def parse_server_timing(header: str | None) -> dict[str, float]:
 class Load:
     """One kind of request: call(client, k) sends request number k and returns the response."""
 
-    def __init__(self, url: str, clusters: list[dict], kind: str):
+    def __init__(self, url: str, clusters: list[dict], kind: str, client: str = "light"):
         self.url = url
         self.clusters = clusters
         self.kind = kind
+        self.client_kind = client
+
+    def client(self):
+        """A new connection of the chosen client kind (see ``service.loadgen``)."""
+        if self.client_kind == "httpx":
+            import httpx
+
+            return httpx.Client(base_url=self.url, timeout=30)
+        return loadgen.Client(self.url, timeout=30)
 
     def rank(self, client, k: int):
         st = self.clusters[k % len(self.clusters)]["states"][0 if k % 3 else -1]
@@ -303,12 +322,14 @@ class Tally:
 
     def send(self, send, since: float) -> None:
         """Sends one request; its latency counts from ``since`` (a perf_counter time)."""
-        import httpx
-
         try:
             r = send()
             status = r.status_code
-        except httpx.HTTPError:
+        except (loadgen.LoadError, OSError):
+            r, status = None, "exception"
+        except Exception as exc:  # httpx's errors, when --client httpx
+            if type(exc).__module__.split(".")[0] != "httpx":
+                raise
             r, status = None, "exception"
         ms = (time.perf_counter() - since) * 1e3
         with self.lock:
@@ -340,14 +361,12 @@ def run_threads(target, n: int) -> None:
 
 def run_closed(load: Load, concurrency: int, total: int) -> dict:
     """``concurrency`` senders, each sending its next request when the last one answered."""
-    import httpx
-
     tally = Tally()
     counter = iter(range(total))
 
     def loop(seed: int):
         worker = Worker(load, seed * 7919)
-        with httpx.Client(base_url=load.url, timeout=30) as client:
+        with load.client() as client:
             while True:
                 with tally.lock:
                     if next(counter, None) is None:
@@ -362,14 +381,12 @@ def run_closed(load: Load, concurrency: int, total: int) -> dict:
 
 def run_open(load: Load, rate: float, seconds: float) -> dict:
     """Requests sent on a fixed schedule; latency counts from the scheduled time."""
-    import httpx
-
     n = max(1, int(rate * seconds))
     tally = Tally()
     pool_size = 16
     # Clients are made (and connected) before the clock starts: a sender's own set-up is not
     # the server's latency.
-    clients = [httpx.Client(base_url=load.url, timeout=30) for _ in range(pool_size)]
+    clients = [load.client() for _ in range(pool_size)]
     for c in clients:
         c.get("/healthz")
     start = time.perf_counter() + 0.2
@@ -393,10 +410,10 @@ def stage_medians(stages: list[dict]) -> dict:
     return {k: statistics.median(s[k] for s in stages if k in s) for k in keys}
 
 
-def bench_http(url: str, clusters: list[dict], plan: Plan) -> dict:
+def bench_http(url: str, clusters: list[dict], plan: Plan, client: str = "light") -> dict:
     out = {}
     for kind in ("rank", "harvest", "harvest_image"):
-        load = Load(url, clusters, kind)
+        load = Load(url, clusters, kind, client)
         run_closed(load, 1, max(4, plan.http_requests // 8))  # warm-up, not reported
         rows = {f"c{c}": run_closed(load, c, plan.http_requests) for c in plan.concurrency}
         rows["open"] = run_open(load, plan.open_rate, plan.open_seconds)
@@ -404,19 +421,18 @@ def bench_http(url: str, clusters: list[dict], plan: Plan) -> dict:
     return out
 
 
-def first_request_ms(url: str, clusters: list[dict]) -> float:
-    import httpx
-
-    with httpx.Client(base_url=url, timeout=30) as client:
+def first_request_ms(url: str, clusters: list[dict], client: str = "light") -> float:
+    load = Load(url, clusters, "rank", client)
+    with load.client() as c:
         t0 = time.perf_counter()
-        Load(url, clusters, "rank").rank(client, 0).raise_for_status()
+        load.rank(c, 0).raise_for_status()
         return (time.perf_counter() - t0) * 1e3
 
 
 # -------------------------------------------------------------------------------- report
 
 
-def environment(threads: int) -> dict:
+def environment(threads: int, client: str = "light") -> dict:
     cpu = platform.processor()
     with contextlib.suppress(OSError):
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -441,6 +457,7 @@ def environment(threads: int) -> dict:
         "python": platform.python_version(),
         "versions": versions,
         "model_threads": threads,
+        "load_client": client,
         "server_env": {k: v for k, v in os.environ.items() if k.startswith("GLSEQ_")},
     }
 
@@ -520,6 +537,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--weights", type=Path, default=REPO_WEIGHTS)
     ap.add_argument("--data", type=Path, default=None, help="dataset (default: generated)")
     ap.add_argument("--threads", type=int, default=1, help="model-only intra-op threads")
+    ap.add_argument(
+        "--client",
+        choices=["light", "httpx"],
+        default="light",
+        help="load generator's HTTP client (light: service.loadgen, less CPU per request)",
+    )
     args = ap.parse_args(argv)
     plan = QUICK if args.quick else FULL
     model, floor = bench_model(args.weights, plan, args.threads)
@@ -538,8 +561,8 @@ def main(argv: list[str] | None = None) -> int:
         else:
             url, cold = args.url, float("nan")
         try:
-            first = first_request_ms(url, clusters)
-            http = bench_http(url, clusters, plan)
+            first = first_request_ms(url, clusters, args.client)
+            http = bench_http(url, clusters, plan, args.client)
         finally:
             if proc is not None:
                 proc.terminate()
@@ -547,7 +570,7 @@ def main(argv: list[str] | None = None) -> int:
     rep = {
         "target_ms": TARGET_MS,
         "quick": args.quick,
-        "environment": environment(args.threads),
+        "environment": environment(args.threads, args.client),
         "floor": floor,
         "model": model,
         "http": http,

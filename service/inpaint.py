@@ -13,7 +13,7 @@ INPAINT_RADIUS = 5  # pixels of neighbourhood OpenCV's Telea method looks at
 DILATE = 0.12  # the ellipse in the box is grown by this fraction to cover the fruit's rim
 # Telea's cost grows with the hole's area: holes wider than this are filled at reduced scale
 # (the filled pixels are smooth anyway) and only the masked pixels are pasted back.
-MAX_HOLE_PX = 48
+MAX_HOLE_PX = 24
 
 
 def fruit_mask(shape: tuple[int, int], box, polygon=None, dilate: float = DILATE) -> np.ndarray:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import time
 from typing import Annotated, Literal
 
@@ -32,6 +33,15 @@ def server_timing(timing: dict) -> str:
     return ", ".join(f"{k};dur={v:.3f}" for k, v in timing.items())
 
 
+def json_answer(payload: dict, status: int = 200, timing: dict | None = None) -> Response:
+    """The answer, serialized once. ``payload`` is built to the route's response model (the
+    OpenAPI schema, which the schemathesis test holds every answer to); re-validating it
+    through FastAPI cost about 0.3 ms a request."""
+    headers = {"Server-Timing": server_timing(timing)} if timing else None
+    body = json.dumps(payload, separators=(",", ":"), allow_nan=False).encode()
+    return Response(body, status_code=status, media_type="application/json", headers=headers)
+
+
 @router.post(
     "/rank",
     response_model=RankResponse,
@@ -41,7 +51,6 @@ def server_timing(timing: dict) -> str:
 )
 async def rank(
     request: Request,
-    response: Response,
     picker: PickerDep,
     settings: SettingsDep,
     metrics: MetricsDep,
@@ -60,5 +69,4 @@ async def rank(
     if render == "png":
         image = await run_in_threadpool(draw_ranking, ranked.image, out["fruits"], ranked.scale)
         return Response(png_bytes(image), media_type="image/png", headers={"Server-Timing": timing})
-    response.headers["Server-Timing"] = timing
-    return out
+    return json_answer(out, timing=out["timing_ms"])

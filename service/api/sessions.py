@@ -8,7 +8,7 @@ from fastapi import APIRouter, Request, Response
 from starlette.concurrency import run_in_threadpool
 
 from service.api.openapi import HARVEST_BODY, RANK_BODY
-from service.api.rank import server_timing
+from service.api.rank import json_answer
 from service.deps import MetricsDep, PickerDep, SettingsDep
 from service.requests import harvest_fields, read_cluster
 from service.schemas import Problem, SessionState
@@ -19,11 +19,10 @@ NOT_FOUND = {404: {"model": Problem}}
 INPUT_ERRORS = {413: {"model": Problem}, 415: {"model": Problem}, 422: {"model": Problem}}
 
 
-def _timed(response: Response, state: dict, metrics) -> dict:
+def _timed(state: dict, metrics, status: int = 200) -> Response:
     if state.get("timing_ms"):
-        response.headers["Server-Timing"] = server_timing(state["timing_ms"])
         metrics.observe_timing(state["timing_ms"])
-    return state
+    return json_answer(state, status, state.get("timing_ms"))
 
 
 @router.post(
@@ -36,17 +35,16 @@ def _timed(response: Response, state: dict, metrics) -> dict:
 )
 async def open_session(
     request: Request,
-    response: Response,
     picker: PickerDep,
     settings: SettingsDep,
     metrics: MetricsDep,
-) -> dict:
+) -> Response:
     """Open a picking session for one cluster (same input as /rank), at step 0."""
     t0 = time.perf_counter()
     cluster = await read_cluster(request, settings.max_fruits, settings.max_image_bytes)
     state = await run_in_threadpool(picker.open, cluster, t0)
     metrics.sessions.set(picker.store.count_live())
-    return _timed(response, state, metrics)
+    return _timed(state, metrics, 201)
 
 
 @router.get(
@@ -78,11 +76,10 @@ async def delete_session(session_id: str, picker: PickerDep, metrics: MetricsDep
 async def harvest(
     session_id: str,
     request: Request,
-    response: Response,
     picker: PickerDep,
     settings: SettingsDep,
     metrics: MetricsDep,
-) -> dict:
+) -> Response:
     """Report a pick (or a failed pick) for `step`, optionally with a new image; re-rank."""
     t0 = time.perf_counter()
     cluster = await read_cluster(
@@ -98,4 +95,4 @@ async def harvest(
     state = await run_in_threadpool(
         picker.harvest, session_id, fruit_id, step, outcome, cluster, t0
     )
-    return _timed(response, state, metrics)
+    return _timed(state, metrics)
