@@ -89,7 +89,12 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--data", type=Path, required=True)
     ap.add_argument("--box-jitter", type=float, default=0.0)
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--backend", choices=["onnxruntime", "torchscript"], default=None)
+    ap.add_argument(
+        "--backend",
+        choices=["onnxruntime", "onnxruntime-int8", "torchscript", "openvino", "openvino-bf16"],
+        default=None,
+        help="default: onnxruntime for .onnx, torchscript for .ts",
+    )
     args = ap.parse_args(argv)
     result = evaluate(args.model, args.data, args.box_jitter, args.seed, args.backend)
     print(format_table(result))

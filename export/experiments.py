@@ -77,13 +77,15 @@ BUDGETS = {
         3,
         4,
         epochs=1,
-        batch_size=8,
+        batch_size=4,
         max_steps=2,
         latency_runs=10,
         inpaint_clusters=4,
         inpaint_epochs=1,
     ),
-    # One working session on a 2-core CPU with bf16, except the 224x224-local rows.
+    # On a 2-core CPU with bf16: a 56/56 row trains in about 2-5 min, 112/56 in 4, 224/56 in
+    # 12, 112/112 in 15 and 224/224 in about 75 (24x the 112/56 cost per state): all but the
+    # three 224/224 rows fit one working session; those take another session or a GPU.
     "full": Budget(400, 60, 150, epochs=5, batch_size=32),
 }
 

@@ -34,7 +34,7 @@ from service.backends import (
     TorchScriptBackend,
 )
 from service.preprocess import PreprocessConfig, prepare
-from service.ranker import REDUCED_PRECISION, load_backend
+from service.ranker import REDUCED_PRECISION, int8_path, load_backend
 
 log = logging.getLogger(__name__)
 
@@ -175,7 +175,9 @@ def parity_check(
     return report
 
 
-def precision_gates(onnx_path: Path, pcfg: PreprocessConfig, data: Path) -> dict:
+def precision_gates(
+    onnx_path: Path, pcfg: PreprocessConfig, data: Path, kinds=REDUCED_PRECISION
+) -> dict:
     """Each reduced-precision backend against fp32 onnxruntime on every state of ``data``."""
     import cv2
 
@@ -188,7 +190,7 @@ def precision_gates(onnx_path: Path, pcfg: PreprocessConfig, data: Path) -> dict
     ref = [ref_backend.run(*x)[0] for x in inputs]
     ref_m = ranking_metrics((s, st.ranks) for s, st in zip(ref, states, strict=True))
     out = {}
-    for kind in REDUCED_PRECISION:
+    for kind in kinds:
         try:
             backend = load_backend(kind, onnx_path)
         except BackendError as exc:
@@ -219,6 +221,14 @@ def precision_gates(onnx_path: Path, pcfg: PreprocessConfig, data: Path) -> dict
     return out
 
 
+def _training_data(ckpt: dict) -> Path | None:
+    """The checkpoint's (first) training dataset, when it is still on this machine."""
+    train = ckpt.get("train_data")
+    train = train[0] if isinstance(train, list) and train else train
+    path = Path(train["path"]) if isinstance(train, dict) and train.get("path") else None
+    return path if path is not None and (path / "dataset.json").is_file() else None
+
+
 def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-4) -> dict:
     """Writes the artifacts and model.json; returns the model card."""
     model, pcfg, ckpt = load_checkpoint(checkpoint)
@@ -231,10 +241,21 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
         candidate = Path(ckpt["val_data"]["path"])
         data = candidate if (candidate / "dataset.json").is_file() else None
     report = parity_check(model, pcfg, ts_path, onnx_path, data, atol)
+    calibration = _training_data(ckpt) or data
+    quantization = None
+    if calibration is not None:
+        from export.quantize import calibration_inputs, quantize
+
+        inputs = calibration_inputs(calibration, pcfg)
+        quantize(onnx_path, int8_path(onnx_path), inputs)
+        quantization = {"calibration": str(calibration), "states": len(inputs)}
     gates = precision_gates(onnx_path, pcfg, data) if data is not None else {}
     pt_path = out / f"{MODEL_NAME}.pt"  # the weights alone, to fine-tune from (--init)
     save_checkpoint(pt_path, model, pcfg, {"loss": ckpt.get("loss"), "val": ckpt.get("val")})
-    digests = {p.name: sha256(p) for p in (ts_path, onnx_path, pt_path)}
+    files = [ts_path, onnx_path, pt_path]
+    if quantization is not None:
+        files.append(int8_path(onnx_path))
+    digests = {p.name: sha256(p) for p in files}
     g, loc = pcfg.global_size, pcfg.local_size
     card = {
         "name": MODEL_NAME,
@@ -272,7 +293,9 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
             "onnx": onnx_path.name,
             "torchscript": ts_path.name,
             "checkpoint": pt_path.name,
+            **({"onnx_int8": int8_path(onnx_path).name} if quantization else {}),
         },
+        "quantization": quantization,
         "sha256": digests,
         "parity": report.to_dict(),
         "precision_gates": gates,

@@ -35,7 +35,7 @@ import numpy as np
 from service import loadgen
 from service.backends import OnnxRuntimeBackend
 from service.config import REPO_WEIGHTS
-from service.ranker import ModelCard, load_backend
+from service.ranker import ModelCard, int8_path, load_backend
 
 TARGET_MS = 22.6  # the paper's time per inference on a desktop GPU
 ROOT = Path(__file__).resolve().parent.parent
@@ -78,6 +78,8 @@ def installed_backends(weights: Path) -> dict[str, Path]:
     found = {"onnxruntime": weights / "glseqnet.onnx"}
     if importlib.util.find_spec("torch") is not None:
         found["torchscript"] = weights / "glseqnet.ts"
+    if int8_path(found["onnxruntime"]).is_file():  # load_backend finds it from the fp32 path
+        found["onnxruntime-int8"] = found["onnxruntime"]
     if importlib.util.find_spec("openvino") is not None:
         found["openvino"] = found["openvino-bf16"] = weights / "glseqnet.onnx"
     return {k: p for k, p in found.items() if p.is_file()}
@@ -148,7 +150,8 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
         backend = make()
         samples = time_backend(backend, inputs, plan.model_runs, plan.model_warmup)
         stats = {**summarize(samples), "_samples": samples}
-        precision = "bf16" if name.endswith("bf16") else "fp32"
+        # No int8 floor: the matrix-multiply rate is measured for fp32 and bf16 only.
+        precision = name.rsplit("-", 1)[-1] if name.endswith(("bf16", "int8")) else "fp32"
         if gmac and precision in rates:
             stats["floor_ms"] = 2 * gmac / rates[precision] * 1e3  # 2 FLOP per MAC
             stats["floor_ratio"] = stats["p50_ms"] / stats["floor_ms"]

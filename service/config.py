@@ -17,8 +17,12 @@ class Settings(BaseSettings):
 
     model_path: Path = Field(REPO_WEIGHTS / "glseqnet.onnx", description="ONNX or TorchScript file")
     model_card: Path | None = Field(None, description="model.json (default: beside the model)")
-    backend: Literal["onnxruntime", "torchscript", "openvino", "openvino-bf16", "auto"] = Field(
-        "onnxruntime", description="auto: the fastest installed backend that passed parity"
+    backend: Literal[
+        "onnxruntime", "onnxruntime-int8", "torchscript", "openvino", "openvino-bf16", "auto"
+    ] = Field(
+        "auto",
+        description="auto: the fastest installed backend among fp32 onnxruntime and those "
+        "that passed the export's parity gate (model.json)",
     )
     # Two: measured on the 2-core box, one inference at a time (the ranker's lock) on both
     # cores beat one core per inference at concurrency 1 and matched it at 4 (README, Latency).

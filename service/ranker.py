@@ -21,7 +21,14 @@ from service.imageio import check_image, decode_checked, reduction
 from service.preprocess import PreprocessConfig, prepare
 from service.requests import Fruit, clip_to_image
 
-REDUCED_PRECISION = ("openvino-bf16",)  # used only after passing the export's parity gate
+# Used only after passing the export's parity gate against fp32 onnxruntime.
+REDUCED_PRECISION = ("openvino-bf16", "onnxruntime-int8")
+
+
+def int8_path(onnx_path: str | Path) -> Path:
+    """Where the int8 (QDQ) model of an fp32 ONNX file lives: beside it, ``-int8`` added."""
+    p = Path(onnx_path)
+    return p.with_name(f"{p.stem}-int8{p.suffix}")
 
 
 class ModelCardError(ValueError):
@@ -59,6 +66,13 @@ def load_backend(kind: str, model_path: str | Path, threads: int = 0) -> Backend
         return OnnxRuntimeBackend(model_path, intra_threads=threads)
     if kind == "torchscript":
         return TorchScriptBackend(model_path, threads=threads)
+    if kind == "onnxruntime-int8":
+        path = int8_path(model_path)
+        if not path.is_file():
+            raise BackendError(f"no int8 model {path} (python -m export.quantize makes it)")
+        backend = OnnxRuntimeBackend(path, intra_threads=threads)
+        backend.name = kind
+        return backend
     if kind == "openvino":
         return OpenVinoBackend(model_path, "f32", threads)
     if kind == "openvino-bf16":

@@ -41,6 +41,7 @@ def clusters(tmp_path_factory):
 
 
 def make_settings(**kw) -> Settings:
+    kw.setdefault("backend", "onnxruntime")  # the fp32 reference the scores are checked against
     return Settings(model_path=WEIGHTS / "glseqnet.onnx", session_db=":memory:", **kw)
 
 

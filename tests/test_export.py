@@ -36,14 +36,20 @@ def test_model_card_describes_preprocess_inputs_and_digests(exported_weights):
     assert [o["name"] for o in card["outputs"]] == ["scores"]
     assert card["parity"]["passed"] is True
     assert card["parity"]["cases"] > 5  # random cases plus the dataset's real states
-    assert set(card["sha256"]) == {"glseqnet.ts", "glseqnet.onnx", "glseqnet.pt"}
+    files = {"glseqnet.ts", "glseqnet.onnx", "glseqnet.pt", "glseqnet-int8.onnx"}
+    assert set(card["sha256"]) == files
     for name, digest in card["sha256"].items():
         assert hashlib.sha256((exported_weights / name).read_bytes()).hexdigest() == digest
     assert card["artifacts"] == {
         "onnx": "glseqnet.onnx",
         "torchscript": "glseqnet.ts",
         "checkpoint": "glseqnet.pt",
+        "onnx_int8": "glseqnet-int8.onnx",
     }
+    # The int8 model was calibrated and then held to the same gate as every reduced precision.
+    assert card["quantization"]["states"] > 0
+    gate = card["precision_gates"]["onnxruntime-int8"]
+    assert gate["installed"] and gate["states"] > 0 and 0.0 <= gate["top1_agreement"] <= 1.0
     assert card["version"].endswith("+" + card["sha256"]["glseqnet.onnx"][:8])
 
 

@@ -1,0 +1,125 @@
+"""Static int8 (QDQ) quantization of the ONNX model, gated against fp32 like every reduced
+precision backend.
+
+    python -m export.quantize --model weights/glseqnet.onnx --data data/val \
+        --calibration-data data/train [--card]
+
+Calibrates on the first ``--calibration`` states of ``--calibration-data`` (the service's own
+preprocessing), writes the QDQ model beside the fp32 one (``glseqnet-int8.onnx``, where the
+``onnxruntime-int8`` backend looks for it), runs the export's parity gate on every state of
+``--data`` and times both models on the paper's input (one 112 global, five 56 local, batch
+1). ``--card`` records the file, its digest and the gate in ``model.json``, so that
+``GLSEQ_BACKEND=auto`` may choose it. ``python -m export.export`` does the same on every
+export. The last line printed is one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from export.dataset import load_states
+from service.backends import OnnxRuntimeBackend
+from service.bench import time_backend
+from service.preprocess import PreprocessConfig, prepare
+from service.ranker import int8_path
+
+CALIBRATION_STATES = 200
+
+
+def calibration_inputs(data: Path, pcfg: PreprocessConfig, n: int = CALIBRATION_STATES) -> list:
+    """Model inputs (global, local, mask) of the first ``n`` states of ``data``."""
+    out = []
+    for st in load_states(data)[:n]:
+        g, loc = prepare(cv2.imread(str(st.image)), st.boxes, pcfg)
+        out.append((g, loc, np.ones((1, loc.shape[1]), np.float32)))
+    return out
+
+
+def quantize(model: Path, out: Path, inputs: list) -> None:
+    """QDQ int8: per-channel signed weights, unsigned activations calibrated on ``inputs``."""
+    from onnxruntime.quantization import (
+        CalibrationDataReader,
+        QuantFormat,
+        QuantType,
+        quantize_static,
+    )
+    from onnxruntime.quantization.shape_inference import quant_pre_process
+
+    class Reader(CalibrationDataReader):
+        def __init__(self):
+            self.it = iter(inputs)
+
+        def get_next(self):
+            x = next(self.it, None)
+            return None if x is None else {"global": x[0], "local": x[1], "mask": x[2]}
+
+    out.parent.mkdir(parents=True, exist_ok=True)
+    pre = out.with_name(out.stem + ".pre.onnx")
+    quant_pre_process(str(model), str(pre))
+    try:
+        quantize_static(
+            str(pre),
+            str(out),
+            Reader(),
+            quant_format=QuantFormat.QDQ,
+            activation_type=QuantType.QUInt8,
+            weight_type=QuantType.QInt8,
+            per_channel=True,
+        )
+    finally:
+        pre.unlink(missing_ok=True)
+
+
+def main(argv: list[str] | None = None) -> None:
+    from export.export import precision_gates, sha256
+
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--model", type=Path, default=Path("weights/glseqnet.onnx"))
+    ap.add_argument("--data", type=Path, required=True, help="states the gate runs on")
+    ap.add_argument("--calibration-data", type=Path, default=None, help="default: --data")
+    ap.add_argument("--calibration", type=int, default=CALIBRATION_STATES)
+    ap.add_argument("--card", action="store_true", help="record the int8 model in model.json")
+    ap.add_argument("--runs", type=int, default=300)
+    ap.add_argument("--threads", type=int, default=2)
+    args = ap.parse_args(argv)
+    card_path = args.model.parent / "model.json"
+    pcfg = PreprocessConfig.from_model_json(card_path)
+    calibration = args.calibration_data or args.data
+    inputs = calibration_inputs(calibration, pcfg, args.calibration)
+    out = int8_path(args.model)
+    quantize(args.model, out, inputs)
+    gate = precision_gates(args.model, pcfg, args.data, ("onnxruntime-int8",))["onnxruntime-int8"]
+    rng = np.random.default_rng(0)
+    g, loc = pcfg.global_size, pcfg.local_size
+    paper = (
+        rng.standard_normal((1, 3, g, g), np.float32),
+        rng.standard_normal((1, 5, 3, loc, loc), np.float32),
+        np.ones((1, 5), np.float32),
+    )
+    report = {"model": str(args.model), "int8": str(out), "threads": args.threads, "gate": gate}
+    for name, path in (("fp32", args.model), ("int8", out)):
+        backend = OnnxRuntimeBackend(path, intra_threads=args.threads)
+        report[f"{name}_p50_ms"] = float(np.median(time_backend(backend, paper, args.runs, 30)))
+    if args.card:
+        card = json.loads(card_path.read_text())
+        card["artifacts"]["onnx_int8"] = out.name
+        card["sha256"][out.name] = sha256(out)
+        card["quantization"] = {"calibration": str(calibration), "states": len(inputs)}
+        card.setdefault("precision_gates", {})["onnxruntime-int8"] = gate
+        card_path.write_text(json.dumps(card, indent=1) + "\n")
+    print(
+        f"fp32 {report['fp32_p50_ms']:.2f} ms, int8 {report['int8_p50_ms']:.2f} ms; gate "
+        f"{'passed' if gate['passed'] else 'FAILED'}: first choice as fp32 on "
+        f"{gate['top1_agreement']:.3f} of {gate['states']} states, Top-1 {gate['top1']:.3f} "
+        f"(fp32 {gate['top1_fp32']:.3f}), PMR {gate['pmr']:.3f} (fp32 {gate['pmr_fp32']:.3f})"
+    )
+    print(json.dumps(report))
+
+
+if __name__ == "__main__":
+    main()
