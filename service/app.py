@@ -159,6 +159,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @asynccontextmanager
     async def lifespan(app: FastAPI):
         s = app.dependency_overrides.get(get_settings, get_settings)()
+        app.state.settings = s
         ranker = Ranker.from_files(s.model_path, s.card_path, s.backend, s.intra_threads)
         ranker.warm_up(s.warmup_runs)
         store = SessionStore(s.session_db, s.session_ttl_s, s.max_sessions, s.session_sync)

@@ -413,13 +413,45 @@ def stage_medians(stages: list[dict]) -> dict:
     return {k: statistics.median(s[k] for s in stages if k in s) for k in keys}
 
 
-def bench_http(url: str, clusters: list[dict], plan: Plan, client: str = "light") -> dict:
+def process_cpu_s(pid: int) -> float | None:
+    """User + system CPU seconds of a process and its threads (Linux /proc), or None."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+def with_cpu(run, server_pid: int | None) -> dict:
+    """``run()``'s report plus the CPU each request cost the server and the load generator:
+    with C cores, no loop can go past C / (server + client CPU) requests per second."""
+    s0 = process_cpu_s(server_pid) if server_pid else None
+    c0 = time.process_time()
+    row = run()
+    n = max(1, len(row["_samples"]) + row["errors"])
+    row["client_cpu_ms_per_request"] = (time.process_time() - c0) * 1e3 / n
+    s1 = process_cpu_s(server_pid) if server_pid else None
+    if s0 is not None and s1 is not None:
+        row["server_cpu_ms_per_request"] = (s1 - s0) * 1e3 / n
+    return row
+
+
+def bench_http(
+    url: str, clusters: list[dict], plan: Plan, client: str = "light", server_pid=None
+) -> dict:
     out = {}
     for kind in ("rank", "harvest", "harvest_image"):
         load = Load(url, clusters, kind, client)
         run_closed(load, 1, max(4, plan.http_requests // 8))  # warm-up, not reported
-        rows = {f"c{c}": run_closed(load, c, plan.http_requests) for c in plan.concurrency}
-        rows["open"] = run_open(load, plan.open_rate, plan.open_seconds)
+        rows = {
+            f"c{c}": with_cpu(
+                lambda c=c, load=load: run_closed(load, c, plan.http_requests), server_pid
+            )
+            for c in plan.concurrency
+        }
+        rows["open"] = with_cpu(
+            lambda load=load: run_open(load, plan.open_rate, plan.open_seconds), server_pid
+        )
         out[kind] = rows
     return out
 
@@ -493,6 +525,12 @@ def format_report(rep: dict) -> str:
                 f"{s.get('p90_ms', float('nan')):>8.2f}{s.get('p99_ms', float('nan')):>8.2f}"
                 f"{s.get('max_ms', float('nan')):>8.2f}{s['rps']:>8.1f}{s['errors']:>5}  "
                 f"{verdict(s.get('p50_ms'))}"
+                + (
+                    f"  cpu/request: server {s['server_cpu_ms_per_request']:.1f} ms, "
+                    f"client {s['client_cpu_ms_per_request']:.1f} ms"
+                    if "server_cpu_ms_per_request" in s
+                    else ""
+                )
             )
     lines.append(
         f"cold start {rep['cold_start_s']:.2f} s to /readyz, first /rank "
@@ -565,7 +603,7 @@ def main(argv: list[str] | None = None) -> int:
             url, cold = args.url, float("nan")
         try:
             first = first_request_ms(url, clusters, args.client)
-            http = bench_http(url, clusters, plan, args.client)
+            http = bench_http(url, clusters, plan, args.client, proc.pid if proc else None)
         finally:
             if proc is not None:
                 proc.terminate()

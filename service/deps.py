@@ -1,4 +1,7 @@
-"""Dependency aliases shared by the routers."""
+"""Dependency aliases shared by the routers.
+
+They are ``async`` on purpose: FastAPI runs a plain ``def`` dependency in a worker thread,
+which cost every request a dozen thread hand-offs on the 2-core box."""
 
 from __future__ import annotations
 
@@ -6,19 +9,23 @@ from typing import Annotated
 
 from fastapi import Depends, Request
 
-from service.config import Settings, get_settings
+from service.config import Settings
 from service.metrics import Metrics
 from service.picking import Picker
 
 
-def get_picker(request: Request) -> Picker:
+async def get_picker(request: Request) -> Picker:
     return request.app.state.picker
 
 
-def get_metrics(request: Request) -> Metrics:
+async def get_metrics(request: Request) -> Metrics:
     return request.app.state.metrics
 
 
-SettingsDep = Annotated[Settings, Depends(get_settings)]
+async def get_app_settings(request: Request) -> Settings:
+    return request.app.state.settings
+
+
+SettingsDep = Annotated[Settings, Depends(get_app_settings)]
 PickerDep = Annotated[Picker, Depends(get_picker)]
 MetricsDep = Annotated[Metrics, Depends(get_metrics)]
