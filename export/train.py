@@ -279,6 +279,10 @@ def train(args: argparse.Namespace) -> dict:
         "bf16": bf16,
         "init": str(args.init) if args.init else None,
     }
+    if args.init:  # where fine-tuning starts from, on the same validation states
+        start = evaluate_set(model, val_set, loss_fn, bf16)
+        meta["init_val"] = start
+        log.info("--init on validation: top1 %.4f pmr %.4f", start["top1"], start["pmr"])
     rng = np.random.default_rng(args.seed)
     history, best, step = [], None, 0
     t0 = time.perf_counter()
@@ -346,6 +350,9 @@ def train(args: argparse.Namespace) -> dict:
         "train_seconds": round(time.perf_counter() - t0, 1),
         "bf16": bf16,
     }
+    if "init_val" in meta:
+        summary["init_top1"] = meta["init_val"]["top1"]
+        summary["init_pmr"] = meta["init_val"]["pmr"]
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
     return summary
 

@@ -81,6 +81,8 @@ def test_annotations_to_served_model(tmp_path, repo_env):
         ],
         repo_env,
     )
+    summary = json.loads((run_dir / "summary.json").read_text())
+    assert 0.0 <= summary["init_top1"] <= 1.0  # the shipped weights, before fine-tuning
     metrics = json.loads((run_dir / "metrics.json").read_text())
     held = metrics["val_data"]["held_out_clusters"]
     assert held and metrics["train_data"][0]["weight"] == 2.0
