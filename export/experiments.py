@@ -505,6 +505,11 @@ def _load(results: Path) -> tuple[dict[str, dict], dict[str, dict]]:
     return rows, extra
 
 
+def _rel(path: str) -> str:
+    p = Path(path)
+    return str(p.relative_to(ROOT)) if p.is_absolute() and p.is_relative_to(ROOT) else str(p)
+
+
 def _f(v, spec: str = ".3f") -> str:
     return "—" if v is None else format(v, spec)
 
@@ -590,6 +595,12 @@ def report(results: Path, out_md: Path) -> str:
             f"Machine: {any_row['env']['cpu']}, torch {any_row['env']['torch']}, "
             f"{any_row['env']['threads']} threads.",
             "",
+            f"Noise: with {d['test']['states']} test states, two binomial standard errors of a "
+            f"Top-1 near {any_row['top1']:.2f} are "
+            f"{2 * (any_row['top1'] * (1 - any_row['top1']) / d['test']['states']) ** 0.5:.3f}"
+            " (more, as states of one cluster are not independent): smaller differences "
+            "between rows are not evidence.",
+            "",
             "Latency: model only, one global and five local images, batch 1, median of "
             "`python -m export.experiments latency` (2 threads); the fastest backend is "
             "OpenVINO bf16 where installed, timed without the parity gate.",
@@ -601,8 +612,18 @@ def report(results: Path, out_md: Path) -> str:
         ("losses", "Losses at 56/56, with ListMLE and LambdaLoss"),
         ("ablation", "Ablation at 56/56, RankNet"),
     ]
+    notes = {
+        "ablation": "Global only: the global stream's feature map pooled inside each fruit's "
+        "box, beside the pooled global feature (no crops). Local only: each crop scored alone. "
+        "Sum: the two 64-d features added instead of concatenated. The one-stream models do "
+        "not have the service's three inputs, so they are not timed.",
+        "losses": "ListMLE: the Plackett-Luce likelihood of the annotated order. LambdaLoss: "
+        "RankNet's pairs weighted by the NDCG change of swapping them (`export/losses.py`).",
+    }
     for grid, title in sections:
         lines += [f"## {title}", "", *_grid_table(grid, rows), ""]
+        if grid in notes:
+            lines += [notes[grid], ""]
     t1 = [r.name for r in GRIDS["table1"]]
     t2 = [r.name for r in GRIDS["table2"]]
     pics = [
@@ -623,7 +644,7 @@ def report(results: Path, out_md: Path) -> str:
             "",
             f"`python -m export.experiments closedloop`: {c['clusters']} scenes (seed "
             f"{c['seed']}), each picked to the end by each policy on its own, re-rendered after "
-            f"every pick. Model: `{c['model']}`. A blocked pick takes a fruit that another "
+            f"every pick. Model: `{_rel(c['model'])}`. A blocked pick takes a fruit that another "
             "fruit still covers by at least 12 % (where a gripper collides); it is avoidable "
             "when a free fruit was there to pick instead. When every fruit left is blocked "
             "(often by a green fruit, never picked), any policy must make a blocked pick.",
@@ -645,7 +666,7 @@ def report(results: Path, out_md: Path) -> str:
         lines += [
             "## Robustness",
             "",
-            f"`python -m export.experiments robustness`, model `{r['model']}`: Top-1 / PMR "
+            f"`python -m export.experiments robustness`, model `{_rel(r['model'])}`: Top-1 / PMR "
             "with each box edge moved by up to the given fraction of the box size, and on a "
             f"shifted test set ({', '.join(f'{k} {v}' for k, v in r['shifted_params'].items())}).",
             "",
