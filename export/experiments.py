@@ -185,11 +185,11 @@ def run_row(row: Row, budget_name: str, data: dict[str, Path], runs: Path, resul
     )  # fmt: skip
     log.info("training %s", row.name)
     summary = train(args)
-    model, pcfg, ckpt = load_checkpoint(out / "best.pt")
+    model, pcfg, _ = load_checkpoint(out / "best.pt")
     test = StateSet(load_states(data["test"]), pcfg)
     t0 = time.perf_counter()
     scored = evaluate_set(model, test, LOSSES[row.loss], bf16=False)
-    history = ckpt["history"]
+    history = json.loads((out / "metrics.json").read_text())["history"]  # every epoch
     best = max(history, key=lambda h: (h["val"]["top1"], h["val"]["pmr"]))
     result = {
         "row": {"name": row.name, **asdict(row)},
@@ -204,16 +204,7 @@ def run_row(row: Row, budget_name: str, data: dict[str, Path], runs: Path, resul
         "train_seconds": summary["train_seconds"],
         "epochs": summary["epochs"],
         "epochs_to_best": best["epoch"],
-        "history": [
-            {
-                "epoch": h["epoch"],
-                "train_loss": h["train_loss"],
-                "val_loss": h["val"]["loss"],
-                "val_top1": h["val"]["top1"],
-                "val_pmr": h["val"]["pmr"],
-            }
-            for h in history
-        ],
+        "history": curve(history),
         "bf16": summary["bf16"],
         "env": _env(),
         "latency_ms": {},
@@ -222,6 +213,20 @@ def run_row(row: Row, budget_name: str, data: dict[str, Path], runs: Path, resul
     path.write_text(json.dumps(result, indent=1))
     log.info("%s: Top-1 %.3f PMR %.3f", row.name, result["top1"], result["pmr"])
     return result
+
+
+def curve(history: list[dict]) -> list[dict]:
+    """Per epoch: training loss and validation loss, Top-1 and PMR."""
+    return [
+        {
+            "epoch": h["epoch"],
+            "train_loss": h["train_loss"],
+            "val_loss": h["val"]["loss"],
+            "val_top1": h["val"]["top1"],
+            "val_pmr": h["val"]["pmr"],
+        }
+        for h in history
+    ]
 
 
 def _describe(path: Path) -> dict:
