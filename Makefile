@@ -51,7 +51,7 @@ evaluate: $(VENV)/.all
 	$(BIN)/python -m export.evaluate --model weights/glseqnet.onnx --data data/heldout
 
 bench: $(VENV)/.all
-	$(BIN)/python -m service.bench --json docs/bench.json
+	$(BIN)/python -m service.bench --json docs/bench.json --plot docs/bench_cdf.png
 
 lint: $(VENV)/.all
 	$(BIN)/ruff check .

@@ -577,7 +577,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--url", default=None, help="a server already running")
     ap.add_argument("--weights", type=Path, default=REPO_WEIGHTS)
     ap.add_argument("--data", type=Path, default=None, help="dataset (default: generated)")
-    ap.add_argument("--threads", type=int, default=1, help="model-only intra-op threads")
+    ap.add_argument("--threads", type=int, default=2, help="model-only threads (the service: 2)")
     ap.add_argument(
         "--client",
         choices=["light", "httpx"],
