@@ -534,7 +534,7 @@ def format_report(rep: dict) -> str:
             )
     lines.append(
         f"cold start {rep['cold_start_s']:.2f} s to /readyz, first /rank "
-        f"{rep['first_request_ms']:.1f} ms"
+        f"{rep['first_request_ms']:.1f} ms; the server ran on {rep.get('served_backend')}"
     )
     return "\n".join(lines)
 
@@ -603,6 +603,8 @@ def main(argv: list[str] | None = None) -> int:
             url, cold = args.url, float("nan")
         try:
             first = first_request_ms(url, clusters, args.client)
+            with loadgen.Client(url) as c:
+                served = c.get("/model").json().get("backend")
             http = bench_http(url, clusters, plan, args.client, proc.pid if proc else None)
         finally:
             if proc is not None:
@@ -617,6 +619,7 @@ def main(argv: list[str] | None = None) -> int:
         "http": http,
         "cold_start_s": cold,
         "first_request_ms": first,
+        "served_backend": served,
     }
     samples = pop_samples(rep)
     plot = args.plot or args.json.with_suffix(".png")
