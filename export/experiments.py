@@ -390,7 +390,8 @@ def robustness(model: Path, budget_name: str, paths: dict) -> dict:
         rows[f"jitter {jitter:.2f}"] = evaluate(model, test, box_jitter=jitter)
     rows["shifted"] = evaluate(model, shifted)
     return {"model": str(model), "shifted_params": {k: list(v) for k, v in SHIFTED.items()},
-            "sets": rows}  # fmt: skip
+            "sets": rows,
+            "harvest_without_image": service_inpaint_scores(model, test)}  # fmt: skip
 
 
 # ------------------------------------------------------------------------------ inpainting
@@ -684,6 +685,19 @@ def report(results: Path, out_md: Path) -> str:
                       for n in BASELINES]  # fmt: skip
             lines.append(f"| {label} ({s['n_states']} states) | " + " | ".join(cells) + " |")
         lines.append("")
+        if "harvest_without_image" in r:
+            lines += [
+                "The same model on the test states as a harvest without a new image makes them "
+                "(the first image, each harvested fruit painted out by `service.inpaint` with "
+                "holes filled at up to the given width, the service's default being "
+                "24 px):",
+                "",
+                "| max hole px | Top-1 | PMR |",
+                "| --- | --- | --- |",
+            ]
+            for hole, v in r["harvest_without_image"].items():
+                lines.append(f"| {hole} | {v['top1']:.3f} | {v['pmr']:.3f} |")
+            lines.append("")
     if "inpainting" in extra:
         p = extra["inpainting"]
         lines += [
@@ -697,7 +711,7 @@ def report(results: Path, out_md: Path) -> str:
             "| trained on | exact test Top-1 / PMR | inpainted test Top-1 / PMR |",
             "| --- | --- | --- |",
         ]
-        for kind, v in [("shipped model (no fine-tune)", {"test": p["shipped"]}),
+        for kind, v in [("the --init weights, not fine-tuned", {"test": p["shipped"]}),
                         *[(f"{k} states", v) for k, v in p["rows"].items()]]:  # fmt: skip
             e, i = v["test"]["exact"], v["test"]["inpainted"]
             lines.append(
