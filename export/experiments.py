@@ -1,7 +1,7 @@
 """Experiments on the synthetic benchmark: the paper's Tables 1 and 2, and past them.
 
     python -m export.experiments table1|table2|losses|ablation --budget smoke|full
-    python -m export.experiments closedloop|robustness|inpainting|latency --budget full
+    python -m export.experiments closedloop|robustness|inpainting|latency|cost --budget full
     python -m export.experiments report             # docs/results.md from the cached rows
 
 Every trained row uses the same synthetic split (training clusters seed 1024, validation seed
@@ -83,9 +83,9 @@ BUDGETS = {
         inpaint_clusters=4,
         inpaint_epochs=1,
     ),
-    # On a 2-core CPU with bf16: a 56/56 row trains in about 2-5 min, 112/56 in 4, 224/56 in
-    # 12, 112/112 in 15 and 224/224 in about 75 (24x the 112/56 cost per state): all but the
-    # three 224/224 rows fit one working session; those take another session or a GPU.
+    # On the 2-core CPU with bf16 every row but the three 224/224 ones trains in minutes;
+    # those take over an hour each (`python -m export.experiments cost` projects them), so
+    # they need a session of their own, or a GPU.
     "full": Budget(400, 60, 150, epochs=5, batch_size=32),
 }
 
@@ -307,6 +307,47 @@ def run_latency(budget_name: str, paths: dict) -> None:
         doc["latency_ms"] = time_row(row, paths["runs"], b.latency_runs)
         path.write_text(json.dumps(doc, indent=1))
         log.info("latency %s: %s", row.name, doc["latency_ms"])
+
+
+def training_cost(budget_name: str, data: dict[str, Path], steps: int = 3) -> dict:
+    """Measured ms per training state (forward, backward, AdamW step, bf16 autocast, batch
+    as the budget's, 4 fruit per state, no data loading) for every resolution of the grids,
+    and the training time a row of the budget would take at that rate."""
+    import torch
+
+    from export.losses import ranknet_loss
+    from export.model import GLSeqNet
+    from export.train import _autocast, bf16_supported
+
+    b = BUDGETS[budget_name]
+    states = _describe(data["train"])["states"]
+    sizes = sorted({(r.global_size, r.local_size) for rows in GRIDS.values() for r in rows})
+    out = {"batch_size": b.batch_size, "train_states": states, "epochs": b.epochs, "rows": {}}
+    torch.manual_seed(0)
+    for g_size, l_size in sizes:
+        model = GLSeqNet().to(memory_format=torch.channels_last).train()
+        opt = torch.optim.AdamW(model.parameters(), 1e-3)
+        n = b.batch_size
+        g = torch.randn(n, 3, g_size, g_size).contiguous(memory_format=torch.channels_last)
+        loc, mask = torch.randn(n, 4, 3, l_size, l_size), torch.ones(n, 4)
+        ranks = torch.arange(1, 5).repeat(n, 1)
+        times = []
+        for _ in range(steps + 1):  # the first step warms up
+            t0 = time.perf_counter()
+            with _autocast(bf16_supported()):
+                scores = model(g, loc, mask)
+            loss = ranknet_loss(scores.float(), ranks, mask)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            times.append(time.perf_counter() - t0)
+        ms = min(times[1:]) / n * 1e3
+        out["rows"][f"{g_size}/{l_size}"] = {
+            "ms_per_state": round(ms, 2),
+            "projected_row_s": round(ms * states * b.epochs / 1e3),
+        }
+        log.info("%d/%d: %.1f ms per training state", g_size, l_size, ms)
+    return out
 
 
 # ------------------------------------------------------------------------------ closed loop
@@ -643,6 +684,22 @@ def report(results: Path, out_md: Path) -> str:
     for name, names, key, title in pics:
         if _plot_curves(rows, names, key, figs / name, title):
             lines += [f"![{title}]({figs.name}/{name})", ""]
+    if "cost" in extra:
+        c = extra["cost"]
+        lines += [
+            "## Training cost per resolution",
+            "",
+            "`python -m export.experiments cost`: one training step (bf16, batch "
+            f"{c['batch_size']}, 4 fruit per state, no data loading) per state, and what a "
+            f"row of this budget ({c['train_states']} states x {c['epochs']} epochs) would "
+            "take at that rate, before validation and data loading.",
+            "",
+            "| global/local | ms per state | projected row, s |",
+            "| --- | --- | --- |",
+        ]
+        for key, v in c["rows"].items():
+            lines.append(f"| {key} | {v['ms_per_state']:.1f} | {v['projected_row_s']} |")
+        lines.append("")
     if "closedloop" in extra:
         c = extra["closedloop"]
         lines += [
@@ -755,7 +812,7 @@ def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument(
         "command",
-        choices=[*GRIDS, "closedloop", "robustness", "inpainting", "latency", "report"],
+        choices=[*GRIDS, "closedloop", "robustness", "inpainting", "latency", "cost", "report"],
     )
     ap.add_argument("--budget", choices=sorted(BUDGETS), default="full")
     ap.add_argument("--results", type=Path, default=None, help="folder of cached row results")
@@ -780,6 +837,8 @@ def main(argv: list[str] | None = None) -> None:
     elif args.command != "report":
         if args.command == "closedloop":
             doc = closed_loop(args.model, b.test_clusters)
+        elif args.command == "cost":
+            doc = training_cost(args.budget, datasets(args.budget, paths["data"]))
         elif args.command == "robustness":
             doc = robustness(args.model, args.budget, paths)
         else:

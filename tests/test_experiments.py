@@ -17,7 +17,8 @@ def smoke(tmp_path_factory):
     root = tmp_path_factory.mktemp("experiments")
     common = ["--budget", "smoke", "--data-root", str(root / "data"), "--runs", str(root / "runs")]
     results = root / "results"
-    for command in ("table1", "table2", "losses", "ablation", "closedloop", "robustness"):
+    commands = ("table1", "table2", "losses", "ablation", "closedloop", "robustness", "cost")
+    for command in commands:
         ex.main([command, *common, "--results", str(results)])
     ex.main(["latency", *common, "--results", str(results)])
     return root, results
@@ -53,11 +54,13 @@ def test_a_cached_row_is_not_trained_again(smoke):
 def test_report_has_every_section_with_paper_numbers_beside_ours(smoke):
     _, results = smoke
     text = (results / "results.md").read_text()
-    for title in ("Table 1", "Table 2", "Losses", "Ablation", "Closed-loop", "Robustness"):
+    titles = ("Table 1", "Table 2", "Losses", "Ablation", "Closed-loop", "Robustness", "Training")
+    for title in titles:
         assert f"## {title}" in text, title
     assert "| ranknet-g56-l56 | 56 | 56 | ranknet |" in text
     assert "| 0.950 | 0.970 |" in text  # the paper's 56/56 RankNet row
     assert "not run yet" not in text
+    assert "| 224/224 |" in text  # the cost table projects every resolution
     for fig in ("fig4_training_loss.png", "fig5_validation.png", "fig8_global_resolution.png"):
         assert (results / "results_figures" / fig).stat().st_size > 1000
 
