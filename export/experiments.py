@@ -84,7 +84,7 @@ BUDGETS = {
         inpaint_epochs=1,
     ),
     # On the 2-core CPU with bf16 every row but the three 224/224 ones trains in minutes;
-    # those take over an hour each (`python -m export.experiments cost` projects them), so
+    # those take about an hour each (`python -m export.experiments cost` projects them), so
     # they need a session of their own, or a GPU.
     "full": Budget(400, 60, 150, epochs=5, batch_size=32),
 }
@@ -641,6 +641,10 @@ def report(results: Path, out_md: Path) -> str:
             "trained than it is: compare them with each other, not with it. "
             f"Machine: {any_row['env']['cpu']}, torch {any_row['env']['torch']}, "
             f"{any_row['env']['threads']} threads.",
+            "",
+            "`train s` is the training loop's wall-clock time, and the machine did other work "
+            "meanwhile (tests, and benchmarks that paused training), so it overstates the "
+            "cost, unevenly; the training cost table below is measured on its own.",
             "",
             f"Noise: with {d['test']['states']} test states, two binomial standard errors of a "
             f"Top-1 near {any_row['top1']:.2f} are "
