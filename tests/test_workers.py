@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import subprocess
 import time
 from concurrent.futures import ThreadPoolExecutor
 
@@ -62,5 +63,10 @@ def test_session_continues_through_another_worker(tmp_path):
         for c in (c1, c2):
             c.close()
     finally:
-        server.kill()
-        server.wait(timeout=10)
+        # SIGTERM: the supervisor stops its workers; SIGKILL would leave them running.
+        server.terminate()
+        try:
+            server.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            server.wait(timeout=10)
