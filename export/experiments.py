@@ -23,6 +23,7 @@ machine; training rows do not time themselves, as the machine is busy training t
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import logging
 import platform
@@ -229,6 +230,7 @@ def curve(history: list[dict]) -> list[dict]:
     ]
 
 
+@functools.cache
 def _describe(path: Path) -> dict:
     from export.dataset import read_manifest
 
@@ -246,13 +248,11 @@ def time_row(row: Row, runs_dir: Path, n_runs: int, threads: int = 2) -> dict:
 
     The row's trained weights are used when its run folder still holds them, else an
     untrained model of the same shape (the cost is the same)."""
-    import torch
-
     from export.export import export_onnx
     from export.model import GLSeqNet, GLSeqNetConfig
     from export.train import load_checkpoint
     from service.backends import BackendError
-    from service.bench import time_backend
+    from service.bench import paper_inputs, time_backend
     from service.preprocess import PreprocessConfig
     from service.ranker import REDUCED_PRECISION, load_backend
 
@@ -269,12 +269,7 @@ def time_row(row: Row, runs_dir: Path, n_runs: int, threads: int = 2) -> dict:
     onnx_path = runs_dir / row.name / "model.onnx"
     onnx_path.parent.mkdir(parents=True, exist_ok=True)
     export_onnx(model, pcfg, onnx_path)
-    rng = np.random.default_rng(0)
-    inputs = (
-        rng.standard_normal((1, 3, row.global_size, row.global_size), np.float32),
-        rng.standard_normal((1, 5, 3, row.local_size, row.local_size), np.float32),
-        np.ones((1, 5), np.float32),
-    )
+    inputs = paper_inputs(row.global_size, row.local_size)
     out = {"source": source, "threads": threads, "runs": n_runs}
     for kind in ("onnxruntime", *REDUCED_PRECISION):
         try:
@@ -287,7 +282,6 @@ def time_row(row: Row, runs_dir: Path, n_runs: int, threads: int = 2) -> dict:
             log.info("%s on %s: %s", row.name, kind, str(exc).splitlines()[-1])
             continue
         out[kind] = float(np.median(samples))
-    torch.set_num_threads(threads)
     return out
 
 
@@ -535,9 +529,6 @@ def inpainting(init: Path, budget_name: str, paths: dict) -> dict:
         r = evaluate(ROOT / "weights" / "glseqnet.onnx", test)
         shipped[test_kind] = {"top1": r["top1"], "pmr": r["pmr"], "states": r["n_states"]}
     out["shipped"] = shipped
-    out["service_max_hole_px"] = service_inpaint_scores(
-        ROOT / "weights" / "glseqnet.onnx", tests["exact"]
-    )
     return out
 
 
@@ -579,8 +570,7 @@ def _grid_table(grid: str, rows: dict[str, dict]) -> list[str]:
             continue
         lat = r.get("latency_ms") or {}
         fast = [(v, k) for k, v in lat.items() if k not in ("source", "threads", "runs")]
-        fastest = min(fast)[0] if fast else None
-        fast_name = min(fast)[1] if fast else ""
+        fastest, fast_name = min(fast) if fast else (None, "")
         lines.append(
             f"| {label} | {row.global_size} | {row.local_size} | {row.loss} | {r['top1']:.3f} "
             f"| {r['pmr']:.3f} | {_f(paper[0])} | {_f(paper[1])} "
@@ -779,18 +769,6 @@ def report(results: Path, out_md: Path) -> str:
                 f"| {kind} | {e['top1']:.3f} / {e['pmr']:.3f} | {i['top1']:.3f} / {i['pmr']:.3f} |"
             )
         lines.append("")
-        if "service_max_hole_px" in p:
-            lines += [
-                "The service's harvest without a new image fills holes wider than "
-                "`service.inpaint.MAX_HOLE_PX` at reduced scale, which is faster. The shipped "
-                "model on the held-out states made that way, by hole width:",
-                "",
-                "| max hole px | Top-1 | PMR |",
-                "| --- | --- | --- |",
-            ]
-            for hole, v in p["service_max_hole_px"].items():
-                lines.append(f"| {hole} | {v['top1']:.3f} | {v['pmr']:.3f} |")
-            lines.append("")
     discussion = results / "discussion.md"
     if discussion.is_file():
         lines += [discussion.read_text().strip(), ""]

@@ -179,13 +179,10 @@ def precision_gates(
     onnx_path: Path, pcfg: PreprocessConfig, data: Path, kinds=REDUCED_PRECISION
 ) -> dict:
     """Each reduced-precision backend against fp32 onnxruntime on every state of ``data``."""
-    import cv2
+    from export.quantize import state_inputs
 
     states = load_states(data)
-    inputs = []
-    for st in states:
-        g, loc = prepare(cv2.imread(str(st.image)), st.boxes, pcfg)
-        inputs.append((g, loc, np.ones((1, loc.shape[1]), np.float32)))
+    inputs = state_inputs(states, pcfg)
     ref_backend = OnnxRuntimeBackend(onnx_path)
     ref = [ref_backend.run(*x)[0] for x in inputs]
     ref_m = ranking_metrics((s, st.ranks) for s, st in zip(ref, states, strict=True))

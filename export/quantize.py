@@ -24,20 +24,25 @@ import numpy as np
 
 from export.dataset import load_states
 from service.backends import OnnxRuntimeBackend
-from service.bench import time_backend
+from service.bench import paper_inputs, time_backend
 from service.preprocess import PreprocessConfig, prepare
 from service.ranker import int8_path
 
 CALIBRATION_STATES = 200
 
 
-def calibration_inputs(data: Path, pcfg: PreprocessConfig, n: int = CALIBRATION_STATES) -> list:
-    """Model inputs (global, local, mask) of the first ``n`` states of ``data``."""
+def state_inputs(states, pcfg: PreprocessConfig) -> list:
+    """Model inputs (global, local, mask) of each state, through the service's preprocessing."""
     out = []
-    for st in load_states(data)[:n]:
+    for st in states:
         g, loc = prepare(cv2.imread(str(st.image)), st.boxes, pcfg)
         out.append((g, loc, np.ones((1, loc.shape[1]), np.float32)))
     return out
+
+
+def calibration_inputs(data: Path, pcfg: PreprocessConfig, n: int = CALIBRATION_STATES) -> list:
+    """Model inputs of the first ``n`` states of ``data``."""
+    return state_inputs(load_states(data)[:n], pcfg)
 
 
 def quantize(model: Path, out: Path, inputs: list) -> None:
@@ -94,13 +99,7 @@ def main(argv: list[str] | None = None) -> None:
     out = int8_path(args.model)
     quantize(args.model, out, inputs)
     gate = precision_gates(args.model, pcfg, args.data, ("onnxruntime-int8",))["onnxruntime-int8"]
-    rng = np.random.default_rng(0)
-    g, loc = pcfg.global_size, pcfg.local_size
-    paper = (
-        rng.standard_normal((1, 3, g, g), np.float32),
-        rng.standard_normal((1, 5, 3, loc, loc), np.float32),
-        np.ones((1, 5), np.float32),
-    )
+    paper = paper_inputs(pcfg.global_size, pcfg.local_size)
     report = {"model": str(args.model), "int8": str(out), "threads": args.threads, "gate": gate}
     for name, path in (("fp32", args.model), ("int8", out)):
         backend = OnnxRuntimeBackend(path, intra_threads=args.threads)

@@ -85,9 +85,9 @@ def installed_backends(weights: Path) -> dict[str, Path]:
     return {k: p for k, p in found.items() if p.is_file()}
 
 
-def paper_inputs(card: ModelCard, n: int = 5, seed: int = 0):
+def paper_inputs(g: int, loc: int, n: int = 5, seed: int = 0):
+    """One global view of side ``g`` and ``n`` fruit crops of side ``loc``, batch 1."""
     rng = np.random.default_rng(seed)
-    g, loc = card.preprocess.global_size, card.preprocess.local_size
     return (
         rng.standard_normal((1, 3, g, g), np.float32),
         rng.standard_normal((1, n, 3, loc, loc), np.float32),
@@ -131,7 +131,7 @@ def matmul_gflops(dtype: str = "fp32", threads: int = 1, n: int = 1024, repeats:
 
 def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     card = ModelCard.load(weights / "model.json")
-    inputs = paper_inputs(card)
+    inputs = paper_inputs(card.preprocess.global_size, card.preprocess.local_size)
     gmac = card.raw.get("flops_gmac", {}).get("one_global_five_local")
     rates = {"fp32": matmul_gflops("fp32", threads)}
     if importlib.util.find_spec("torch") is not None:
@@ -248,6 +248,12 @@ class Load:
         self.clusters = clusters
         self.kind = kind
         self.client_kind = client
+        # What a request that got no HTTP answer raises, with this client.
+        self.errors: tuple[type[BaseException], ...] = (loadgen.LoadError, OSError)
+        if client == "httpx":
+            import httpx
+
+            self.errors += (httpx.HTTPError,)
 
     def client(self):
         """A new connection of the chosen client kind (see ``service.loadgen``)."""
@@ -323,16 +329,13 @@ class Tally:
         self.errors: dict[str, int] = {}
         self.lock = threading.Lock()
 
-    def send(self, send, since: float) -> None:
-        """Sends one request; its latency counts from ``since`` (a perf_counter time)."""
+    def send(self, send, since: float, errors: tuple) -> None:
+        """Sends one request; its latency counts from ``since`` (a perf_counter time); an
+        exception in ``errors`` counts as a failed request."""
         try:
             r = send()
             status = r.status_code
-        except (loadgen.LoadError, OSError):
-            r, status = None, "exception"
-        except Exception as exc:  # httpx's errors, when --client httpx
-            if type(exc).__module__.split(".")[0] != "httpx":
-                raise
+        except errors:
             r, status = None, "exception"
         ms = (time.perf_counter() - since) * 1e3
         with self.lock:
@@ -375,7 +378,7 @@ def run_closed(load: Load, concurrency: int, total: int) -> dict:
                     if next(counter, None) is None:
                         return
                 send = worker.next_request(client)
-                tally.send(send, time.perf_counter())
+                tally.send(send, time.perf_counter(), load.errors)
 
     t0 = time.perf_counter()
     run_threads(loop, concurrency)
@@ -400,7 +403,7 @@ def run_open(load: Load, rate: float, seconds: float) -> dict:
             send = worker.next_request(clients[slot])  # may open a new session: not timed
             due = start + k / rate
             time.sleep(max(0.0, due - time.perf_counter()))
-            tally.send(send, due)
+            tally.send(send, due, load.errors)
 
     run_threads(loop, pool_size)
     for c in clients:
