@@ -285,9 +285,16 @@ def time_row(row: Row, runs_dir: Path, n_runs: int, threads: int = 2) -> dict:
     return out
 
 
-def run_grid(grid: str, budget_name: str, paths: dict) -> list[dict]:
+def run_grid(grid: str, budget_name: str, paths: dict, only: list[str] | None = None) -> list[dict]:
+    """Every row of the grid (or only the named ones), cheapest first."""
+    rows = GRIDS[grid]
+    if only:
+        unknown = sorted(set(only) - {r.name for r in rows})
+        if unknown:
+            raise SystemExit(f"no such row in {grid}: {', '.join(unknown)}")
+        rows = [r for r in rows if r.name in only]
     data = datasets(budget_name, paths["data"])
-    cheapest_first = sorted(GRIDS[grid], key=lambda r: r.global_size**2 + 5 * r.local_size**2)
+    cheapest_first = sorted(rows, key=lambda r: r.global_size**2 + 5 * r.local_size**2)
     return [run_row(r, budget_name, data, paths["runs"], paths["results"]) for r in cheapest_first]
 
 
@@ -803,6 +810,11 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--md", type=Path, default=None, help="report path (default: results.md)")
     ap.add_argument("--model", type=Path, default=ROOT / "weights" / "glseqnet.onnx")
     ap.add_argument("--init", type=Path, default=ROOT / "weights" / "glseqnet.pt")
+    ap.add_argument(
+        "--row", action="append", default=None, metavar="NAME",
+        help="only this row of the grid (repeatable), e.g. listnet-g224-l224; rows can then "
+        "train in parallel processes (OMP_NUM_THREADS=1 each)",
+    )  # fmt: skip
     args = ap.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     paths = _paths(args.budget, args.results)
@@ -813,7 +825,7 @@ def main(argv: list[str] | None = None) -> None:
     paths["results"].mkdir(parents=True, exist_ok=True)
     b = BUDGETS[args.budget]
     if args.command in GRIDS:
-        run_grid(args.command, args.budget, paths)
+        run_grid(args.command, args.budget, paths, args.row)
     elif args.command == "latency":
         run_latency(args.budget, paths)
     elif args.command != "report":

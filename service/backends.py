@@ -1,6 +1,8 @@
 """Inference runtimes behind one small interface: scores = backend.run(global, local, mask).
 
 ``onnxruntime`` is the default and needs no torch; ``torchscript`` needs the ``train`` extra.
+``backend.lanes(n)`` gives n one-thread runners of the same model that may run at once: on a
+small CPU, two requests that overlap each take one core instead of queueing for both.
 """
 
 from __future__ import annotations
@@ -25,22 +27,21 @@ class Backend(Protocol):
         """float32 [B, 3, G, G], [B, N, 3, L, L], [B, N] -> scores float32 [B, N]."""
         ...
 
+    def lanes(self, n: int) -> list[Backend]:
+        """n one-thread runners of the same model that may run at the same time (or none)."""
+        ...
+
 
 class OnnxRuntimeBackend:
     name = "onnxruntime"
 
-    def __init__(
-        self,
-        path: str | Path,
-        intra_threads: int = 0,
-        inter_threads: int = 1,
-        spin_wait: bool = False,
-    ):
+    def __init__(self, path: str | Path, intra_threads: int = 0, spin_wait: bool = False):
         import onnxruntime as ort
 
+        self.path, self.spin_wait = Path(path), spin_wait
         opts = ort.SessionOptions()
         opts.intra_op_num_threads = intra_threads
-        opts.inter_op_num_threads = inter_threads
+        opts.inter_op_num_threads = 1  # unused: the graph runs sequentially
         opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
         opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
         # Spinning threads burn the cores the HTTP server needs between requests.
@@ -57,6 +58,15 @@ class OnnxRuntimeBackend:
     def run(self, global_img: np.ndarray, local_imgs: np.ndarray, mask: np.ndarray) -> np.ndarray:
         feeds = {"global": global_img, "local": local_imgs, "mask": mask}
         return self.session.run(OUTPUT_NAMES, feeds)[0]
+
+    def lanes(self, n: int) -> list[Backend]:
+        """n sessions of one thread each (onnxruntime sessions run concurrently)."""
+        out = []
+        for _ in range(n):
+            lane = OnnxRuntimeBackend(self.path, intra_threads=1, spin_wait=self.spin_wait)
+            lane.name = self.name
+            out.append(lane)
+        return out
 
 
 class TorchScriptBackend:
@@ -85,6 +95,10 @@ class TorchScriptBackend:
             )
         return out.float().numpy()
 
+    def lanes(self, n: int) -> list[Backend]:
+        """None: torch's thread pool is process-wide, so runs cannot be given a core each."""
+        return []
+
 
 class OpenVinoBackend:
     """OpenVINO on the CPU; ``precision="bf16"`` runs on AMX / AVX512-BF16 where present."""
@@ -97,17 +111,48 @@ class OpenVinoBackend:
                 "the openvino backend needs openvino (pip install '.[openvino]')"
             ) from exc
         self.name = "openvino" if precision == "f32" else f"openvino-{precision}"
+        self.path, self.precision = Path(path), precision
+        self.core = ov.Core()
         config = {"INFERENCE_PRECISION_HINT": precision, "PERFORMANCE_HINT": "LATENCY"}
         if threads:
             config["INFERENCE_NUM_THREADS"] = threads
-        try:
-            core = ov.Core()
-            self.compiled = core.compile_model(core.read_model(str(path)), "CPU", config)
-        except Exception as exc:  # openvino raises RuntimeError and its own types
-            raise BackendError(f"cannot compile {path} with OpenVINO: {exc}") from exc
+        self.compiled = self._compile(config)
         self.request = self.compiled.create_infer_request()
         self.output = self.compiled.output(OUTPUT_NAMES[0])
+
+    def _compile(self, config: dict):
+        try:
+            return self.core.compile_model(self.core.read_model(str(self.path)), "CPU", config)
+        except Exception as exc:  # openvino raises RuntimeError and its own types
+            raise BackendError(f"cannot compile {self.path} with OpenVINO: {exc}") from exc
 
     def run(self, global_img: np.ndarray, local_imgs: np.ndarray, mask: np.ndarray) -> np.ndarray:
         out = self.request.infer({"global": global_img, "local": local_imgs, "mask": mask})
         return np.asarray(out[self.output], dtype=np.float32)
+
+    def lanes(self, n: int) -> list[Backend]:
+        """n streams of one thread each, from one model compiled for throughput. (n models
+        compiled apart with a thread each were pinned to the same core and ran in turn.)"""
+        compiled = self._compile(
+            {
+                "INFERENCE_PRECISION_HINT": self.precision,
+                "PERFORMANCE_HINT": "THROUGHPUT",
+                "NUM_STREAMS": n,
+                "INFERENCE_NUM_THREADS": n,
+            }
+        )
+        return [_OpenVinoLane(self.name, compiled) for _ in range(n)]
+
+
+class _OpenVinoLane:
+    """One infer request (one stream) of a model compiled for throughput."""
+
+    def __init__(self, name: str, compiled):
+        self.name = name
+        self.request = compiled.create_infer_request()
+        self.output = compiled.output(OUTPUT_NAMES[0])
+
+    run = OpenVinoBackend.run
+
+    def lanes(self, n: int) -> list[Backend]:
+        return []

@@ -24,12 +24,19 @@ class Settings(BaseSettings):
         description="auto: the fastest installed backend among fp32 onnxruntime and those "
         "that passed the export's parity gate (model.json)",
     )
-    # Two: measured on the 2-core box, one inference at a time (the ranker's lock) on both
-    # cores beat one core per inference at concurrency 1 and matched it at 4 (README, Latency).
+    # Two threads for a lone request, two one-thread lanes when requests overlap: on the
+    # 2-core box this keeps the two-thread latency at concurrency 1 and serves more requests
+    # a second at concurrency 2 and over than two-thread runs in turn (README, Latency).
     intra_threads: int = Field(
-        2, ge=0, le=64, description="inference threads (onnxruntime, OpenVINO, torch)"
+        2, ge=0, le=64, description="inference threads of a lone request (0: the runtime's)"
     )
-    inter_threads: int = Field(1, ge=1, le=64, description="onnxruntime inter-op threads")
+    lanes: int = Field(
+        2,
+        ge=0,
+        le=64,
+        description="inferences that may run at once, on one thread each, while requests "
+        "overlap (0 or 1: one at a time); about one per core",
+    )
     spin_wait: bool = Field(False, description="let idle onnxruntime threads spin")
     warmup_runs: int = Field(3, ge=1, le=100)
 

@@ -61,16 +61,18 @@ class ModelCard:
             raise ModelCardError(f"model card {path} is unreadable: {exc}") from exc
 
 
-def load_backend(kind: str, model_path: str | Path, threads: int = 0) -> Backend:
+def load_backend(
+    kind: str, model_path: str | Path, threads: int = 0, spin_wait: bool = False
+) -> Backend:
     if kind == "onnxruntime":
-        return OnnxRuntimeBackend(model_path, intra_threads=threads)
+        return OnnxRuntimeBackend(model_path, intra_threads=threads, spin_wait=spin_wait)
     if kind == "torchscript":
         return TorchScriptBackend(model_path, threads=threads)
     if kind == "onnxruntime-int8":
         path = int8_path(model_path)
         if not path.is_file():
             raise BackendError(f"no int8 model {path} (python -m export.quantize makes it)")
-        backend = OnnxRuntimeBackend(path, intra_threads=threads)
+        backend = OnnxRuntimeBackend(path, intra_threads=threads, spin_wait=spin_wait)
         backend.name = kind
         return backend
     if kind == "openvino":
@@ -97,30 +99,42 @@ def _median_ms(backend: Backend, card: ModelCard, runs: int = 30) -> float:
     return float(np.median(times)) * 1e3
 
 
-def auto_backend(card: ModelCard, onnx_path: Path, threads: int) -> Backend:
+def auto_backend(
+    card: ModelCard, onnx_path: Path, threads: int, spin_wait: bool = False
+) -> Backend:
     """The fastest installed backend: fp32 onnxruntime, or a reduced-precision one that passed
     the parity gate recorded in the model card."""
     gates = card.raw.get("precision_gates", {})
-    candidates = [OnnxRuntimeBackend(onnx_path, intra_threads=threads)]
+    candidates = [OnnxRuntimeBackend(onnx_path, intra_threads=threads, spin_wait=spin_wait)]
     for kind in REDUCED_PRECISION:
         if not gates.get(kind, {}).get("passed"):
             continue
         try:
-            candidates.append(load_backend(kind, onnx_path, threads))
+            candidates.append(load_backend(kind, onnx_path, threads, spin_wait))
         except BackendError:
             continue  # not installed here
     return min(candidates, key=lambda b: _median_ms(b, card))
 
 
 class Ranker:
-    """Scores every fruit of a cluster; the highest score is picked first."""
+    """Scores every fruit of a cluster; the highest score is picked first.
 
-    def __init__(self, card: ModelCard, backend: Backend):
+    A lone inference runs on ``backend`` with all its threads. While one runs, a request
+    that arrives takes one of the one-thread ``lanes`` (``backend.lanes(n)``), so that at
+    most ``max(1, len(lanes))`` inferences run at once and the rest wait their turn (with
+    one lane or none, one at a time). On 2
+    cores, two one-thread runs at once do more per second than two-thread runs in turn,
+    and the lone request keeps the two-thread latency (README, Latency)."""
+
+    def __init__(self, card: ModelCard, backend: Backend, lanes: list[Backend] | None = None):
         self.card = card
         self.backend = backend
         self.cfg = card.preprocess
-        # One inference at a time: on a small CPU, parallel runs only fight for the cores.
-        self._lock = threading.Lock()
+        self.lanes = list(lanes or [])
+        self._free = list(self.lanes)
+        self._running = 0
+        self._limit = max(1, len(self.lanes))
+        self._turn = threading.Condition()
 
     @property
     def info(self) -> dict:
@@ -133,6 +147,8 @@ class Ranker:
         card_path: str | Path | None = None,
         backend: str | None = None,
         threads: int = 0,
+        lanes: int = 0,
+        spin_wait: bool = False,
     ) -> Ranker:
         model_path = Path(model_path)
         card = ModelCard.load(card_path or model_path.parent / "model.json")
@@ -142,8 +158,26 @@ class Ranker:
         if artifact and model_path.suffix != (".ts" if wanted == "torchscript" else ".onnx"):
             model_path = model_path.parent / artifact  # the card's file for this backend
         if kind == "auto":
-            return cls(card, auto_backend(card, model_path, threads))
-        return cls(card, load_backend(kind, model_path, threads))
+            chosen = auto_backend(card, model_path, threads, spin_wait)
+        else:
+            chosen = load_backend(kind, model_path, threads, spin_wait)
+        return cls(card, chosen, chosen.lanes(lanes) if lanes > 1 else [])
+
+    def run(self, g: np.ndarray, loc: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """The backend's scores, on the full backend when nothing else runs, else on a lane."""
+        with self._turn:
+            while self._running >= self._limit or (self._running and not self._free):
+                self._turn.wait()
+            lane = self._free.pop() if self._running else None
+            self._running += 1
+        try:
+            return (lane or self.backend).run(g, loc, mask)
+        finally:
+            with self._turn:
+                self._running -= 1
+                if lane is not None:
+                    self._free.append(lane)
+                self._turn.notify()
 
     def load_cluster(
         self,
@@ -174,8 +208,7 @@ class Ranker:
         g, loc = prepare(image, boxes, self.cfg, cluster_box)
         mask = np.ones((1, loc.shape[1]), np.float32)
         t1 = time.perf_counter()
-        with self._lock:
-            scores = self.backend.run(g, loc, mask)[0]
+        scores = self.run(g, loc, mask)[0]
         t2 = time.perf_counter()
         return scores, (t1 - t0) * 1e3, (t2 - t1) * 1e3
 
@@ -189,3 +222,8 @@ class Ranker:
         boxes = np.array([[10, 10, 70, 70]] * 5, np.float64)
         for _ in range(runs):
             self.score(image, boxes)
+        g, loc = prepare(image, boxes, self.cfg)
+        mask = np.ones((1, loc.shape[1]), np.float32)
+        for lane in self.lanes:  # a lane's first run is slow too
+            for _ in range(runs):
+                lane.run(g, loc, mask)
