@@ -537,7 +537,8 @@ def format_report(rep: dict) -> str:
             )
     lines.append(
         f"cold start {rep['cold_start_s']:.2f} s to /readyz, first /rank "
-        f"{rep['first_request_ms']:.1f} ms; the server ran on {rep.get('served_backend')}"
+        f"{rep['first_request_ms']:.1f} ms; the server ran on {rep.get('served_backend')} "
+        f"with {rep.get('served_lanes')} lane(s)"
     )
     return "\n".join(lines)
 
@@ -607,7 +608,8 @@ def main(argv: list[str] | None = None) -> int:
         try:
             first = first_request_ms(url, clusters, args.client)
             with loadgen.Client(url) as c:
-                served = c.get("/model").json().get("backend")
+                card = c.get("/model").json()
+                served, lanes = card.get("backend"), card.get("lanes")
             http = bench_http(url, clusters, plan, args.client, proc.pid if proc else None)
         finally:
             if proc is not None:
@@ -623,6 +625,7 @@ def main(argv: list[str] | None = None) -> int:
         "cold_start_s": cold,
         "first_request_ms": first,
         "served_backend": served,
+        "served_lanes": lanes,
     }
     samples = pop_samples(rep)
     plot = args.plot or args.json.with_suffix(".png")

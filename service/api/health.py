@@ -35,5 +35,7 @@ def metrics(metrics: MetricsDep, picker: PickerDep) -> Response:
 
 @router.get("/model")
 def model(picker: PickerDep) -> dict:
-    """The model card (weights/model.json) and the backend in use."""
-    return {**picker.ranker.card.raw, "backend": picker.ranker.backend.name}
+    """The model card (weights/model.json), the backend in use and how many inferences it
+    runs at once while requests overlap (``lanes``; 1: one at a time)."""
+    ranker = picker.ranker
+    return {**ranker.card.raw, "backend": ranker.backend.name, "lanes": max(1, len(ranker.lanes))}
