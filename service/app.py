@@ -161,7 +161,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         s = app.dependency_overrides.get(get_settings, get_settings)()
         app.state.settings = s
         ranker = Ranker.from_files(
-            s.model_path, s.card_path, s.backend, s.intra_threads, s.lanes, s.spin_wait
+            s.model_path, s.card_path, s.backend, s.intra_threads, s.lanes, s.spin
         )
         ranker.warm_up(s.warmup_runs)
         store = SessionStore(s.session_db, s.session_ttl_s, s.max_sessions, s.session_sync)

@@ -35,18 +35,25 @@ class Backend(Protocol):
 class OnnxRuntimeBackend:
     name = "onnxruntime"
 
-    def __init__(self, path: str | Path, intra_threads: int = 0, spin_wait: bool = False):
+    SPIN = ("off", "run", "always")
+
+    def __init__(self, path: str | Path, intra_threads: int = 0, spin: str = "run"):
+        """``spin``: whether worker threads wait for the next operator by spinning. "run":
+        during a run only, they sleep once it ends (spinning saves the wake-up of every
+        operator; spinning between requests would take the cores the HTTP server needs)."""
         import onnxruntime as ort
 
-        self.path, self.spin_wait = Path(path), spin_wait
+        if spin not in self.SPIN:
+            raise ValueError(f"spin must be one of {self.SPIN}, not {spin!r}")
+        self.path, self.spin = Path(path), spin
         opts = ort.SessionOptions()
         opts.intra_op_num_threads = intra_threads
         opts.inter_op_num_threads = 1  # unused: the graph runs sequentially
         opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
         opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
-        # Spinning threads burn the cores the HTTP server needs between requests.
-        opts.add_session_config_entry("session.intra_op.allow_spinning", "1" if spin_wait else "0")
-        opts.add_session_config_entry("session.inter_op.allow_spinning", "1" if spin_wait else "0")
+        opts.add_session_config_entry("session.intra_op.allow_spinning", str(int(spin != "off")))
+        opts.add_session_config_entry("session.inter_op.allow_spinning", "0")
+        opts.add_session_config_entry("session.force_spinning_stop", str(int(spin == "run")))
         try:
             self.session = ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
         except Exception as exc:  # onnxruntime raises several unrelated types
@@ -63,7 +70,7 @@ class OnnxRuntimeBackend:
         """n sessions of one thread each (onnxruntime sessions run concurrently)."""
         out = []
         for _ in range(n):
-            lane = OnnxRuntimeBackend(self.path, intra_threads=1, spin_wait=self.spin_wait)
+            lane = OnnxRuntimeBackend(self.path, intra_threads=1, spin=self.spin)
             lane.name = self.name
             out.append(lane)
         return out

@@ -141,10 +141,10 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
         name: (lambda n=name, p=path: load_backend(n, p, threads))
         for name, path in installed_backends(weights).items()
     }
-    # onnxruntime with spinning worker threads: faster alone, slower inside the server,
-    # where the spinning takes the cores the HTTP stack needs (GLSEQ_SPIN_WAIT, default off).
-    backends["onnxruntime-spin"] = lambda: OnnxRuntimeBackend(
-        weights / "glseqnet.onnx", intra_threads=threads, spin_wait=True
+    # fp32 onnxruntime whose worker threads sleep between operators (GLSEQ_SPIN=off): what
+    # the service's default (spinning during a run only) saves.
+    backends["onnxruntime-nospin"] = lambda: OnnxRuntimeBackend(
+        weights / "glseqnet.onnx", intra_threads=threads, spin="off"
     )
     for name, make in backends.items():
         backend = make()

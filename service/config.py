@@ -37,7 +37,11 @@ class Settings(BaseSettings):
         description="inferences that may run at once, on one thread each, while requests "
         "overlap (0 or 1: one at a time); about one per core",
     )
-    spin_wait: bool = Field(False, description="let idle onnxruntime threads spin")
+    spin: Literal["off", "run", "always"] = Field(
+        "run",
+        description="onnxruntime worker threads spin while they wait: during a run only "
+        "(run), never (off), or between requests too (always)",
+    )
     warmup_runs: int = Field(3, ge=1, le=100)
 
     max_fruits: int = Field(32, ge=1, le=1024, description="fruit boxes per request")

@@ -61,18 +61,16 @@ class ModelCard:
             raise ModelCardError(f"model card {path} is unreadable: {exc}") from exc
 
 
-def load_backend(
-    kind: str, model_path: str | Path, threads: int = 0, spin_wait: bool = False
-) -> Backend:
+def load_backend(kind: str, model_path: str | Path, threads: int = 0, spin: str = "run") -> Backend:
     if kind == "onnxruntime":
-        return OnnxRuntimeBackend(model_path, intra_threads=threads, spin_wait=spin_wait)
+        return OnnxRuntimeBackend(model_path, intra_threads=threads, spin=spin)
     if kind == "torchscript":
         return TorchScriptBackend(model_path, threads=threads)
     if kind == "onnxruntime-int8":
         path = int8_path(model_path)
         if not path.is_file():
             raise BackendError(f"no int8 model {path} (python -m export.quantize makes it)")
-        backend = OnnxRuntimeBackend(path, intra_threads=threads, spin_wait=spin_wait)
+        backend = OnnxRuntimeBackend(path, intra_threads=threads, spin=spin)
         backend.name = kind
         return backend
     if kind == "openvino":
@@ -99,18 +97,16 @@ def _median_ms(backend: Backend, card: ModelCard, runs: int = 30) -> float:
     return float(np.median(times)) * 1e3
 
 
-def auto_backend(
-    card: ModelCard, onnx_path: Path, threads: int, spin_wait: bool = False
-) -> Backend:
+def auto_backend(card: ModelCard, onnx_path: Path, threads: int, spin: str = "run") -> Backend:
     """The fastest installed backend: fp32 onnxruntime, or a reduced-precision one that passed
     the parity gate recorded in the model card."""
     gates = card.raw.get("precision_gates", {})
-    candidates = [OnnxRuntimeBackend(onnx_path, intra_threads=threads, spin_wait=spin_wait)]
+    candidates = [OnnxRuntimeBackend(onnx_path, intra_threads=threads, spin=spin)]
     for kind in REDUCED_PRECISION:
         if not gates.get(kind, {}).get("passed"):
             continue
         try:
-            candidates.append(load_backend(kind, onnx_path, threads, spin_wait))
+            candidates.append(load_backend(kind, onnx_path, threads, spin))
         except BackendError:
             continue  # not installed here
     return min(candidates, key=lambda b: _median_ms(b, card))
@@ -148,7 +144,7 @@ class Ranker:
         backend: str | None = None,
         threads: int = 0,
         lanes: int = 0,
-        spin_wait: bool = False,
+        spin: str = "run",
     ) -> Ranker:
         model_path = Path(model_path)
         card = ModelCard.load(card_path or model_path.parent / "model.json")
@@ -158,9 +154,9 @@ class Ranker:
         if artifact and model_path.suffix != (".ts" if wanted == "torchscript" else ".onnx"):
             model_path = model_path.parent / artifact  # the card's file for this backend
         if kind == "auto":
-            chosen = auto_backend(card, model_path, threads, spin_wait)
+            chosen = auto_backend(card, model_path, threads, spin)
         else:
-            chosen = load_backend(kind, model_path, threads, spin_wait)
+            chosen = load_backend(kind, model_path, threads, spin)
         return cls(card, chosen, chosen.lanes(lanes) if lanes > 1 else [])
 
     def run(self, g: np.ndarray, loc: np.ndarray, mask: np.ndarray) -> np.ndarray:
