@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 
 from service.preprocess import (
     PreprocessConfig,
@@ -83,6 +84,20 @@ def test_normalize_applies_mean_and_std_on_the_0_1_scale():
     x = normalize(gray, cfg)
     want = (128 / 255 - np.array(cfg.mean)) / np.array(cfg.std)
     np.testing.assert_allclose(x.mean(axis=(1, 2)), want, rtol=1e-5)
+
+
+@pytest.mark.parametrize("order", ["RGB", "BGR"])
+def test_normalize_gives_exactly_the_values_the_shipped_model_was_trained_on(order):
+    """The per-plane normalize must match converting the whole array and then normalizing,
+    bit for bit (the shipped weights were trained on inputs made that way)."""
+    cfg = PreprocessConfig(channel_order=order)
+    patches = np.random.default_rng(5).integers(0, 256, (3, 9, 7, 3), dtype=np.uint8)
+    x = patches.astype(np.float32)
+    x = x[..., ::-1] if order == "RGB" else x
+    mean = np.asarray(cfg.mean, np.float32) * 255.0
+    want = np.moveaxis((x - mean) * (1.0 / (np.asarray(cfg.std, np.float32) * 255.0)), -1, -3)
+    assert np.array_equal(normalize(patches, cfg), want)
+    assert np.array_equal(normalize(patches[0], cfg), want[0])
 
 
 def test_prepare_adds_the_batch_axis():
