@@ -24,18 +24,20 @@ class Settings(BaseSettings):
         description="auto: the fastest installed backend among fp32 onnxruntime and those "
         "that passed the export's parity gate (model.json)",
     )
-    # Two threads for a lone request, two one-thread lanes when requests overlap: on the
-    # 2-core box this keeps the two-thread latency at concurrency 1 and serves more requests
-    # a second at concurrency 2 and over than two-thread runs in turn (README, Latency).
+    # Two threads for a lone request, one-thread lanes when requests overlap: on the 2-core
+    # box this keeps the two-thread latency at concurrency 1 and serves more requests a
+    # second at concurrency 2 and over than two-thread runs in turn. Three lanes beat two
+    # at concurrency 4 (209 against 181 requests/s, OpenVINO bf16): while one request is
+    # decoded and cropped, two others can infer (README, Latency).
     intra_threads: int = Field(
         2, ge=0, le=64, description="inference threads of a lone request (0: the runtime's)"
     )
     lanes: int = Field(
-        2,
+        3,
         ge=0,
         le=64,
         description="inferences that may run at once, on one thread each, while requests "
-        "overlap (0 or 1: one at a time); about one per core",
+        "overlap (0 or 1: one at a time); about one per core, plus one",
     )
     spin: Literal["off", "run", "always"] = Field(
         "run",

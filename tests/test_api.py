@@ -390,7 +390,7 @@ def test_health_ready_model_metrics_openapi(client, clusters):
     assert client.get("/readyz").json() == {"status": "ready"}
     card = client.get("/model").json()
     assert card["backend"] == "onnxruntime" and card["preprocess"]["global_size"] == 112
-    assert card["lanes"] == 2  # GLSEQ_LANES's default
+    assert card["lanes"] == 3  # GLSEQ_LANES's default
     rank_json(client, clusters[0])
     text = client.get("/metrics").text
     assert 'glseq_requests_total{method="POST",route="/rank",status="200"}' in text

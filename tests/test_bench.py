@@ -33,7 +33,7 @@ def test_bench_quick_reports_full_schema(tmp_path, repo_env):
     assert set(rep["http"]["rank"]["c1"]["server_timing_p50_ms"]) >= {"decode", "inference"}
     assert rep["cold_start_s"] > 0 and rep["first_request_ms"] > 0
     assert rep["served_backend"] in rep["model"]  # auto chose one of the timed backends
-    assert rep["served_lanes"] == 2  # the service's default: two inferences at once on 2 cores
+    assert rep["served_lanes"] == 3  # the service's default
     c1 = rep["http"]["rank"]["c1"]
     assert c1["server_cpu_ms_per_request"] > 0 and c1["client_cpu_ms_per_request"] > 0
     assert rep["environment"]["cores"] >= 1 and "onnxruntime" in rep["environment"]["versions"]
