@@ -118,9 +118,9 @@ class Ranker:
     A lone inference runs on ``backend`` with all its threads. While one runs, a request
     that arrives takes one of the one-thread ``lanes`` (``backend.lanes(n)``), so that at
     most ``max(1, len(lanes))`` inferences run at once and the rest wait their turn (with
-    one lane or none, one at a time). On 2
-    cores, two one-thread runs at once do more per second than two-thread runs in turn,
-    and the lone request keeps the two-thread latency (README, Latency)."""
+    one lane or none, one at a time). On 2 cores, one-thread runs side by side do more per
+    second than two-thread runs in turn, and a lone request keeps the two-thread latency
+    (README, Latency)."""
 
     def __init__(self, card: ModelCard, backend: Backend, lanes: list[Backend] | None = None):
         self.card = card
