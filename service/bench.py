@@ -416,26 +416,36 @@ def stage_medians(stages: list[dict]) -> dict:
     return {k: statistics.median(s[k] for s in stages if k in s) for k in keys}
 
 
-def process_cpu_s(pid: int) -> float | None:
-    """User + system CPU seconds of a process and its threads (Linux /proc), or None."""
+def process_cpu_s(pid: int, thread: int | None = None) -> float | None:
+    """User + system CPU seconds of a process and its threads, or of one of its threads
+    (Linux /proc), or None."""
+    path = f"/proc/{pid}/stat" if thread is None else f"/proc/{pid}/task/{thread}/stat"
     try:
-        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        fields = Path(path).read_text().rsplit(")", 1)[1].split()
         return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
     except (OSError, ValueError, IndexError):
         return None
 
 
 def with_cpu(run, server_pid: int | None) -> dict:
-    """``run()``'s report plus the CPU each request cost the server and the load generator:
-    with C cores, no loop can go past C / (server + client CPU) requests per second."""
-    s0 = process_cpu_s(server_pid) if server_pid else None
-    c0 = time.process_time()
+    """``run()``'s report plus the CPU each request cost the server, its event-loop thread
+    (HTTP parsing, routing, answers; the rest is worker and inference threads) and the load
+    generator: with C cores, no loop can go past C / (server + client CPU) requests/s."""
+
+    def server():
+        if not server_pid:
+            return None, None
+        return process_cpu_s(server_pid), process_cpu_s(server_pid, server_pid)
+
+    (s0, l0), c0 = server(), time.process_time()
     row = run()
     n = max(1, len(row["_samples"]) + row["errors"])
     row["client_cpu_ms_per_request"] = (time.process_time() - c0) * 1e3 / n
-    s1 = process_cpu_s(server_pid) if server_pid else None
+    s1, l1 = server()
     if s0 is not None and s1 is not None:
         row["server_cpu_ms_per_request"] = (s1 - s0) * 1e3 / n
+    if l0 is not None and l1 is not None:
+        row["server_loop_cpu_ms_per_request"] = (l1 - l0) * 1e3 / n
     return row
 
 
@@ -529,7 +539,8 @@ def format_report(rep: dict) -> str:
                 f"{s.get('max_ms', float('nan')):>8.2f}{s['rps']:>8.1f}{s['errors']:>5}  "
                 f"{verdict(s.get('p50_ms'))}"
                 + (
-                    f"  cpu/request: server {s['server_cpu_ms_per_request']:.1f} ms, "
+                    f"  cpu/request: server {s['server_cpu_ms_per_request']:.1f} ms "
+                    f"(event loop {s.get('server_loop_cpu_ms_per_request', float('nan')):.1f}), "
                     f"client {s['client_cpu_ms_per_request']:.1f} ms"
                     if "server_cpu_ms_per_request" in s
                     else ""

@@ -36,6 +36,7 @@ def test_bench_quick_reports_full_schema(tmp_path, repo_env):
     assert rep["served_lanes"] == 3  # the service's default
     c1 = rep["http"]["rank"]["c1"]
     assert c1["server_cpu_ms_per_request"] > 0 and c1["client_cpu_ms_per_request"] > 0
+    assert 0 <= c1["server_loop_cpu_ms_per_request"] <= c1["server_cpu_ms_per_request"]
     assert rep["environment"]["cores"] >= 1 and "onnxruntime" in rep["environment"]["versions"]
     assert out.with_suffix(".png").stat().st_size > 1000
     assert "PASS" in p.stdout or "FAIL" in p.stdout
