@@ -184,8 +184,14 @@ def run_row(row: Row, budget_name: str, data: dict[str, Path], runs: Path, resul
             "--batch-size", str(b.batch_size), "--max-steps", str(b.max_steps), "--quiet",
         ]
     )  # fmt: skip
-    log.info("training %s", row.name)
-    summary = train(args)
+    done = out / "summary.json"
+    if done.is_file() and (out / "best.pt").is_file():
+        # Trained to the end before, then stopped before it was scored: only score it.
+        summary = json.loads(done.read_text())
+        log.info("scoring %s, trained before (%s)", row.name, out)
+    else:
+        log.info("training %s", row.name)
+        summary = train(args)
     model, pcfg, _ = load_checkpoint(out / "best.pt")
     test = StateSet(load_states(data["test"]), pcfg)
     t0 = time.perf_counter()

@@ -129,8 +129,13 @@ def _autocast(enabled: bool):
 
 
 @torch.no_grad()
+@torch.inference_mode()  # no autograd graph: at 224x224 a batch's graph took over 10 GB
 def evaluate_set(model: GLSeqNet, data: StateSet, loss_fn, bf16: bool, batch: int = 64) -> dict:
+    """Loss, Top-1 and PMR over every state; ``batch`` states at a time up to 112 px views,
+    fewer for larger ones (the activations grow with the side squared)."""
     model.eval()
+    side = max(data.pcfg.global_size, data.pcfg.local_size)
+    batch = max(1, min(batch, batch * 112**2 // side**2))
     pairs, losses = [], []
     for start in range(0, len(data), batch):
         samples = [data.sample(i, None, None) for i in range(start, min(start + batch, len(data)))]
@@ -261,6 +266,7 @@ def train(args: argparse.Namespace) -> dict:
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, args.lr, total_steps=total, pct_start=0.1)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    (out / "summary.json").unlink(missing_ok=True)  # written again when this run completes
     meta = {
         "loss": args.loss,
         "train_data": sources[0] if len(sources) == 1 else sources,

@@ -51,6 +51,28 @@ def test_a_cached_row_is_not_trained_again(smoke):
     assert again["top1"] == json.loads(before)["top1"]
 
 
+def test_a_row_trained_but_not_scored_is_scored_without_training_again(smoke):
+    """A run stopped after training (killed while scoring) resumes at the scoring."""
+    root, results = smoke
+    path = results / "listnet-g56-l56.json"
+    before = json.loads(path.read_text())
+    path.unlink()
+    metrics = root / "runs" / "listnet-g56-l56" / "metrics.json"
+    trained = metrics.read_text()
+    data = ex.datasets("smoke", root / "data")
+    again = ex.run_row(ex.Row("listnet"), "smoke", data, root / "runs", results)
+    assert metrics.read_text() == trained  # not trained again
+    assert again["top1"] == before["top1"] and again["train_seconds"] == before["train_seconds"]
+    assert json.loads(path.read_text())["top1"] == before["top1"]
+
+
+def test_row_selects_rows_of_a_grid_and_refuses_unknown_ones(smoke):
+    root, results = smoke
+    common = ["--budget", "smoke", "--data-root", str(root / "data"), "--runs", str(root / "runs")]
+    with pytest.raises(SystemExit, match="no such row in table1: nope"):
+        ex.main(["table1", *common, "--results", str(results), "--row", "nope"])
+
+
 def test_report_has_every_section_with_paper_numbers_beside_ours(smoke):
     _, results = smoke
     text = (results / "results.md").read_text()
