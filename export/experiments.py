@@ -222,6 +222,16 @@ def run_row(row: Row, budget_name: str, data: dict[str, Path], runs: Path, resul
     return result
 
 
+def _threads_line(rows: dict) -> str:
+    """Training threads of the rows, e.g. "2 threads (1 thread: row-a, row-b)."."""
+    by = {}
+    for name, doc in sorted(rows.items()):
+        by.setdefault(doc["env"]["threads"], []).append(name)
+    common = max(by, key=lambda t: len(by[t]))
+    rest = [f"{t} thread{'s' * (t != 1)}: {', '.join(n)}" for t, n in by.items() if t != common]
+    return f"{common} threads" + (f" ({'; '.join(rest)})" if rest else "") + "."
+
+
 def curve(history: list[dict]) -> list[dict]:
     """Per epoch: training loss and validation loss, Top-1 and PMR."""
     return [
@@ -643,11 +653,12 @@ def report(results: Path, out_md: Path) -> str:
             f"The shipped model had 2400 clusters and 14 epochs, so these rows are far less "
             "trained than it is: compare them with each other, not with it. "
             f"Machine: {any_row['env']['cpu']}, torch {any_row['env']['torch']}, "
-            f"{any_row['env']['threads']} threads.",
+            + _threads_line(rows),
             "",
             "`train s` is the training loop's wall-clock time, and the machine did other work "
-            "meanwhile (tests, and benchmarks that paused training), so it overstates the "
-            "cost, unevenly; the training cost table below is measured on its own.",
+            "meanwhile (tests, benchmarks that paused training, and rows trained side by "
+            "side at one thread each), so it overstates the cost, unevenly; the training "
+            "cost table below is measured on its own.",
             "",
             f"Noise: with {d['test']['states']} test states, two binomial standard errors of a "
             f"Top-1 near {any_row['top1']:.2f} are "
