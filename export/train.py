@@ -129,10 +129,10 @@ def _autocast(enabled: bool):
 
 
 @torch.no_grad()
-@torch.inference_mode()  # no autograd graph: at 224x224 a batch's graph took over 10 GB
 def evaluate_set(model: GLSeqNet, data: StateSet, loss_fn, bf16: bool, batch: int = 64) -> dict:
     """Loss, Top-1 and PMR over every state; ``batch`` states at a time up to 112 px views,
-    fewer for larger ones (the activations grow with the side squared)."""
+    fewer for larger ones: the activations grow with the side squared, and 64 states at
+    224x224 took over 13 GB."""
     model.eval()
     side = max(data.pcfg.global_size, data.pcfg.local_size)
     batch = max(1, min(batch, batch * 112**2 // side**2))

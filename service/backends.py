@@ -120,6 +120,10 @@ class OpenVinoBackend:
         self.name = "openvino" if precision == "f32" else f"openvino-{precision}"
         self.path, self.precision = Path(path), precision
         self.core = ov.Core()
+        try:
+            self.model = self.core.read_model(str(path))  # read once, compiled per use
+        except Exception as exc:  # openvino raises RuntimeError and its own types
+            raise BackendError(f"cannot read {path} with OpenVINO: {exc}") from exc
         config = {"INFERENCE_PRECISION_HINT": precision, "PERFORMANCE_HINT": "LATENCY"}
         if threads:
             config["INFERENCE_NUM_THREADS"] = threads
@@ -129,7 +133,7 @@ class OpenVinoBackend:
 
     def _compile(self, config: dict):
         try:
-            return self.core.compile_model(self.core.read_model(str(self.path)), "CPU", config)
+            return self.core.compile_model(self.model, "CPU", config)
         except Exception as exc:  # openvino raises RuntimeError and its own types
             raise BackendError(f"cannot compile {self.path} with OpenVINO: {exc}") from exc
 
