@@ -18,6 +18,7 @@ from service.errors import BadInput, TooLarge, UnsupportedMedia
 from service.imageio import decode_base64
 
 MAX_ID_LENGTH = 64
+MAX_STEP = 2**31 - 1  # far past any session's step limit; keeps messages and SQLite small
 
 
 @dataclass
@@ -25,6 +26,7 @@ class Fruit:
     id: str
     box: np.ndarray  # [4] float64, clipped to the image once it is known
     clipped: bool = False
+    named: bool = True  # False: the client sent no id, so it is the fruit's index
 
 
 @dataclass
@@ -48,16 +50,17 @@ def _box(value, field: str) -> np.ndarray:
     return box
 
 
-def parse_fruits(value, max_fruits: int) -> list[Fruit]:
+def parse_fruits(value, max_fruits: int, min_fruits: int = 1) -> list[Fruit]:
     if not isinstance(value, list):
         raise BadInput("fruits: expected a list of {id, box}")
-    if not 1 <= len(value) <= max_fruits:
-        raise BadInput(f"fruits: expected 1 to {max_fruits} fruits")
+    if not min_fruits <= len(value) <= max_fruits:
+        raise BadInput(f"fruits: expected {min_fruits} to {max_fruits} fruits")
     fruits, seen = [], set()
     for i, item in enumerate(value):
         if not isinstance(item, dict) or "box" not in item:
             raise BadInput(f"fruits[{i}]: expected an object with a box")
         fid = item.get("id")
+        named = fid is not None
         if fid is None:
             fid = str(i)
         if not isinstance(fid, str) or not 1 <= len(fid) <= MAX_ID_LENGTH:
@@ -65,7 +68,7 @@ def parse_fruits(value, max_fruits: int) -> list[Fruit]:
         if fid in seen:
             raise BadInput(f"fruits: duplicate id {fid!r}")
         seen.add(fid)
-        fruits.append(Fruit(fid, _box(item["box"], f"fruits[{i}].box")))
+        fruits.append(Fruit(fid, _box(item["box"], f"fruits[{i}].box"), named=named))
     return fruits
 
 
@@ -140,7 +143,9 @@ async def read_cluster(
         raise BadInput("image: required")
     if fruits_raw is None and fruits_required:
         raise BadInput("fruits: required")
-    fruits = None if fruits_raw is None else parse_fruits(fruits_raw, max_fruits)
+    # Optional fruits may be an empty list: a harvest's last photo shows none left.
+    min_fruits = 1 if fruits_required else 0
+    fruits = None if fruits_raw is None else parse_fruits(fruits_raw, max_fruits, min_fruits)
     return ClusterInput(image_bytes, fruits, parse_cluster_box(box_raw), fields)
 
 
@@ -150,10 +155,14 @@ def harvest_fields(fields: dict) -> tuple[str, int, str]:
     if not isinstance(fid, str) or not 1 <= len(fid) <= MAX_ID_LENGTH:
         raise BadInput(f"fruit_id: expected a string of 1 to {MAX_ID_LENGTH} characters")
     step = fields.get("step")
-    if isinstance(step, str):
-        step = int(step) if step.isdigit() else None
+    if isinstance(step, str):  # a form field: ASCII digits only ("²" is a digit int() refuses)
+        if not (step.isascii() and step.isdigit()):
+            raise BadInput("step: expected a non-negative integer")
+        step = int(step) if len(step.lstrip("0")) <= 10 else MAX_STEP + 1  # skip 4300+ digits
     if not isinstance(step, int) or isinstance(step, bool) or step < 0:
         raise BadInput("step: expected a non-negative integer")
+    if step > MAX_STEP:
+        raise BadInput(f"step: must be at most {MAX_STEP}")
     outcome = fields.get("outcome", "picked")
     if outcome not in ("picked", "failed"):
         raise BadInput("outcome: expected 'picked' or 'failed'")
