@@ -34,13 +34,25 @@ MATURE_RIPENESS = (0.62, 1.0)  # ripeness range of fruit the robot may pick
 IMMATURE_RIPENESS = (0.0, 0.42)  # green and breaker fruit, never picked
 BLOCK_COVER = 0.12  # a fruit covered this much by fruit in front of it is blocked
 CRISP_BAND = (0.04, 0.25)  # generated scenes keep every fruit cover outside this band
-MIN_VISIBLE = 0.35  # every mature fruit shows at least this much of itself
+MIN_VISIBLE = 0.35  # "classic" style: every mature fruit shows at least this much of itself
+MIN_SLIVER = 0.06  # other styles: a blocked fruit may show as little as this (a sliver)
+MIN_BOX_PX = 6  # and every mature fruit's visible box is at least this many pixels a side
 MIN_TOP_GAP = 0.10  # generated scenes keep the first two priorities this far apart
 W_FREE, W_RIPE, W_VISIBLE = 2.0, 1.0, 1.0  # weights of the priority score
 
 
+STYLES = ("greenhouse", "classic", "heldout")
+
+
 @dataclass(frozen=True)
 class SynthParams:
+    # "greenhouse" (the default): close-up framing, fruit hidden down to a sliver, colour
+    # stages of real trusses, calyx, skin texture, soft highlights, ribbed and cherry shapes,
+    # stems in front, wide lighting and camera randomization. "classic": the first
+    # generator's look (every fruit at least 35 % visible), kept for comparable results.
+    # "heldout": a style training never uses (matte shading, extra-close framing, sky and
+    # concrete backgrounds), scored as its own test set.
+    style: str = "greenhouse"
     mature: tuple[int, int] = (2, 8)  # number of mature fruit per cluster, inclusive
     immature: tuple[int, int] = (0, 6)  # number of green fruit per cluster, inclusive
     size: tuple[int, int] = (250, 700)  # image side range, pixels
@@ -51,12 +63,13 @@ class SynthParams:
     fruit_scale: tuple[float, float] = (0.85, 1.15)  # fruit radius relative to the cluster's
     exposure: tuple[float, float] = (0.75, 1.2)  # overall brightness gain
     cast: tuple[float, float] = (0.88, 1.12)  # per-channel colour gain
-    backgrounds: tuple[str, ...] = ("film", "pipes", "soil", "foliage")
+    backgrounds: tuple[str, ...] = ()  # empty: the style's own families
 
 
 # A test distribution outside every training range: dim light with a strong colour cast,
 # a dark background never seen in training, and smaller fruit.
 SHIFTED = {
+    "style": "classic",
     "fruit_scale": (0.6, 0.8),
     "exposure": (0.45, 0.7),
     "cast": (0.72, 1.28),
@@ -82,9 +95,36 @@ _RIPENESS_RGB = np.array(
 )
 
 
-def ripeness_rgb(t: float) -> np.ndarray:
+# The colour stages of real trusses in diffuse daylight (paler, pinker and more orange than
+# the classic ramp): green, breaker, turning (the first pickable), pink, light red, red.
+_STAGE_KEYS = np.array([0.0, 0.25, 0.42, 0.62, 0.74, 0.87, 1.0])
+_STAGE_RGB = np.array(
+    [
+        [88, 138, 58],
+        [150, 168, 86],
+        [198, 172, 104],
+        [214, 128, 78],
+        [226, 110, 96],
+        [214, 74, 60],
+        [178, 40, 34],
+    ],
+    dtype=np.float32,
+)
+
+
+def ripeness_rgb(t: float, style: str = "classic") -> np.ndarray:
     """Skin colour (RGB, 0..255) along the continuum green -> breaker -> turning -> red."""
-    return np.array([np.interp(t, _RIPENESS_KEYS, _RIPENESS_RGB[:, c]) for c in range(3)])
+    keys, rgb = (_RIPENESS_KEYS, _RIPENESS_RGB) if style == "classic" else (_STAGE_KEYS, _STAGE_RGB)
+    return np.array([np.interp(t, keys, rgb[:, c]) for c in range(3)])
+
+
+def _grade(rgb: np.ndarray, saturation: float, hue: float) -> np.ndarray:
+    """RGB (..., 3) with its saturation scaled and a hue turn: ``hue`` > 0 moves red towards
+    orange (red light into green), < 0 towards pink (into blue)."""
+    grey = rgb.mean(-1, keepdims=True)
+    out = grey + (rgb - grey) * saturation
+    out[..., 1 if hue > 0 else 2] += abs(hue) * 0.4 * out[..., 0]
+    return np.clip(out, 0, 255)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -132,18 +172,28 @@ def _lens_area(d: float, r1: float, r2: float) -> float:
     return float(a1 + a2 - tri)
 
 
-def _pair_ok(x: float, y: float, r: float, f: dict) -> bool:
-    """Two fruit either barely touch or clearly overlap, and neither hides most of the other."""
+def _pair_ok(x: float, y: float, r: float, f: dict, deep: bool = False) -> bool:
+    """Two fruit either barely touch or clearly overlap; unless ``deep``, neither hides most
+    of the other."""
     d = float(np.hypot(x - f["cx"], y - f["cy"]))
-    if d < 0.45 * (r + f["r"]):
+    if d < (0.12 if deep else 0.45) * (r + f["r"]):
         return False
     lens = _lens_area(d, r, f["r"])
     lo, hi = CRISP_BAND[0] - 0.02, CRISP_BAND[1] + 0.04
     return all(not lo < lens / (np.pi * rr * rr) < hi for rr in (r, f["r"]))
 
 
+CLASSIC_BACKGROUNDS = ("film", "pipes", "soil", "foliage")
+GREENHOUSE_BACKGROUNDS = ("film", "pipes", "soil", "foliage", "gutter", "hand")
+HELDOUT_BACKGROUNDS = ("sky", "concrete")
+
+
 def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
     """One random cluster scene (not yet checked for crispness)."""
+    if params.style not in STYLES:
+        raise ValueError(f"style must be one of {', '.join(STYLES)}, not {params.style!r}")
+    if params.style != "classic":
+        return _sample_close_up(rng, params)
     w = int(rng.integers(params.size[0], params.size[1] + 1))
     h = int(np.clip(w * _u(rng, 0.75, 1.33), params.size[0], params.size[1]))
     n_m = int(rng.integers(params.mature[0], params.mature[1] + 1))
@@ -194,16 +244,7 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
             }
         )
     mature_i = [i for i, f in enumerate(fruits) if f["kind"] == "m"]
-    green_i = [i for i, f in enumerate(fruits) if f["kind"] == "g"]
-    for k, i in enumerate(mature_i):
-        fruits[i]["id"] = f"f{k}"
-    for k, i in enumerate(green_i):
-        fruits[i]["id"] = f"g{k}"
-    for f in fruits:
-        top = np.array([f["cx"], f["cy"] - f["r"] * f["aspect"] * 0.8])
-        pts = np.array(stem)
-        j = int(np.argmin(np.hypot(*(pts - top).T)))
-        f["pedicel"] = [round(float(v), 1) for v in pts[j]]
+    _name_and_hang(fruits, stem)
 
     leaves = []
     for _ in range(int(rng.integers(0, 4)) if mature_i else 0):
@@ -220,7 +261,7 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
             }
         )
 
-    bg_kind = str(rng.choice(list(params.backgrounds)))
+    bg_kind = str(rng.choice(list(params.backgrounds or CLASSIC_BACKGROUNDS)))
     return {
         "width": w,
         "height": h,
@@ -240,6 +281,155 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
     }
 
 
+def _name_and_hang(fruits: list[dict], stem: list[list[float]]) -> None:
+    """Ids (f0.. mature, g0.. green) and each fruit's pedicel end on the stem, in place."""
+    for prefix, kind in (("f", "m"), ("g", "g")):
+        for k, f in enumerate(f for f in fruits if f["kind"] == kind):
+            f["id"] = f"{prefix}{k}"
+    pts = np.array(stem)
+    for f in fruits:
+        top = np.array([f["cx"], f["cy"] - f["r"] * f["aspect"] * 0.8])
+        j = int(np.argmin(np.hypot(*(pts - top).T)))
+        f["pedicel"] = [round(float(v), 1) for v in pts[j]]
+
+
+def _band_polygon(pts: np.ndarray, width: float) -> list[list[float]]:
+    """A stem of ``width`` along the polyline ``pts`` as a closed polygon."""
+    d = np.gradient(pts, axis=0)
+    n = np.stack([-d[:, 1], d[:, 0]], 1) / (np.linalg.norm(d, axis=1, keepdims=True) + 1e-9)
+    half = width / 2
+    return np.concatenate([pts + n * half, (pts - n * half)[::-1]]).round(1).tolist()
+
+
+def _place_close_up(rng, fruits, kind, r, depth, cx, cy, spread, w, h, edge_ok):
+    """A centre for a new fruit: often tucked behind an earlier one (hidden down to a
+    sliver), else around the cluster centre; None when there is no room."""
+    for _ in range(40):
+        behind = [f for f in fruits if f["depth"] < depth]
+        if behind and rng.random() < 0.45:
+            f = behind[int(rng.integers(len(behind)))]
+            a = _u(rng, 0, 2 * np.pi)
+            dist = _u(rng, 0.2, 0.85) * (r + f["r"])
+            fx, fy = f["cx"] + np.cos(a) * dist, f["cy"] + np.sin(a) * dist
+        else:
+            fx = cx + rng.normal(0, spread * 0.55)
+            fy = cy + rng.normal(0, spread * 0.45)
+        # Mature fruit may be cut by the image edge, never by more than about half.
+        m = -0.1 * r if (kind == "m" and edge_ok) else r * 1.1
+        if kind == "m" and not (m < fx < w - m and m < fy < h - m):
+            continue
+        if all(_pair_ok(fx, fy, r, f, deep=True) for f in fruits):
+            return fx, fy
+    return None
+
+
+def _sample_close_up(rng: np.random.Generator, params: SynthParams) -> dict:
+    """A close-up scene of the "greenhouse" or "heldout" style."""
+    held = params.style == "heldout"
+    w = int(rng.integers(params.size[0], params.size[1] + 1))
+    h = int(np.clip(w * _u(rng, 0.75, 1.4), params.size[0], params.size[1]))
+    variety = str(rng.choice(["round", "round", "cherry", "beefsteak"]))
+    n_m = int(rng.integers(params.mature[0], params.mature[1] + 1))
+    n_g = int(rng.integers(params.immature[0], min(params.immature[1], 3) + 1))
+    n = n_m + n_g
+    side = min(w, h)
+    framing = (0.5, 0.62) if held else (0.36, 0.52)  # fruit radius x sqrt(n) / image side
+    r0 = side * _u(rng, *framing) / np.sqrt(n + 1.0) * (0.8 if variety == "cherry" else 1.0)
+    cx, cy = w * _u(rng, 0.38, 0.62), h * _u(rng, 0.4, 0.62)
+    spread = r0 * np.sqrt(n) * 0.9
+    stem = _stem_points(rng, w, h, cx, cy - spread * 0.6, spread)
+    edge_ok = rng.random() < 0.4
+    kinds = ["m"] * n_m + ["g"] * n_g
+    rng.shuffle(kinds)
+    lo, hi = MATURE_RIPENESS
+    strata = iter(lo + (rng.permutation(n_m) + rng.uniform(0.15, 0.85, n_m)) / n_m * (hi - lo))
+    ribs = int(rng.integers(5, 9)) if variety == "beefsteak" else 0
+    fruits: list[dict] = []
+    for kind in kinds:
+        depth = _u(rng, 0.0, 1.0)
+        r = r0 * _u(rng, 0.85, 1.15) * (1.12 - 0.24 * depth) * (0.85 if kind == "g" else 1.0)
+        spot = _place_close_up(rng, fruits, kind, r, depth, cx, cy, spread, w, h, edge_ok)
+        if spot is None:
+            continue
+        ripeness = next(strata) if kind == "m" else _u(rng, *IMMATURE_RIPENESS)
+        aspect = (0.74, 0.9) if variety == "beefsteak" else (0.88, 1.0)
+        fruits.append(
+            {
+                "kind": kind,
+                "cx": round(float(spot[0]), 2),
+                "cy": round(float(spot[1]), 2),
+                "r": round(float(r), 2),
+                "aspect": round(_u(rng, *aspect), 3),
+                "angle": round(_u(rng, -0.4, 0.4), 3),
+                "depth": round(depth, 4),
+                "ripeness": round(float(ripeness), 4),
+                "calyx": round(_u(rng, -0.5, 0.5), 3),
+                "shade": round(_u(rng, 0.88, 1.08), 3),
+                "ribs": ribs,
+                "rib_depth": round(_u(rng, 0.03, 0.08), 3) if ribs else 0.0,
+                "rib_phase": round(_u(rng, 0, 2 * np.pi), 3),
+                "tint": round(_u(rng, -0.08, 0.08), 3),  # fruit-to-fruit colour spread
+            }
+        )
+    _name_and_hang(fruits, stem)
+    stem_rgb = rng.uniform([70, 110, 40], [125, 155, 75])
+    leaves = []
+    for _ in range(int(rng.integers(0, 5))):
+        f = fruits[int(rng.integers(len(fruits)))] if fruits else {"cx": cx, "cy": cy, "r": r0}
+        a = _u(rng, 0, 2 * np.pi)
+        dist, length = f["r"] * _u(rng, 0.8, 1.7), f["r"] * _u(rng, 1.6, 3.2)
+        lx, ly = f["cx"] + np.cos(a) * dist, f["cy"] + np.sin(a) * dist
+        leaves.append(
+            {
+                "poly": _leaf_polygon(rng, lx, ly, length, a + _u(rng, -0.6, 0.6)),
+                "rgb": [round(v, 1) for v in rng.uniform([38, 95, 28], [80, 150, 65]).tolist()],
+            }
+        )
+    # Stems and pedicels crossing in front of fruit (they occlude like leaves do).
+    for _ in range(int(rng.integers(0, 3))):
+        a = _u(rng, 0, np.pi)
+        length = spread * _u(rng, 1.0, 2.2)
+        x0, y0 = cx + rng.normal(0, spread * 0.4), cy + rng.normal(0, spread * 0.4)
+        ss = np.linspace(-0.5, 0.5, 12)[:, None]
+        bend = _u(rng, -0.15, 0.15) * length * (1 - 4 * ss**2)
+        pts = np.hstack([x0 + ss * length * np.cos(a), y0 + ss * length * np.sin(a)])
+        pts += bend * np.array([[-np.sin(a), np.cos(a)]])
+        leaves.append(
+            {
+                "poly": _band_polygon(pts, max(2.0, r0 * _u(rng, 0.08, 0.16))),
+                "rgb": [round(float(v * _u(rng, 0.8, 1.1)), 1) for v in stem_rgb],
+                "stem": True,
+            }
+        )
+    backgrounds = params.backgrounds or (HELDOUT_BACKGROUNDS if held else GREENHOUSE_BACKGROUNDS)
+    bg_kind = str(rng.choice(list(backgrounds)))
+    return {
+        "style": params.style,
+        "width": w,
+        "height": h,
+        "stem": stem,
+        "stem_width": round(max(2.0, r0 * _u(rng, 0.1, 0.18)), 1),
+        "stem_rgb": [round(v, 1) for v in stem_rgb.tolist()],
+        "fruits": fruits,
+        "leaves": leaves,
+        "background": {"kind": bg_kind, "seed": int(rng.integers(2**31))},
+        "light": [round(v, 3) for v in (_u(rng, -0.7, 0.7), _u(rng, -0.9, -0.1), 0.8)],
+        "exposure": round(_u(rng, 0.6, 1.35), 3),
+        "gradient": [round(_u(rng, -0.25, 0.25), 3), round(_u(rng, -0.25, 0.25), 3)],
+        "cast": [round(_u(rng, 0.8, 1.22), 3) for _ in range(3)],  # white balance
+        "saturation": round(_u(rng, 0.55, 1.3), 3),
+        "hue": round(_u(rng, -0.25, 0.25), 3),
+        "ambient": round(_u(rng, 0.3, 0.65), 3),  # diffuse daylight flattens the shading
+        "specular": [round(_u(rng, 4, 40), 1), round(_u(rng, 40, 170), 1)],  # power, gain
+        "texture": round(_u(rng, 0.0, 0.07), 3),
+        "shadow": round(_u(rng, 0.0, 0.6), 3),  # contact shadow strength (0: none)
+        "matte": held,  # the held-out shading model: no highlight, wrapped diffuse light
+        "blur": round(_u(rng, 0.0, 1.8), 2),
+        "noise": round(_u(rng, 0.0, 10.0), 2),
+        "jpeg_quality": int(rng.integers(45, 96)),
+    }
+
+
 # ---------------------------------------------------------------------------------------------
 # Geometry: masks in each fruit's bounding box, an id map per state
 
@@ -247,7 +437,8 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
 def _fruit_geometry(f: dict) -> tuple[int, int, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(x0, y0, u, v, d2, coverage) on the fruit's pixel box; d2 < 1 inside the ellipse."""
     rx, ry = f["r"], f["r"] * f["aspect"]
-    ext = max(rx, ry) + 2
+    ribs, rib_depth = int(f.get("ribs", 0)), float(f.get("rib_depth", 0.0))
+    ext = max(rx, ry) * (1 + rib_depth) + 2
     x0, y0 = int(np.floor(f["cx"] - ext)), int(np.floor(f["cy"] - ext))
     x1, y1 = int(np.ceil(f["cx"] + ext)), int(np.ceil(f["cy"] + ext))
     yy, xx = np.mgrid[y0:y1, x0:x1].astype(np.float32)
@@ -256,6 +447,9 @@ def _fruit_geometry(f: dict) -> tuple[int, int, np.ndarray, np.ndarray, np.ndarr
     u = (c * dx + s * dy) / rx
     v = (-s * dx + c * dy) / ry
     d2 = u * u + v * v
+    if ribs:  # a ribbed (beefsteak) outline: the radius swells and dips around the fruit
+        lobes = 1 + rib_depth * np.cos(ribs * np.arctan2(v, u) + f.get("rib_phase", 0.0))
+        d2 = d2 / lobes**2
     alpha = np.clip((1 - np.sqrt(d2)) * min(rx, ry) + 0.5, 0, 1)
     return x0, y0, u, v, d2, alpha
 
@@ -398,6 +592,20 @@ def _background(scene: dict) -> np.ndarray:
         img = blobs([4, 6, 5], [28, 30, 26], 25)
     elif kind == "soil":
         img = blobs([60, 75, 95], [110, 125, 150], 8)
+    elif kind == "gutter":  # a white gutter and a dark crop row behind it
+        img = blobs([30, 50, 35], [80, 100, 80], 20)
+        y = int(rng.uniform(0.55, 0.9) * h)
+        cv2.rectangle(img, (0, y), (w, y + int(rng.uniform(8, 24))), (225, 228, 230), -1)
+    elif kind == "hand":  # a worker's glove or hand at the edge of the frame
+        img = blobs([150, 170, 160], [210, 220, 215], 30)
+        c = (int(rng.uniform(0, 1) * w), int(rng.choice([0.0, 1.0]) * h))
+        axes = (int(rng.uniform(0.15, 0.3) * w), int(rng.uniform(0.1, 0.25) * h))
+        skin = rng.uniform([120, 150, 190], [170, 190, 235]).tolist()
+        cv2.ellipse(img, c, axes, float(rng.uniform(0, 180)), 0, 360, skin, -1)
+    elif kind == "sky":  # only in the held-out style: bright sky through the roof
+        img = blobs([225, 200, 170], [255, 235, 215], 60)
+    elif kind == "concrete":  # only in the held-out style
+        img = blobs([120, 122, 125], [165, 168, 170], 4)
     else:
         img = blobs([25, 55, 25], [60, 110, 55], 20)
     # Background foliage: out-of-focus leaves (BGR).
@@ -422,17 +630,37 @@ def _background(scene: dict) -> np.ndarray:
     return img
 
 
-def _fruit_patch(f: dict, geom: tuple, light: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Shaded ellipsoid with highlight and calyx: BGR float32 and alpha."""
+def _fruit_patch(
+    f: dict, geom: tuple, light: np.ndarray, look: dict | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Shaded ellipsoid with highlight and calyx: BGR float32 and alpha. ``look`` (None for
+    the classic style) holds the scene's colour grading, shading and texture."""
     x0, y0, u, v, d2, alpha, mask = geom
     nz = np.sqrt(np.clip(1 - d2, 0, 1))
     diffuse = np.clip(u * light[0] + v * light[1] + nz * light[2], 0, 1)
     half = light + np.array([0, 0, 1.0])
     half /= np.linalg.norm(half)
     spec = np.clip(u * half[0] + v * half[1] + nz * half[2], 0, 1) ** 36
-    base = ripeness_rgb(f["ripeness"])[::-1].astype(np.float32) * f["shade"]
     rim = 0.55 + 0.45 * np.sqrt(nz)
-    rgb = base * ((0.3 + 0.8 * diffuse) * rim)[..., None] + (spec * 170)[..., None]
+    if look is None:  # classic
+        base = ripeness_rgb(f["ripeness"])[::-1].astype(np.float32) * f["shade"]
+        rgb = base * ((0.3 + 0.8 * diffuse) * rim)[..., None] + (spec * 170)[..., None]
+    else:
+        t = float(np.clip(f["ripeness"] + f.get("tint", 0.0) * 0.5, 0, 1))
+        colour = _grade(ripeness_rgb(t, "greenhouse"), look["saturation"], look["hue"])
+        base = colour[::-1].astype(np.float32) * f["shade"]
+        amb = look["ambient"]
+        if look["matte"]:  # wrapped diffuse light, no highlight
+            light_term = amb + (1 - amb) * np.clip((diffuse + 0.4) / 1.4, 0, 1)
+            rgb = base * (light_term * (0.75 + 0.25 * nz))[..., None]
+        else:
+            power, gain = look["specular"]
+            soft = np.clip(u * half[0] + v * half[1] + nz * half[2], 0, 1) ** power
+            light_term = amb + (1.1 - amb) * diffuse
+            rgb = base * (light_term * rim)[..., None] + (soft * gain)[..., None]
+        if look["texture"] > 0:  # fine skin texture: brightness flecks at the fruit's scale
+            grain = look["rng"].normal(0, look["texture"], u.shape).astype(np.float32)
+            rgb = rgb * (1 + cv2.GaussianBlur(grain, (0, 0), 0.8))[..., None]
     # Calyx: a dark green star at the stem end.
     r = f["r"]
     a0 = -np.pi / 2 + f["calyx"] + f["angle"]
@@ -450,14 +678,16 @@ def _fruit_patch(f: dict, geom: tuple, light: np.ndarray) -> tuple[np.ndarray, n
     return np.clip(rgb, 0, 255).astype(np.float32), alpha
 
 
-def _shadow_patch(f: dict, alpha: np.ndarray, light: np.ndarray) -> tuple[int, int, np.ndarray]:
+def _shadow_patch(
+    f: dict, alpha: np.ndarray, light: np.ndarray, strength: float = 0.5
+) -> tuple[int, int, np.ndarray]:
     """A soft contact shadow a fruit casts on what lies behind it: (dx, dy, strength)."""
     sigma = max(1.0, f["r"] * 0.12)
     pad = int(np.ceil(3 * sigma + f["r"] * 0.1)) + 1
     a = cv2.copyMakeBorder(alpha, pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=0)
     shift = np.float32([[1, 0, -light[0] * f["r"] * 0.1], [0, 1, -light[1] * f["r"] * 0.1]])
     a = cv2.warpAffine(a, shift, (a.shape[1], a.shape[0]))
-    return -pad, -pad, cv2.GaussianBlur(a, (0, 0), sigma) * 0.5
+    return -pad, -pad, cv2.GaussianBlur(a, (0, 0), sigma) * strength
 
 
 def _composite(img: np.ndarray, x0: int, y0: int, keep: np.ndarray, add=None) -> None:
@@ -489,14 +719,21 @@ class Renderer:
         self.background = _background(scene)
         light = np.array(scene["light"], np.float64)
         light /= np.linalg.norm(light)
+        look = None
+        if scene.get("style", "classic") != "classic":
+            look = {
+                k: scene[k]
+                for k in ("saturation", "hue", "ambient", "specular", "texture", "matte")
+            }
+            look["rng"] = np.random.default_rng(scene["background"]["seed"] + 1)
         self.fruit_patches = [
-            _fruit_patch(f, g, light)
+            _fruit_patch(f, g, light, look)
             for f, g in zip(scene["fruits"], self.geometry.fruit, strict=True)
         ]
         self.fruit_layers = [_layer(rgb, alpha) for rgb, alpha in self.fruit_patches]
         self.shadows = []
         for f, (_, alpha) in zip(scene["fruits"], self.fruit_patches, strict=True):
-            dx, dy, shade = _shadow_patch(f, alpha, light)
+            dx, dy, shade = _shadow_patch(f, alpha, light, scene.get("shadow", 0.5))
             self.shadows.append((dx, dy, 1 - shade[..., None]))
         self.leaf_patches = []
         for leaf, (x0, y0, m) in zip(scene["leaves"], self.geometry.leaf, strict=True):
@@ -505,7 +742,8 @@ class Renderer:
             col = np.array(leaf["rgb"], np.float32)[::-1] * grad * np.ones((hh, 1, 1), np.float32)
             poly = (np.array(leaf["poly"]) - [x0, y0]) * 4
             mid = np.round(np.stack([poly[0], poly[len(poly) // 2 - 1]])).astype(np.int32)
-            cv2.line(col, tuple(mid[0]), tuple(mid[1]), (90, 170, 120), 1, cv2.LINE_AA, 2)
+            if not leaf.get("stem"):  # a leaf's midrib
+                cv2.line(col, tuple(mid[0]), tuple(mid[1]), (90, 170, 120), 1, cv2.LINE_AA, 2)
             self.leaf_patches.append((x0, y0, *_layer(col, m.astype(np.float32) / 255)))
         gx, gy = scene["gradient"]
         corners = scene["exposure"] * (
@@ -620,11 +858,24 @@ def _iter_states(scene: dict, geometry: SceneGeometry):
         present = present - {order[0]}
 
 
-def _state_is_crisp(st: dict) -> bool:
+def _state_is_crisp(st: dict, style: str = "classic") -> bool:
+    """Every label is far from the rule's thresholds, and every fruit can be seen.
+
+    Classic: every fruit shows 35 %. Other styles: a blocked fruit may show as a sliver
+    (its cover is far above the blocking threshold, so its label is not in doubt), a free
+    one at least 20 %; every visible box is at least ``MIN_BOX_PX`` a side."""
     pr = st["priorities"]
     for m in pr.values():
-        if m["box"] is None or m["visible"] < MIN_VISIBLE:
+        if m["box"] is None:
             return False
+        if style == "classic":
+            if m["visible"] < MIN_VISIBLE:
+                return False
+        else:
+            bw, bh = m["box"][2] - m["box"][0], m["box"][3] - m["box"][1]
+            least = MIN_SLIVER if m["blocked"] else 0.2
+            if m["visible"] < least or min(bw, bh) < MIN_BOX_PX:
+                return False
         if CRISP_BAND[0] < m["cover"] < CRISP_BAND[1]:
             return False
     scores = sorted((m["score"] for m in pr.values()), reverse=True)
@@ -637,7 +888,7 @@ def _crisp_states(scene: dict, geometry: SceneGeometry, params: SynthParams) -> 
     for st in _iter_states(scene, geometry):
         if not states and len(st["priorities"]) < params.mature[0]:
             return None
-        if not _state_is_crisp(st):
+        if not _state_is_crisp(st, params.style):
             return None
         states.append(st)
     return states or None
@@ -686,11 +937,19 @@ def _noisy_annotations(states, params: SynthParams, rng) -> list[dict]:
 
 def write_cluster(out: Path, seed: int, index: int, params: SynthParams) -> dict:
     scene, states, attempts, geometry = make_cluster(seed, index, params)
-    cid = f"c{index:05d}"
-    folder = out / cid
+    rng = np.random.default_rng([seed, index, 99991])
+    return {**write_states(out / f"c{index:05d}", scene, states, geometry, params, rng),
+            "attempts": attempts}  # fmt: skip
+
+
+def write_states(
+    folder: Path, scene: dict, states: list[dict], geometry: SceneGeometry, params, rng
+) -> dict:
+    """Renders ``states`` of ``scene`` into ``folder`` (JPEGs and ``annotations.json``)."""
+    cid = folder.name
     folder.mkdir(parents=True, exist_ok=True)
     renderer = Renderer(scene, geometry)
-    ann_states = _noisy_annotations(states, params, np.random.default_rng([seed, index, 99991]))
+    ann_states = _noisy_annotations(states, params, rng)
     img = None
     for k, (st, ann) in enumerate(zip(states, ann_states, strict=True)):
         present = set(st["present"])
@@ -709,7 +968,6 @@ def write_cluster(out: Path, seed: int, index: int, params: SynthParams) -> dict
     return {
         "id": cid,
         "states": len(states),
-        "attempts": attempts,
         "fruit_states": len(pairs),
         "blocked": sum(pairs),
     }
@@ -771,6 +1029,13 @@ def main(argv: list[str] | None = None) -> None:
         help="image side range in pixels",
     )
     ap.add_argument(
+        "--style",
+        choices=STYLES,
+        default=SynthParams.style,
+        help="greenhouse (default): close-ups with hard occlusions and real colour stages; "
+        "classic: the first generator's look; heldout: a style training never uses",
+    )
+    ap.add_argument(
         "--shifted",
         action="store_true",
         help="appearance outside the training ranges (dim light, colour cast, dark "
@@ -778,6 +1043,7 @@ def main(argv: list[str] | None = None) -> None:
     )
     args = ap.parse_args(argv)
     params = SynthParams(
+        style=args.style,
         label_noise=args.label_noise,
         box_noise=args.box_noise,
         size=tuple(args.size),

@@ -188,6 +188,26 @@ def save_checkpoint(path: Path, model: GLSeqNet, pcfg: PreprocessConfig, meta: d
     )
 
 
+def transfer_weights(model: GLSeqNet, state: dict) -> list[str]:
+    """Copies every tensor of ``state`` whose name and shape match into ``model``; a stem
+    that gained the box-mask channel keeps the RGB filters, the new channel starting at zero.
+    Returns the names of the model's tensors left as initialized."""
+    own = model.state_dict()
+    fresh = []
+    for name, value in own.items():
+        src = state.get(name)
+        if src is not None and src.shape == value.shape:
+            own[name] = src
+        elif src is not None and src.dim() == 4 and src.shape[1] < value.shape[1]:
+            grown = torch.zeros_like(value)
+            grown[:, : src.shape[1]] = src
+            own[name] = grown
+        else:
+            fresh.append(name)
+    model.load_state_dict(own)
+    return fresh
+
+
 def load_checkpoint(path: str | Path) -> tuple[GLSeqNet, PreprocessConfig, dict]:
     """The model (eval mode), its preprocessing and the checkpoint's other fields."""
     ckpt = torch.load(path, map_location="cpu", weights_only=False)
@@ -249,12 +269,24 @@ def train(args: argparse.Namespace) -> dict:
     train_set = StateSet(train_states, pcfg)
     val_set = StateSet(val_states, pcfg)
     aug = Augment(box_jitter=args.box_jitter, color_jitter=args.color_jitter)
-    model = GLSeqNet(GLSeqNetConfig(streams=args.streams, fusion=args.fusion))
+    cfg = GLSeqNetConfig(
+        streams=args.streams,
+        fusion=args.fusion,
+        local_mask=args.local_mask,
+        geometry=args.geometry,
+        attention=args.attention,
+        crop_margin=pcfg.box_margin,
+    )
+    model = GLSeqNet(cfg)
     if args.init:
         init, init_pcfg, _ = load_checkpoint(args.init)
         if init_pcfg != pcfg:
             raise SystemExit(f"--init {args.init} was trained with other preprocessing")
-        model = init.train()
+        if init.cfg == cfg:
+            model = init.train()
+        else:  # a new architecture starts from the matching parts of the old one
+            fresh = transfer_weights(model, init.state_dict())
+            log.info("--init: %d tensors start fresh (%s ...)", len(fresh), ", ".join(fresh[:4]))
     model = model.to(memory_format=torch.channels_last)
     bf16 = bf16_supported() and not args.fp32
     loss_fn = LOSSES[args.loss]
@@ -290,9 +322,13 @@ def train(args: argparse.Namespace) -> dict:
         meta["init_val"] = start
         log.info("--init on validation: top1 %.4f pmr %.4f", start["top1"], start["pmr"])
     rng = np.random.default_rng(args.seed)
-    history, best, step = [], None, 0
+    history, best, step, first = [], None, 0, 1
     t0 = time.perf_counter()
-    for epoch in range(1, args.epochs + 1):
+    if args.resume:
+        history, best, step, first = _resume(out / "last.pt", model, opt, sched, rng)
+        t0 -= history[-1]["elapsed_s"] if history else 0.0
+        log.info("resumed after epoch %d (step %d)", first - 1, step)
+    for epoch in range(first, args.epochs + 1):
         model.train()
         if probs is None:
             perm = rng.permutation(len(train_set))
@@ -340,10 +376,19 @@ def train(args: argparse.Namespace) -> dict:
         )
         key = (val["top1"], val["pmr"])
         state = {**meta, "epoch": epoch, "val": val, "history": history}
-        save_checkpoint(out / "last.pt", model, pcfg, state)
         if best is None or key > best:
             best = key
             save_checkpoint(out / "best.pt", model, pcfg, state)
+        resume = {
+            "optimizer": opt.state_dict(),
+            "scheduler": sched.state_dict(),
+            "numpy_rng": rng.bit_generator.state,
+            "torch_rng": torch.get_rng_state(),
+            "best": list(best),
+            "step": step,
+            "total_steps": total,
+        }
+        save_checkpoint(out / "last.pt", model, pcfg, {**state, "resume": resume})
         (out / "metrics.json").write_text(json.dumps({**meta, "history": history}, indent=1))
         plot_curves(history, out / "curves.png")
         if step >= total:
@@ -361,6 +406,28 @@ def train(args: argparse.Namespace) -> dict:
         summary["init_pmr"] = meta["init_val"]["pmr"]
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
     return summary
+
+
+def _resume(path: Path, model: GLSeqNet, opt, sched, rng) -> tuple[list, tuple, int, int]:
+    """Restores model, optimizer, schedule and random state from ``last.pt``: (history, best
+    key, step, first epoch to run). The run's other arguments must be the same as before."""
+    if not path.is_file():
+        raise SystemExit(f"--resume: {path} does not exist")
+    ckpt = torch.load(path, map_location="cpu", weights_only=False)
+    if ckpt["config"] != model.cfg.to_dict():
+        raise SystemExit(f"--resume: {path} holds another architecture")
+    state = ckpt["resume"]
+    if state["total_steps"] != sched.total_steps:
+        raise SystemExit(
+            f"--resume: {path} was a run of {state['total_steps']} steps, not "
+            f"{sched.total_steps}: give the same --epochs, --batch-size and data"
+        )
+    model.load_state_dict(ckpt["model"])
+    opt.load_state_dict(state["optimizer"])
+    sched.load_state_dict(state["scheduler"])
+    rng.bit_generator.state = state["numpy_rng"]
+    torch.set_rng_state(state["torch_rng"])
+    return ckpt["history"], tuple(state["best"]), state["step"], ckpt["epoch"] + 1
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
@@ -393,6 +460,14 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--streams", choices=["both", "global", "local"], default="both")
     ap.add_argument("--fusion", choices=["concat", "sum"], default="concat")
     ap.add_argument("--box-margin", type=float, default=PreprocessConfig.box_margin)
+    ap.add_argument(
+        "--local-mask", action="store_true", help="mark the target's box in its crop (4th channel)"
+    )
+    ap.add_argument("--geometry", action="store_true", help="box geometry features")
+    ap.add_argument("--attention", type=int, default=0, help="candidate self-attention layers")
+    ap.add_argument(
+        "--resume", action="store_true", help="continue the run in --out from its last.pt"
+    )
     ap.add_argument("--epochs", type=int, default=30)
     ap.add_argument("--batch-size", type=int, default=32)
     ap.add_argument("--lr", type=float, default=3e-3)
