@@ -152,16 +152,11 @@ def _env() -> dict:
 
 
 def row_gmac(row: Row) -> float:
-    import torch
+    from export.flops import gmacs
+    from export.model import GLSeqNetConfig
 
-    from export.flops import count_macs
-    from export.model import GLSeqNet, GLSeqNetConfig
-
-    model = GLSeqNet(GLSeqNetConfig(streams=row.streams, fusion=row.fusion))
-    g = torch.zeros(1, 3, row.global_size, row.global_size)
-    loc = torch.zeros(1, 5, 3, row.local_size, row.local_size)
-    boxes = torch.tensor([[[0.1 * k, 0.1 * k, 0.1 * k + 0.2, 0.1 * k + 0.2] for k in range(5)]])
-    return count_macs(model, g, loc, torch.ones(1, 5), boxes) / 1e9
+    cfg = GLSeqNetConfig(streams=row.streams, fusion=row.fusion)
+    return gmacs(cfg, row.global_size, row.local_size, 5)
 
 
 def run_row(row: Row, budget_name: str, data: dict[str, Path], runs: Path, results: Path) -> dict:
@@ -264,16 +259,14 @@ def time_row(row: Row, runs_dir: Path, n_runs: int, threads: int = 2) -> dict:
 
     The row's trained weights are used when its run folder still holds them, else an
     untrained model of the same shape (the cost is the same)."""
-    from export.export import export_onnx
+    from export.export import export_onnx, model_input_names
     from export.model import GLSeqNet, GLSeqNetConfig
     from export.train import load_checkpoint
     from service.backends import BackendError
-    from service.bench import paper_inputs, time_backend
+    from service.bench import time_backend
     from service.preprocess import PreprocessConfig
-    from service.ranker import REDUCED_PRECISION, load_backend
+    from service.ranker import REDUCED_PRECISION, dummy_inputs, load_backend
 
-    if row.streams == "global":
-        return {}  # needs the boxes as an input, which the service's model has not
     ckpt = runs_dir / row.name / "best.pt"
     if ckpt.is_file():
         model, pcfg, _ = load_checkpoint(ckpt)
@@ -285,7 +278,7 @@ def time_row(row: Row, runs_dir: Path, n_runs: int, threads: int = 2) -> dict:
     onnx_path = runs_dir / row.name / "model.onnx"
     onnx_path.parent.mkdir(parents=True, exist_ok=True)
     export_onnx(model, pcfg, onnx_path)
-    inputs = paper_inputs(row.global_size, row.local_size)
+    inputs = dummy_inputs(pcfg, model_input_names(model))
     out = {"source": source, "threads": threads, "runs": n_runs}
     for kind in ("onnxruntime", *REDUCED_PRECISION):
         try:

@@ -5,7 +5,9 @@
 Writes ``glseqnet.ts``, ``glseqnet.onnx`` and ``model.json`` into ``--out``. The export fails
 (non-zero exit, no model card written) unless eager PyTorch, TorchScript and onnxruntime give
 the same output names and shapes, scores within ``--atol`` and identical orders, on random
-inputs and on real states of ``--data``.
+inputs and on real states of ``--data``. A model whose config needs the fruit boxes
+(``GLSeqNetConfig.needs_boxes``) is exported with a fourth input ``boxes`` and its card lists
+it; every other model keeps the three inputs ``global``, ``local``, ``mask``.
 """
 
 from __future__ import annotations
@@ -27,14 +29,15 @@ from export.metrics import ranking_metrics
 from export.model import GLSeqNet
 from export.train import load_checkpoint, save_checkpoint
 from service.backends import (
-    INPUT_NAMES,
+    BOXES_INPUT,
     OUTPUT_NAMES,
     BackendError,
     OnnxRuntimeBackend,
     TorchScriptBackend,
+    input_names,
 )
-from service.preprocess import PreprocessConfig, prepare
-from service.ranker import REDUCED_PRECISION, int8_path, load_backend
+from service.preprocess import PreprocessConfig, model_inputs
+from service.ranker import REDUCED_PRECISION, dummy_inputs, int8_path, load_backend
 
 log = logging.getLogger(__name__)
 
@@ -74,16 +77,38 @@ def sha256(path: Path) -> str:
     return h.hexdigest()
 
 
-def example_inputs(pcfg: PreprocessConfig, batch: int, n: int, seed: int = 0):
-    gen = torch.Generator().manual_seed(seed)
-    g = torch.randn(batch, 3, pcfg.global_size, pcfg.global_size, generator=gen)
-    loc = torch.randn(batch, n, 3, pcfg.local_size, pcfg.local_size, generator=gen)
-    return g, loc, torch.ones(batch, n)
+def model_input_names(model: GLSeqNet) -> tuple[str, ...]:
+    """The exported model's inputs: ``boxes`` as a fourth only where the config needs it."""
+    return input_names(model.cfg.needs_boxes)
+
+
+def input_specs(pcfg: PreprocessConfig, names: tuple[str, ...]) -> list[dict]:
+    """The model card's ``inputs``; a string in a shape is a dynamic axis of the export."""
+    g, loc = pcfg.global_size, pcfg.local_size
+    shapes = {
+        "global": ["batch", 3, g, g],
+        "local": ["batch", "candidates", 3, loc, loc],
+        "mask": ["batch", "candidates"],
+        BOXES_INPUT: ["batch", "candidates", 4],
+    }
+    specs = [{"name": n, "shape": shapes[n], "dtype": "float32"} for n in names]
+    for spec in specs:
+        if spec["name"] == BOXES_INPUT:
+            spec["meaning"] = "fruit boxes x1, y1, x2, y2 as fractions (0..1) of the global view"
+    return specs
+
+
+def example_inputs(
+    model: GLSeqNet, pcfg: PreprocessConfig, batch: int, n: int, seed: int = 0
+) -> tuple[torch.Tensor, ...]:
+    """``dummy_inputs`` for ``model``, as tensors in the order of its ``forward``."""
+    x = dummy_inputs(pcfg, model_input_names(model), batch, n, seed)
+    return tuple(torch.from_numpy(a) for a in x.values())
 
 
 def export_torchscript(model: GLSeqNet, pcfg: PreprocessConfig, path: Path) -> None:
     with torch.no_grad():
-        inputs = example_inputs(pcfg, 1, 5)
+        inputs = example_inputs(model, pcfg, 1, 5)
         model(*inputs)  # warm-up
         traced = torch.jit.trace(model, inputs, check_trace=False)
     traced = torch.jit.freeze(traced)
@@ -93,21 +118,21 @@ def export_torchscript(model: GLSeqNet, pcfg: PreprocessConfig, path: Path) -> N
 def export_onnx(model: GLSeqNet, pcfg: PreprocessConfig, path: Path) -> None:
     import onnx
 
-    inputs = example_inputs(pcfg, 1, 5)
+    names = model_input_names(model)
+    inputs = example_inputs(model, pcfg, 1, 5)
+    dynamic = {
+        spec["name"]: {i: d for i, d in enumerate(spec["shape"]) if isinstance(d, str)}
+        for spec in input_specs(pcfg, names)
+    }
     with torch.no_grad():
         model(*inputs)  # warm-up
         torch.onnx.export(
             model,
             inputs,
             str(path),
-            input_names=list(INPUT_NAMES),
+            input_names=list(names),
             output_names=list(OUTPUT_NAMES),
-            dynamic_axes={
-                "global": {0: "batch"},
-                "local": {0: "batch", 1: "candidates"},
-                "mask": {0: "batch", 1: "candidates"},
-                "scores": {0: "batch", 1: "candidates"},
-            },
+            dynamic_axes={**dynamic, "scores": {0: "batch", 1: "candidates"}},
             opset_version=OPSET,
             dynamo=False,
         )
@@ -141,33 +166,40 @@ def parity_check(
     atol: float = 1e-4,
     real_states: int = 64,
 ) -> ParityReport:
-    """Eager vs TorchScript vs onnxruntime; raises ParityError listing every failure."""
+    """Eager vs TorchScript vs onnxruntime; raises ParityError listing every failure.
+
+    Inputs are named as the model takes them (``boxes`` too where its config needs them):
+    random ones, and ``model_inputs`` of the first ``real_states`` states of ``data``."""
     ts = TorchScriptBackend(ts_path)
     ort_backend = OnnxRuntimeBackend(onnx_path)
-    names = tuple(o.name for o in ort_backend.session.get_outputs())
+    names = model_input_names(model)
     report = ParityReport(atol=atol)
-    if names != OUTPUT_NAMES:
-        report.failures.append(f"onnx output names {names} != {OUTPUT_NAMES}")
+    outputs = tuple(o.name for o in ort_backend.session.get_outputs())
+    if outputs != OUTPUT_NAMES:
+        report.failures.append(f"onnx output names {outputs} != {OUTPUT_NAMES}")
+    for runtime, backend in (("torchscript", ts), ("onnxruntime", ort_backend)):
+        if backend.input_names != names:
+            report.failures.append(f"{runtime} input names {backend.input_names} != {names}")
+    if report.failures:  # the runs below could not feed the model what it takes
+        raise ParityError(
+            f"{len(report.failures)} parity failures:\n  " + "\n  ".join(report.failures)
+        )
     cases = [
-        (f"random b={b} n={n}", [t.numpy() for t in example_inputs(pcfg, b, n, seed=b * n)])
+        (f"random b={b} n={n}", dummy_inputs(pcfg, names, b, n, seed=b * n))
         for b, n in ((1, 1), (1, 5), (2, 3), (3, 8), (1, 32))
     ]
     if data is not None:
         import cv2
 
+        with_boxes = BOXES_INPUT in names
         for st in load_states(data)[:real_states]:
-            g, loc = prepare(cv2.imread(str(st.image)), st.boxes, pcfg)
-            cases.append(
-                (
-                    f"{st.cluster_id}/state {st.index}",
-                    [g, loc, np.ones((1, loc.shape[1]), np.float32)],
-                )
-            )
-    for label, (g, loc, mask) in cases:
+            x = model_inputs(cv2.imread(str(st.image)), st.boxes, pcfg, with_boxes=with_boxes)
+            cases.append((f"{st.cluster_id}/state {st.index}", x))
+    for label, x in cases:
         with torch.no_grad():
-            ref = model(torch.from_numpy(g), torch.from_numpy(loc), torch.from_numpy(mask))
-        got = {"torchscript": ts.run(g, loc, mask), "onnxruntime": ort_backend.run(g, loc, mask)}
-        _compare(report, label, ref.numpy(), got, mask)
+            ref = model(*(torch.from_numpy(x[n]) for n in names))
+        got = {"torchscript": ts.run(x), "onnxruntime": ort_backend.run(x)}
+        _compare(report, label, ref.numpy(), got, x["mask"])
     if report.failures:
         raise ParityError(
             f"{len(report.failures)} parity failures:\n  " + "\n  ".join(report.failures)
@@ -182,9 +214,9 @@ def precision_gates(
     from export.quantize import state_inputs
 
     states = load_states(data)
-    inputs = state_inputs(states, pcfg)
     ref_backend = OnnxRuntimeBackend(onnx_path)
-    ref = [ref_backend.run(*x)[0] for x in inputs]
+    inputs = state_inputs(states, pcfg, BOXES_INPUT in ref_backend.input_names)
+    ref = [ref_backend.run(x)[0] for x in inputs]
     ref_m = ranking_metrics((s, st.ranks) for s, st in zip(ref, states, strict=True))
     out = {}
     for kind in kinds:
@@ -193,7 +225,7 @@ def precision_gates(
         except BackendError as exc:
             out[kind] = {"installed": False, "passed": False, "reason": str(exc)}
             continue
-        got = [backend.run(*x)[0] for x in inputs]
+        got = [backend.run(x)[0] for x in inputs]
         m = ranking_metrics((s, st.ranks) for s, st in zip(got, states, strict=True))
         agree = float(
             np.mean([np.argmax(a) == np.argmax(b) for a, b in zip(got, ref, strict=True)])
@@ -243,7 +275,7 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
     if calibration is not None:
         from export.quantize import calibration_inputs, quantize
 
-        inputs = calibration_inputs(calibration, pcfg)
+        inputs = calibration_inputs(calibration, pcfg, model.cfg.needs_boxes)
         quantize(onnx_path, int8_path(onnx_path), inputs)
         quantization = {"calibration": str(calibration), "states": len(inputs)}
     gates = precision_gates(onnx_path, pcfg, data) if data is not None else {}
@@ -260,11 +292,7 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
         "created": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
         "architecture": model.cfg.to_dict(),
         "preprocess": pcfg.to_dict(),
-        "inputs": [
-            {"name": "global", "shape": ["batch", 3, g, g], "dtype": "float32"},
-            {"name": "local", "shape": ["batch", "candidates", 3, loc, loc], "dtype": "float32"},
-            {"name": "mask", "shape": ["batch", "candidates"], "dtype": "float32"},
-        ],
+        "inputs": input_specs(pcfg, model_input_names(model)),
         "outputs": [
             {
                 "name": "scores",

@@ -17,6 +17,9 @@ import torch
 from torch import nn
 
 from export.model import GLSeqNet, GLSeqNetConfig
+from service.backends import input_names
+from service.preprocess import PreprocessConfig
+from service.ranker import dummy_inputs
 
 PAPER_GMAC = {"56/56": 0.734, "112/56": 1.100, "224/56": 2.567}  # Table 2 of the paper
 
@@ -53,10 +56,12 @@ def count_macs(model: nn.Module, *inputs: torch.Tensor) -> int:
 
 
 def gmacs(cfg: GLSeqNetConfig, global_size: int, local_size: int, n_local: int = 5) -> float:
+    """GMACs of one global view and ``n_local`` fruit (and their boxes, where ``cfg`` needs
+    them), batch 1."""
     model = GLSeqNet(cfg)
-    g = torch.zeros(1, 3, global_size, global_size)
-    loc = torch.zeros(1, n_local, 3, local_size, local_size)
-    return count_macs(model, g, loc, torch.ones(1, n_local)) / 1e9
+    pcfg = PreprocessConfig(global_size=global_size, local_size=local_size)
+    x = dummy_inputs(pcfg, input_names(cfg.needs_boxes), 1, n_local)
+    return count_macs(model, *(torch.from_numpy(a) for a in x.values())) / 1e9
 
 
 def main(argv: list[str] | None = None) -> None:

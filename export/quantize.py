@@ -8,9 +8,9 @@ Calibrates on the first ``--calibration`` states of ``--calibration-data`` (the 
 preprocessing), writes the QDQ model beside the fp32 one (``glseqnet-int8.onnx``, where the
 ``onnxruntime-int8`` backend looks for it), runs the export's parity gate on every state of
 ``--data`` and times both models on the paper's input (one 112 global, five 56 local, batch
-1). ``--card`` records the file, its digest and the gate in ``model.json``, so that
-``GLSEQ_BACKEND=auto`` may choose it. ``python -m export.export`` does the same on every
-export. The last line printed is one JSON object.
+1; and the boxes for a model that takes them). ``--card`` records the file, its digest and
+the gate in ``model.json``, so that ``GLSEQ_BACKEND=auto`` may choose it. ``python -m
+export.export`` does the same on every export. The last line printed is one JSON object.
 """
 
 from __future__ import annotations
@@ -24,29 +24,32 @@ import numpy as np
 
 from export.dataset import load_states
 from service.backends import OnnxRuntimeBackend
-from service.bench import paper_inputs, time_backend
-from service.preprocess import PreprocessConfig, prepare
-from service.ranker import int8_path
+from service.bench import time_backend
+from service.preprocess import PreprocessConfig, model_inputs
+from service.ranker import ModelCard, dummy_inputs, int8_path
 
 CALIBRATION_STATES = 200
 
 
-def state_inputs(states, pcfg: PreprocessConfig) -> list:
-    """Model inputs (global, local, mask) of each state, through the service's preprocessing."""
-    out = []
-    for st in states:
-        g, loc = prepare(cv2.imread(str(st.image)), st.boxes, pcfg)
-        out.append((g, loc, np.ones((1, loc.shape[1]), np.float32)))
-    return out
+def state_inputs(states, pcfg: PreprocessConfig, with_boxes: bool = False) -> list[dict]:
+    """Named model inputs of each state, through the service's preprocessing; ``with_boxes``
+    for a model that takes the fruit boxes."""
+    return [
+        model_inputs(cv2.imread(str(st.image)), st.boxes, pcfg, with_boxes=with_boxes)
+        for st in states
+    ]
 
 
-def calibration_inputs(data: Path, pcfg: PreprocessConfig, n: int = CALIBRATION_STATES) -> list:
+def calibration_inputs(
+    data: Path, pcfg: PreprocessConfig, with_boxes: bool = False, n: int = CALIBRATION_STATES
+) -> list[dict]:
     """Model inputs of the first ``n`` states of ``data``."""
-    return state_inputs(load_states(data)[:n], pcfg)
+    return state_inputs(load_states(data)[:n], pcfg, with_boxes)
 
 
-def quantize(model: Path, out: Path, inputs: list) -> None:
-    """QDQ int8: per-channel signed weights, unsigned activations calibrated on ``inputs``."""
+def quantize(model: Path, out: Path, inputs: list[dict]) -> None:
+    """QDQ int8: per-channel signed weights, unsigned activations calibrated on ``inputs``
+    (named model inputs, as ``state_inputs`` makes them)."""
     from onnxruntime.quantization import (
         CalibrationDataReader,
         QuantFormat,
@@ -60,8 +63,7 @@ def quantize(model: Path, out: Path, inputs: list) -> None:
             self.it = iter(inputs)
 
         def get_next(self):
-            x = next(self.it, None)
-            return None if x is None else {"global": x[0], "local": x[1], "mask": x[2]}
+            return next(self.it, None)
 
     out.parent.mkdir(parents=True, exist_ok=True)
     pre = out.with_name(out.stem + ".pre.onnx")
@@ -93,13 +95,14 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args(argv)
     card_path = args.model.parent / "model.json"
-    pcfg = PreprocessConfig.from_model_json(card_path)
+    model_card = ModelCard.load(card_path)
+    pcfg = model_card.preprocess
     calibration = args.calibration_data or args.data
-    inputs = calibration_inputs(calibration, pcfg, args.calibration)
+    inputs = calibration_inputs(calibration, pcfg, model_card.needs_boxes, args.calibration)
     out = int8_path(args.model)
     quantize(args.model, out, inputs)
     gate = precision_gates(args.model, pcfg, args.data, ("onnxruntime-int8",))["onnxruntime-int8"]
-    paper = paper_inputs(pcfg.global_size, pcfg.local_size)
+    paper = dummy_inputs(pcfg, model_card.input_names)
     report = {"model": str(args.model), "int8": str(out), "threads": args.threads, "gate": gate}
     for name, path in (("fp32", args.model), ("int8", out)):
         backend = OnnxRuntimeBackend(path, intra_threads=args.threads)

@@ -1,18 +1,24 @@
-"""Inference runtimes behind one small interface: scores = backend.run(global, local, mask).
+"""Inference runtimes behind one small interface: scores = backend.run(inputs).
 
-``onnxruntime`` is the default and needs no torch; ``torchscript`` needs the ``train`` extra.
+``inputs`` maps the model's input names to arrays (``service.preprocess.model_inputs`` makes
+them for one cluster); each backend reads the names its model file takes (``input_names``:
+``global``, ``local``, ``mask``, and ``boxes`` for a model that needs the fruit boxes) and
+feeds those. ``onnxruntime`` is the default and needs no torch; ``torchscript`` needs the
+``train`` extra.
 ``backend.lanes(n)`` gives n one-thread runners of the same model that may run at once: on a
 small CPU, two requests that overlap each take one core instead of queueing for both.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Protocol
 
 import numpy as np
 
-INPUT_NAMES = ("global", "local", "mask")
+INPUT_NAMES = ("global", "local", "mask")  # every model's
+BOXES_INPUT = "boxes"  # fruit boxes [B, N, 4], 0..1 of the global view: only models that need it
 OUTPUT_NAMES = ("scores",)
 
 
@@ -20,11 +26,32 @@ class BackendError(RuntimeError):
     """A model file that cannot be loaded by the chosen runtime."""
 
 
+def input_names(with_boxes: bool) -> tuple[str, ...]:
+    """A model's input names, in the order of ``GLSeqNet.forward``."""
+    return (*INPUT_NAMES, BOXES_INPUT) if with_boxes else INPUT_NAMES
+
+
+def _checked_names(names: tuple[str, ...], path) -> tuple[str, ...]:
+    if names not in (input_names(False), input_names(True)):
+        expected = " or ".join(str(input_names(b)) for b in (False, True))
+        raise BackendError(f"model {path} has inputs {names}, expected {expected}")
+    return names
+
+
+def _feeds(names: tuple[str, ...], inputs: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+    missing = [n for n in names if n not in inputs]
+    if missing:
+        raise BackendError(f"the model takes {names}; missing {missing}")
+    return {n: inputs[n] for n in names}
+
+
 class Backend(Protocol):
     name: str
+    input_names: tuple[str, ...]  # what the model file takes; ``run`` feeds only these
 
-    def run(self, global_img: np.ndarray, local_imgs: np.ndarray, mask: np.ndarray) -> np.ndarray:
-        """float32 [B, 3, G, G], [B, N, 3, L, L], [B, N] -> scores float32 [B, N]."""
+    def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
+        """float32 global [B, 3, G, G], local [B, N, 3, L, L], mask [B, N] (and boxes
+        [B, N, 4]) by name -> scores float32 [B, N]."""
         ...
 
     def lanes(self, n: int) -> list[Backend]:
@@ -59,12 +86,10 @@ class OnnxRuntimeBackend:
         except Exception as exc:  # onnxruntime raises several unrelated types
             raise BackendError(f"cannot load ONNX model {path}: {exc}") from exc
         names = tuple(i.name for i in self.session.get_inputs())
-        if names != INPUT_NAMES:
-            raise BackendError(f"ONNX model {path} has inputs {names}, expected {INPUT_NAMES}")
+        self.input_names = _checked_names(names, path)
 
-    def run(self, global_img: np.ndarray, local_imgs: np.ndarray, mask: np.ndarray) -> np.ndarray:
-        feeds = {"global": global_img, "local": local_imgs, "mask": mask}
-        return self.session.run(OUTPUT_NAMES, feeds)[0]
+    def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
+        return self.session.run(OUTPUT_NAMES, _feeds(self.input_names, inputs))[0]
 
     def lanes(self, n: int) -> list[Backend]:
         """n sessions of one thread each (onnxruntime sessions run concurrently)."""
@@ -93,13 +118,15 @@ class TorchScriptBackend:
             self.module = torch.jit.load(str(path), map_location="cpu").eval()
         except Exception as exc:  # torch.jit raises RuntimeError and others
             raise BackendError(f"cannot load TorchScript model {path}: {exc}") from exc
+        # A traced module's arguments are positional, in the order of GLSeqNet.forward.
+        n_args = len(self.module.forward.schema.arguments) - 1  # less self
+        self.input_names = _checked_names(input_names(True)[:n_args], path)
 
-    def run(self, global_img: np.ndarray, local_imgs: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
         t = self.torch
+        feeds = _feeds(self.input_names, inputs)
         with t.inference_mode():
-            out = self.module(
-                t.from_numpy(global_img), t.from_numpy(local_imgs), t.from_numpy(mask)
-            )
+            out = self.module(*(t.from_numpy(feeds[n]) for n in self.input_names))
         return out.float().numpy()
 
     def lanes(self, n: int) -> list[Backend]:
@@ -124,6 +151,8 @@ class OpenVinoBackend:
             self.model = self.core.read_model(str(path))  # read once, compiled per use
         except Exception as exc:  # openvino raises RuntimeError and its own types
             raise BackendError(f"cannot read {path} with OpenVINO: {exc}") from exc
+        names = tuple(i.get_any_name() for i in self.model.inputs)
+        self.input_names = _checked_names(names, path)
         config = {"INFERENCE_PRECISION_HINT": precision, "PERFORMANCE_HINT": "LATENCY"}
         if threads:
             config["INFERENCE_NUM_THREADS"] = threads
@@ -137,8 +166,8 @@ class OpenVinoBackend:
         except Exception as exc:  # openvino raises RuntimeError and its own types
             raise BackendError(f"cannot compile {self.path} with OpenVINO: {exc}") from exc
 
-    def run(self, global_img: np.ndarray, local_imgs: np.ndarray, mask: np.ndarray) -> np.ndarray:
-        out = self.request.infer({"global": global_img, "local": local_imgs, "mask": mask})
+    def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
+        out = self.request.infer(_feeds(self.input_names, inputs))
         return np.asarray(out[self.output], dtype=np.float32)
 
     def lanes(self, n: int) -> list[Backend]:
@@ -152,14 +181,14 @@ class OpenVinoBackend:
                 "INFERENCE_NUM_THREADS": n,
             }
         )
-        return [_OpenVinoLane(self.name, compiled) for _ in range(n)]
+        return [_OpenVinoLane(self.name, self.input_names, compiled) for _ in range(n)]
 
 
 class _OpenVinoLane:
     """One infer request (one stream) of a model compiled for throughput."""
 
-    def __init__(self, name: str, compiled):
-        self.name = name
+    def __init__(self, name: str, names: tuple[str, ...], compiled):
+        self.name, self.input_names = name, names
         self.request = compiled.create_infer_request()
         self.output = compiled.output(OUTPUT_NAMES[0])
 

@@ -35,7 +35,7 @@ import numpy as np
 from service import loadgen
 from service.backends import OnnxRuntimeBackend
 from service.config import REPO_WEIGHTS
-from service.ranker import ModelCard, int8_path, load_backend
+from service.ranker import ModelCard, dummy_inputs, int8_path, load_backend
 
 TARGET_MS = 22.6  # the paper's time per inference on a desktop GPU
 ROOT = Path(__file__).resolve().parent.parent
@@ -85,23 +85,14 @@ def installed_backends(weights: Path) -> dict[str, Path]:
     return {k: p for k, p in found.items() if p.is_file()}
 
 
-def paper_inputs(g: int, loc: int, n: int = 5, seed: int = 0):
-    """One global view of side ``g`` and ``n`` fruit crops of side ``loc``, batch 1."""
-    rng = np.random.default_rng(seed)
-    return (
-        rng.standard_normal((1, 3, g, g), np.float32),
-        rng.standard_normal((1, n, 3, loc, loc), np.float32),
-        np.ones((1, n), np.float32),
-    )
-
-
-def time_backend(backend, inputs, runs: int, warmup: int) -> list[float]:
+def time_backend(backend, inputs: dict, runs: int, warmup: int) -> list[float]:
+    """Milliseconds of each of ``runs`` runs of ``backend`` on named ``inputs``."""
     for _ in range(warmup):
-        backend.run(*inputs)
+        backend.run(inputs)
     out = []
     for _ in range(runs):
         t0 = time.perf_counter()
-        backend.run(*inputs)
+        backend.run(inputs)
         out.append((time.perf_counter() - t0) * 1e3)
     return out
 
@@ -131,7 +122,7 @@ def matmul_gflops(dtype: str = "fp32", threads: int = 1, n: int = 1024, repeats:
 
 def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     card = ModelCard.load(weights / "model.json")
-    inputs = paper_inputs(card.preprocess.global_size, card.preprocess.local_size)
+    inputs = dummy_inputs(card.preprocess, card.input_names)  # the paper's: 1 global, 5 local
     gmac = card.raw.get("flops_gmac", {}).get("one_global_five_local")
     rates = {"fp32": matmul_gflops("fp32", threads)}
     if importlib.util.find_spec("torch") is not None:

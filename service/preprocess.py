@@ -21,6 +21,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from service.backends import input_names
+
 
 @dataclass(frozen=True)
 class PreprocessConfig:
@@ -131,3 +133,16 @@ def prepare(
     """Model inputs for one cluster: global [1, 3, G, G] and local [1, N, 3, L, L] float32."""
     g, locs = crop_all(image, boxes, cfg, cluster_box)
     return normalize(g, cfg)[None], normalize(locs, cfg)[None]
+
+
+def model_inputs(
+    image: np.ndarray, boxes, cfg: PreprocessConfig, cluster_box=None, with_boxes: bool = False
+) -> dict[str, np.ndarray]:
+    """The named model inputs for one cluster, batch 1: ``prepare``'s global and local views,
+    mask [1, N] (all real) and, ``with_boxes`` (a model that needs them), the fruit boxes
+    [1, N, 4] as fractions of the global view (``global_boxes``)."""
+    g, loc = prepare(image, boxes, cfg, cluster_box)
+    arrays = [g, loc, np.ones((1, loc.shape[1]), np.float32)]
+    if with_boxes:
+        arrays.append(global_boxes(image.shape, boxes, cluster_box)[None])
+    return dict(zip(input_names(with_boxes), arrays, strict=True))

@@ -5,20 +5,23 @@ from __future__ import annotations
 import json
 import threading
 import time
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from service.backends import (
+    BOXES_INPUT,
     Backend,
     BackendError,
     OnnxRuntimeBackend,
     OpenVinoBackend,
     TorchScriptBackend,
+    input_names,
 )
 from service.imageio import check_image, decode_checked, reduction
-from service.preprocess import PreprocessConfig, prepare
+from service.preprocess import PreprocessConfig, model_inputs
 from service.requests import Fruit, clip_to_image
 
 # Used only after passing the export's parity gate against fp32 onnxruntime.
@@ -42,23 +45,52 @@ class ModelCard:
     preprocess: PreprocessConfig
     artifacts: dict  # file name per format, relative to the card's folder
     raw: dict  # the whole card
+    input_names: tuple[str, ...] = input_names(False)  # the model's inputs, in order
+
+    @property
+    def needs_boxes(self) -> bool:
+        """Whether the model takes the fruit boxes (fractions of the global view)."""
+        return BOXES_INPUT in self.input_names
 
     @classmethod
     def load(cls, path: str | Path) -> ModelCard:
         path = Path(path)
         try:
             raw = json.loads(path.read_text())
-            return cls(
+            card = cls(
                 name=str(raw["name"]),
                 version=str(raw["version"]),
                 preprocess=PreprocessConfig.from_dict(raw["preprocess"]),
                 artifacts=dict(raw["artifacts"]),
                 raw=raw,
+                input_names=tuple(str(i["name"]) for i in raw["inputs"]),
             )
         except FileNotFoundError as exc:
             raise ModelCardError(f"model card {path} not found") from exc
         except (OSError, ValueError, KeyError, TypeError) as exc:
             raise ModelCardError(f"model card {path} is unreadable: {exc}") from exc
+        if card.input_names not in (input_names(False), input_names(True)):
+            raise ModelCardError(f"model card {path} lists unknown inputs {card.input_names}")
+        return card
+
+
+def dummy_inputs(
+    cfg: PreprocessConfig, names: Sequence[str], batch: int = 1, n: int = 5, seed: int = 0
+) -> dict[str, np.ndarray]:
+    """Seeded stand-in inputs of the given names (a model card's ``input_names``): normal
+    noise for the views, every slot real, and boxes of 5-50% of the view's side inside it.
+    The paper's timing case is the default: one global view, five fruit, batch 1."""
+    rng = np.random.default_rng(seed)
+    g, loc = cfg.global_size, cfg.local_size
+    xy = rng.uniform(0.0, 0.5, (batch, n, 2))
+    wh = rng.uniform(0.05, 0.5, (batch, n, 2))
+    arrays = {
+        "global": rng.standard_normal((batch, 3, g, g), np.float32),
+        "local": rng.standard_normal((batch, n, 3, loc, loc), np.float32),
+        "mask": np.ones((batch, n), np.float32),
+        BOXES_INPUT: np.concatenate([xy, xy + wh], -1).astype(np.float32),
+    }
+    return {name: arrays[name] for name in names}
 
 
 def load_backend(kind: str, model_path: str | Path, threads: int = 0, spin: str = "run") -> Backend:
@@ -81,18 +113,13 @@ def load_backend(kind: str, model_path: str | Path, threads: int = 0, spin: str 
 
 
 def _median_ms(backend: Backend, card: ModelCard, runs: int = 30) -> float:
-    g, loc = card.preprocess.global_size, card.preprocess.local_size
-    x = (
-        np.zeros((1, 3, g, g), np.float32),
-        np.zeros((1, 5, 3, loc, loc), np.float32),
-        np.ones((1, 5), np.float32),
-    )
+    x = dummy_inputs(card.preprocess, card.input_names)
     for _ in range(5):
-        backend.run(*x)
+        backend.run(x)
     times = []
     for _ in range(runs):
         t0 = time.perf_counter()
-        backend.run(*x)
+        backend.run(x)
         times.append(time.perf_counter() - t0)
     return float(np.median(times)) * 1e3
 
@@ -123,6 +150,12 @@ class Ranker:
     (README, Latency)."""
 
     def __init__(self, card: ModelCard, backend: Backend, lanes: list[Backend] | None = None):
+        takes = getattr(backend, "input_names", card.input_names)
+        if tuple(takes) != card.input_names:
+            raise ModelCardError(
+                f"model card {card.name} {card.version} lists inputs {card.input_names}, "
+                f"its {backend.name} model takes {tuple(takes)}"
+            )
         self.card = card
         self.backend = backend
         self.cfg = card.preprocess
@@ -159,15 +192,16 @@ class Ranker:
             chosen = load_backend(kind, model_path, threads, spin)
         return cls(card, chosen, chosen.lanes(lanes) if lanes > 1 else [])
 
-    def run(self, g: np.ndarray, loc: np.ndarray, mask: np.ndarray) -> np.ndarray:
-        """The backend's scores, on the full backend when nothing else runs, else on a lane."""
+    def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
+        """The backend's scores for named ``inputs`` (``model_inputs``), on the full backend
+        when nothing else runs, else on a lane."""
         with self._turn:
             while self._running >= self._limit or (self._running and not self._free):
                 self._turn.wait()
             lane = self._free.pop() if self._running else None
             self._running += 1
         try:
-            return (lane or self.backend).run(g, loc, mask)
+            return (lane or self.backend).run(inputs)
         finally:
             with self._turn:
                 self._running -= 1
@@ -201,12 +235,15 @@ class Ranker:
     def timed_score(self, image: np.ndarray, boxes, cluster_box=None):
         """(scores [N], preprocess ms, inference ms) for the N boxes of one BGR image."""
         t0 = time.perf_counter()
-        g, loc = prepare(image, boxes, self.cfg, cluster_box)
-        mask = np.ones((1, loc.shape[1]), np.float32)
+        inputs = self.inputs(image, boxes, cluster_box)
         t1 = time.perf_counter()
-        scores = self.run(g, loc, mask)[0]
+        scores = self.run(inputs)[0]
         t2 = time.perf_counter()
         return scores, (t1 - t0) * 1e3, (t2 - t1) * 1e3
+
+    def inputs(self, image: np.ndarray, boxes, cluster_box=None) -> dict[str, np.ndarray]:
+        """The model's named inputs (those its card lists) for the N boxes of one BGR image."""
+        return model_inputs(image, boxes, self.cfg, cluster_box, self.card.needs_boxes)
 
     def score(self, image: np.ndarray, boxes, cluster_box=None) -> np.ndarray:
         """float32 scores [N] for the N boxes of one BGR image."""
@@ -218,8 +255,7 @@ class Ranker:
         boxes = np.array([[10, 10, 70, 70]] * 5, np.float64)
         for _ in range(runs):
             self.score(image, boxes)
-        g, loc = prepare(image, boxes, self.cfg)
-        mask = np.ones((1, loc.shape[1]), np.float32)
+        inputs = self.inputs(image, boxes)
         for lane in self.lanes:  # a lane's first run is slow too
             for _ in range(runs):
-                lane.run(g, loc, mask)
+                lane.run(inputs)

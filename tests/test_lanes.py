@@ -12,7 +12,7 @@ import pytest
 
 from service.backends import OnnxRuntimeBackend
 from service.config import REPO_WEIGHTS as WEIGHTS
-from service.ranker import ModelCard, Ranker
+from service.ranker import ModelCard, Ranker, dummy_inputs
 
 
 class Recorder:
@@ -22,14 +22,14 @@ class Recorder:
         self.name, self.log, self.lock, self.running, self.hold = name, log, lock, running, hold
         self.shared = (log, lock, running, hold)
 
-    def run(self, g, loc, mask):
+    def run(self, x):
         with self.lock:
             self.running[0] += 1
             self.log.append((self.name, self.running[0]))
         time.sleep(self.hold)
         with self.lock:
             self.running[0] -= 1
-        return np.full(mask.shape, g[0, 0, 0, 0], np.float32)
+        return np.full(x["mask"].shape, x["global"][0, 0, 0, 0], np.float32)
 
     def lanes(self, n):
         return [Recorder(f"lane{i}", *self.shared) for i in range(n)]
@@ -42,18 +42,18 @@ def recording_ranker(lanes: int, hold: float = 0.05) -> tuple[Ranker, list]:
     return Ranker(card, full, full.lanes(lanes)), log
 
 
-def inputs(value: float):
-    return (
-        np.full((1, 3, 4, 4), value, np.float32),
-        np.zeros((1, 2, 3, 4, 4), np.float32),
-        np.ones((1, 2), np.float32),
-    )
+def inputs(value: float) -> dict:
+    return {
+        "global": np.full((1, 3, 4, 4), value, np.float32),
+        "local": np.zeros((1, 2, 3, 4, 4), np.float32),
+        "mask": np.ones((1, 2), np.float32),
+    }
 
 
 def test_a_lone_request_runs_on_the_full_backend():
     ranker, log = recording_ranker(lanes=2)
     for k in range(3):
-        assert ranker.run(*inputs(k))[0, 0] == k
+        assert ranker.run(inputs(k))[0, 0] == k
     assert [name for name, _ in log] == ["full"] * 3
 
 
@@ -61,7 +61,7 @@ def test_a_lone_request_runs_on_the_full_backend():
 def test_overlapping_requests_never_exceed_the_limit_and_keep_their_own_scores(lanes):
     ranker, log = recording_ranker(lanes)
     with ThreadPoolExecutor(8) as pool:
-        results = list(pool.map(lambda k: ranker.run(*inputs(k))[0, 0], range(16)))
+        results = list(pool.map(lambda k: ranker.run(inputs(k))[0, 0], range(16)))
     assert results == list(range(16))  # no answer went to the wrong caller
     assert max(running for _, running in log) == max(1, lanes)
     if lanes <= 1:
@@ -84,29 +84,23 @@ def test_failing_runs_give_their_lanes_back():
     for r in runners:
         r.run = broken
     with ThreadPoolExecutor(4) as pool:
-        futures = [pool.submit(ranker.run, *inputs(k)) for k in range(8)]
+        futures = [pool.submit(ranker.run, inputs(k)) for k in range(8)]
     assert all(isinstance(f.exception(), RuntimeError) for f in futures)
     assert ranker._running == 0 and len(ranker._free) == 2
     for r, run in zip(runners, working, strict=True):
         r.run = run
     with ThreadPoolExecutor(4) as pool:
-        assert list(pool.map(lambda k: ranker.run(*inputs(k))[0, 0], range(8))) == list(range(8))
+        assert list(pool.map(lambda k: ranker.run(inputs(k))[0, 0], range(8))) == list(range(8))
 
 
 def test_onnxruntime_lanes_give_the_full_backends_scores():
     full = OnnxRuntimeBackend(WEIGHTS / "glseqnet.onnx", intra_threads=2)
     card = ModelCard.load(WEIGHTS / "model.json")
     ranker = Ranker(card, full, full.lanes(2))
-    rng = np.random.default_rng(0)
-    g, s = card.preprocess.global_size, card.preprocess.local_size
-    batch = [
-        (rng.random((1, 3, g, g), np.float32), rng.random((1, 4, 3, s, s), np.float32))
-        for _ in range(6)
-    ]
-    mask = np.ones((1, 4), np.float32)
-    expected = [full.run(a, b, mask) for a, b in batch]
+    batch = [dummy_inputs(card.preprocess, card.input_names, 1, 4, seed) for seed in range(6)]
+    expected = [full.run(x) for x in batch]
     with ThreadPoolExecutor(3) as pool:
-        got = list(pool.map(lambda ab: ranker.run(ab[0], ab[1], mask), batch))
+        got = list(pool.map(ranker.run, batch))
     for e, r in zip(expected, got, strict=True):
         np.testing.assert_allclose(r, e, rtol=1e-5, atol=1e-5)
 
@@ -117,14 +111,10 @@ def test_openvino_lanes_give_the_full_backends_scores():
 
     full = OpenVinoBackend(WEIGHTS / "glseqnet.onnx", "f32", threads=2)
     lanes = full.lanes(2)
-    rng = np.random.default_rng(1)
-    x = (
-        rng.random((1, 3, 112, 112), np.float32),
-        rng.random((1, 3, 3, 56, 56), np.float32),
-        np.ones((1, 3), np.float32),
-    )
-    expected = full.run(*x)
+    card = ModelCard.load(WEIGHTS / "model.json")
+    x = dummy_inputs(card.preprocess, card.input_names, 1, 3, seed=1)
+    expected = full.run(x)
     with ThreadPoolExecutor(2) as pool:
-        got = list(pool.map(lambda lane: lane.run(*x), lanes))
+        got = list(pool.map(lambda lane: lane.run(x), lanes))
     for r in got:
         np.testing.assert_allclose(r, expected, rtol=1e-4, atol=1e-4)

@@ -1,0 +1,112 @@
+"""A model that needs the fruit boxes is exported with a fourth input and served with it.
+
+Small untrained models (nothing is trained here), exported by ``export.export.export_all``
+into a temporary folder and loaded by ``service.ranker.Ranker`` as the service loads them."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+import torch
+
+from export.export import export_all
+from export.model import GLSeqNet, GLSeqNetConfig
+from export.train import save_checkpoint
+from service.config import REPO_WEIGHTS
+from service.preprocess import PreprocessConfig, global_boxes, prepare
+from service.ranker import ModelCard, ModelCardError, Ranker
+
+PCFG = PreprocessConfig(global_size=56, local_size=28)
+SMALL = {"widths": (8, 8, 8, 16, 16), "head_hidden": 16}
+CONFIGS = {
+    "global-stream": GLSeqNetConfig(streams="global", **SMALL),
+    "geometry": GLSeqNetConfig(geometry=True, **SMALL),
+    "box-mask-attention": GLSeqNetConfig(local_mask=True, attention=1, **SMALL),
+}
+BOXES = np.array(
+    [[40, 30, 90, 85], [100, 40, 150, 100], [60, 90, 120, 150], [150, 110, 190, 160]],
+    np.float64,
+)
+CLUSTER_BOX = np.array([20, 10, 210, 180], np.float64)
+
+
+@pytest.fixture(scope="module", params=list(CONFIGS))
+def exported(request, tmp_path_factory):
+    """(eager model, weights folder) of one untrained model that needs the boxes."""
+    torch.manual_seed(0)
+    model = GLSeqNet(CONFIGS[request.param]).eval()
+    out = tmp_path_factory.mktemp(request.param)
+    save_checkpoint(out / "untrained.pt", model, PCFG, {})
+    export_all(out / "untrained.pt", out / "weights", data=None)
+    return model, out / "weights"
+
+
+def _image() -> np.ndarray:
+    rng = np.random.default_rng(3)
+    image = rng.integers(20, 90, (200, 240, 3), dtype=np.uint8)
+    for k, (x1, y1, x2, y2) in enumerate(BOXES.astype(int)):
+        centre, axes = ((x1 + x2) // 2, (y1 + y2) // 2), ((x2 - x1) // 2, (y2 - y1) // 2)
+        cv2.ellipse(image, centre, axes, 0, 0, 360, (40, 60 + 40 * k, 220 - 30 * k), -1)
+    return image
+
+
+def _eager(model: GLSeqNet, image: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+    g, loc = prepare(image, boxes, PCFG, CLUSTER_BOX)
+    frac = global_boxes(image.shape, boxes, CLUSTER_BOX)[None]
+    mask = torch.ones(1, len(boxes))
+    with torch.no_grad():
+        scores = model(torch.from_numpy(g), torch.from_numpy(loc), mask, torch.from_numpy(frac))
+    return scores[0].numpy()
+
+
+def test_model_card_lists_the_boxes_input(exported):
+    _, weights = exported
+    card = ModelCard.load(weights / "model.json")
+    assert card.input_names == ("global", "local", "mask", "boxes")
+    boxes = card.raw["inputs"][3]
+    assert boxes["shape"] == ["batch", "candidates", 4] and boxes["dtype"] == "float32"
+    assert card.raw["parity"]["passed"] is True
+
+
+@pytest.mark.parametrize("backend", ["onnxruntime", "torchscript", "openvino"])
+def test_ranker_scores_equal_the_eager_models(exported, backend, request):
+    model, weights = exported
+    if backend == "openvino":
+        pytest.importorskip("openvino")
+        if model.cfg.local_mask:
+            # OpenVINO (2026.4) computes crop_box_mask wrongly when its size comes from the
+            # dynamic shape of ``local`` (twice the cells set); a constant size is right.
+            request.applymarker(pytest.mark.xfail(reason="OpenVINO box mask", strict=True))
+    ranker = Ranker.from_files(weights / "glseqnet.onnx", backend=backend)
+    image = _image()
+    np.testing.assert_allclose(
+        ranker.score(image, BOXES, CLUSTER_BOX), _eager(model, image, BOXES), atol=1e-4
+    )
+
+
+def test_permuting_the_fruit_permutes_the_scores(exported):
+    _, weights = exported
+    ranker = Ranker.from_files(weights / "glseqnet.onnx", backend="onnxruntime")
+    image = _image()
+    scores = ranker.score(image, BOXES, CLUSTER_BOX)
+    perm = np.array([2, 0, 3, 1])
+    np.testing.assert_allclose(
+        ranker.score(image, BOXES[perm], CLUSTER_BOX), scores[perm], atol=1e-4
+    )
+
+
+def test_lanes_feed_the_boxes_too(exported):
+    model, weights = exported
+    ranker = Ranker.from_files(weights / "glseqnet.onnx", backend="onnxruntime", lanes=2)
+    ranker.warm_up(1)
+    image = _image()
+    inputs = ranker.inputs(image, BOXES, CLUSTER_BOX)
+    for lane in ranker.lanes:
+        np.testing.assert_allclose(lane.run(inputs)[0], _eager(model, image, BOXES), atol=1e-4)
+
+
+def test_a_card_without_the_boxes_input_is_refused(exported):
+    _, weights = exported
+    with pytest.raises(ModelCardError, match="lists inputs"):
+        Ranker.from_files(weights / "glseqnet.onnx", REPO_WEIGHTS / "model.json", "onnxruntime")
