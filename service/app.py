@@ -164,8 +164,16 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             s.model_path, s.card_path, s.backend, s.intra_threads, s.lanes, s.spin
         )
         ranker.warm_up(s.warmup_runs)
-        store = SessionStore(s.session_db, s.session_ttl_s, s.max_sessions, s.session_sync)
-        limits = Limits(s.max_fruits, s.max_image_bytes, s.max_image_pixels)
+        store = SessionStore(
+            s.session_db, s.session_ttl_s, s.max_sessions, s.session_sync, s.max_sessions_per_client
+        )
+        limits = Limits(
+            s.max_fruits,
+            s.max_image_bytes,
+            s.max_image_pixels,
+            s.session_steps_per_fruit,
+            s.session_image_max_side,
+        )
         app.state.picker = Picker(ranker, store, limits)
         app.state.ready = True
         log.info("ready: %s %s on %s", ranker.card.name, ranker.card.version, ranker.backend.name)

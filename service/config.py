@@ -55,6 +55,15 @@ class Settings(BaseSettings):
     session_db: str = Field("var/sessions.db", description="SQLite file, or ':memory:'")
     session_ttl_s: float = Field(15 * 60, gt=0, description="idle time before a session expires")
     max_sessions: int = Field(1000, ge=1, description="live sessions the store holds at most")
+    max_sessions_per_client: int = Field(
+        250, ge=1, description="live sessions one client (its address) may hold; more get 429"
+    )
+    session_steps_per_fruit: int = Field(
+        4, ge=1, le=1000, description="harvest reports a session takes per fruit; more get 409"
+    )
+    session_image_max_side: int = Field(
+        1024, ge=128, le=16384, description="longest side of a session's stored image, pixels"
+    )
     session_sync: Literal["FULL", "NORMAL", "OFF"] = Field(
         "FULL", description="SQLite synchronous mode: FULL survives power loss at each step"
     )

@@ -36,6 +36,16 @@ class Conflict(ServiceError):
 class StoreFull(ServiceError):
     status = 503
 
+    def __init__(self, detail: str, retry_after: int):
+        super().__init__(detail)
+        self.retry_after = retry_after  # seconds until a session expires and frees a place
+
+
+class TooManySessions(StoreFull):
+    """One client holds as many sessions as a client may."""
+
+    status = 429
+
 
 class SlowBody(ServiceError):
     status = 408

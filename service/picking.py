@@ -9,16 +9,21 @@ import cv2
 import numpy as np
 
 from service.errors import BadInput, Conflict
+from service.imageio import check_image
 from service.inpaint import remove_fruit
 from service.ranker import Ranker
 from service.requests import ClusterInput, Fruit
 from service.sessions import (
     Session,
     SessionStore,
-    conflict_for_retry,
+    answer,
+    answer_record,
+    check_retry,
     decode_image,
     encode_image,
+    fingerprint,
     order_with_failures,
+    working_region,
     working_scale,
 )
 
@@ -28,6 +33,8 @@ class Limits:
     max_fruits: int
     max_image_bytes: int
     max_image_pixels: int
+    steps_per_fruit: int  # harvest reports a session takes, per fruit it opened with
+    image_max_side: int  # longest side of a session's working image, pixels
 
 
 @dataclass
@@ -75,9 +82,12 @@ class Picker:
         cluster_box,
         decode_ms: float,
         t_start: float,
+        origin=(0.0, 0.0),
     ) -> Ranked:
-        boxes = np.stack([f.box for f in fruits]) * scale
-        cb = None if cluster_box is None else np.asarray(cluster_box) * scale
+        """Scores for boxes in client pixels; ``image`` pixel = (client - origin) * scale."""
+        shift = np.array([*origin, *origin], np.float64)
+        boxes = (np.stack([f.box for f in fruits]) - shift) * scale
+        cb = None if cluster_box is None else (np.asarray(cluster_box) - shift) * scale
         scores, pre_ms, inf_ms = self.ranker.timed_score(image, boxes, cb)
         timing = {
             "decode": decode_ms,
@@ -118,24 +128,48 @@ class Picker:
 
     # ----------------------------------------------------------------------------- sessions
 
-    def _working_image(self, r: Ranked) -> tuple[np.ndarray, float]:
-        """The decoded image scaled down to what the model needs, and its scale to client px."""
+    def _working_image(self, r: Ranked) -> tuple[np.ndarray, float, list[float]]:
+        """(working image, its pixels per client pixel, its top-left in client pixels): the
+        part of the decoded image the model reads, scaled down to what the model needs."""
         cfg = self.ranker.cfg
         h, w = r.image.shape[:2]
-        cb = r.cluster_box
-        side = max(w, h) if cb is None else float(max(cb[2] - cb[0], cb[3] - cb[1])) * r.scale
         boxes = np.stack([f.box for f in r.fruits]) * r.scale
-        s = working_scale(side, boxes, cfg.global_size, cfg.local_size, cfg.box_margin)
-        if s >= 1.0:
-            return r.image, r.scale
-        size = (max(1, round(w * s)), max(1, round(h * s)))
-        return cv2.resize(r.image, size, interpolation=cv2.INTER_AREA), r.scale * s
+        cb = None if r.cluster_box is None else np.asarray(r.cluster_box) * r.scale
+        x0, y0, x1, y1 = working_region(boxes, cb, w, h, cfg.box_margin)
+        side = max(w, h) if cb is None else float(max(cb[2] - cb[0], cb[3] - cb[1]))
+        s = working_scale(
+            side,
+            boxes,
+            cfg.global_size,
+            cfg.local_size,
+            cfg.box_margin,
+            max(x1 - x0, y1 - y0),
+            self.limits.image_max_side,
+        )
+        work = r.image[y0:y1, x0:x1]
+        if s < 1.0:
+            size = (max(1, round((x1 - x0) * s)), max(1, round((y1 - y0) * s)))
+            work = cv2.resize(work, size, interpolation=cv2.INTER_AREA)
+        return np.ascontiguousarray(work), r.scale * s, [x0 / r.scale, y0 / r.scale]
 
-    def open(self, cluster: ClusterInput, t_start: float) -> dict:
+    def open(
+        self, cluster: ClusterInput, t_start: float, client: str, key: str | None = None
+    ) -> tuple[dict, bool]:
+        """(first answer, True) of a new session; (the first answer of the session this
+        client opened with ``key``, False) for the same key and body again. Room is checked
+        before the inference, and again as the session is written."""
+        fp = None
+        if key is not None:
+            fp = fingerprint(cluster.image, cluster.fruits, cluster.cluster_box)
+            sid = self.store.find_key(client, key, fp)
+            if sid is not None:
+                return self._first_answer(self.store.get(sid)), False
+        self.store.check_room(client)
         r = self.rank(cluster, t_start)
-        work, scale = self._working_image(r)
+        work, scale, origin = self._working_image(r)
         doc = {
             "scale": scale,
+            "origin": origin,
             "size": [round(r.image.shape[1] / r.scale), round(r.image.shape[0] / r.scale)],
             "cluster_box": None if r.cluster_box is None else r.cluster_box.tolist(),
             "fruits": {
@@ -152,46 +186,23 @@ class Picker:
             "history": [],
             "model": self.ranker.info,
         }
-        s = self.store.insert(doc, encode_image(work))
-        r.timing["total"] = _ms(t_start)
-        return self.state(s, r.timing)
+
+        def first(s: Session) -> dict:
+            r.timing["total"] = _ms(t_start)  # stops before the session write
+            return answer_record(s.doc, s.expires, r.timing)
+
+        s, created = self.store.insert(doc, encode_image(work), first, client, key, fp)
+        return self._first_answer(s), created
+
+    def _first_answer(self, s: Session) -> dict:
+        return answer(s.id, 0, self.store.answer(s.id, 0), s.doc)
 
     def get(self, sid: str) -> dict:
-        return self.state(self.store.get(sid), None)
+        s = self.store.get(sid)
+        return answer(s.id, s.step, answer_record(s.doc, s.expires, None), s.doc)
 
     def delete(self, sid: str) -> None:
         self.store.delete(sid)
-
-    @staticmethod
-    def state(s: Session, timing: dict | None) -> dict:
-        doc = s.doc
-        fruits = []
-        for k, fid in enumerate(doc["remaining"]):
-            f = doc["fruits"][fid]
-            fruits.append(
-                {
-                    "id": fid,
-                    "box": [round(v, 2) for v in f["box"]],
-                    "score": f["score"],
-                    "rank": k + 1,
-                    "clipped": f["clipped"],
-                    "failed_picks": f["failed"],
-                }
-            )
-        return {
-            "session_id": s.id,
-            "step": s.step,
-            "order": list(doc["remaining"]),
-            "next": doc["remaining"][0] if doc["remaining"] else None,
-            "fruits": fruits,
-            "remaining": len(doc["remaining"]),
-            "harvested": list(doc["harvested"]),
-            "history": [{k: h[k] for k in ("step", "fruit_id", "outcome")} for h in doc["history"]],
-            "done": not doc["remaining"],
-            "expires_at": round(s.expires, 3),
-            "model": doc["model"],
-            "timing_ms": timing,
-        }
 
     def harvest(
         self,
@@ -204,48 +215,62 @@ class Picker:
     ) -> dict:
         s = self.store.get(sid)
         if step < s.step:
-            return conflict_for_retry(s.doc["history"], step, fruit_id, outcome)
+            return self._retry(s, step, fruit_id, outcome)
         if step > s.step:
             raise Conflict(f"step {step} is ahead of the session, which is at step {s.step}")
         doc = s.doc
         if not doc["remaining"]:
             raise Conflict("nothing left to harvest")
+        limit = self.limits.steps_per_fruit * len(doc["fruits"])
+        if s.step >= limit:
+            raise Conflict(f"session reached its limit of {limit} steps")
         if fruit_id not in doc["remaining"]:
             raise BadInput(f"fruit_id: {fruit_id!r} is not on the cluster")
-        doc, work_blob = self._apply(s, fruit_id, outcome, cluster, t_start)
-        new = self.store.advance(s, doc, work_blob)
-        if new is None:  # another request applied this step first
-            latest = self.store.get(sid)
-            return conflict_for_retry(latest.doc["history"], step, fruit_id, outcome)
-        # The answer is the stored one, so a retry gets it byte for byte; its total timing
-        # stops before the session write.
-        return new.doc["history"][-1]["response"]
+        doc, image, timing = self._apply(s, fruit_id, outcome, cluster, t_start)
+        expires = time.time() + self.store.ttl_s
+        record = answer_record(doc, expires, timing)
+        if not self.store.advance(s, doc, image, expires, record):
+            # Another request applied this step first.
+            return self._retry(self.store.get(sid), step, fruit_id, outcome)
+        # A retry rebuilds this answer from the stored record, byte for byte; its total
+        # timing stops before the session write.
+        return answer(sid, s.step + 1, record, doc)
+
+    def _retry(self, s: Session, step: int, fruit_id: str, outcome: str) -> dict:
+        kept = check_retry(s.doc["history"], step, fruit_id, outcome)
+        return kept or answer(s.id, step + 1, self.store.answer(s.id, step + 1), s.doc)
 
     def _apply(
         self, s: Session, fruit_id: str, outcome: str, cluster: ClusterInput | None, t_start: float
-    ):
+    ) -> tuple[dict, bytes | None, dict]:
+        """(doc, working image or None to keep the stored one, timing) after one step."""
         doc = {**s.doc, "fruits": {k: dict(v) for k, v in s.doc["fruits"].items()}}
         fruits = doc["fruits"]
         remaining = [f for f in doc["remaining"] if outcome == "failed" or f != fruit_id]
         if outcome == "failed":
             fruits[fruit_id]["failed"] += 1
         timing = {"decode": 0.0, "preprocess": 0.0, "inference": 0.0, "total": 0.0}
-        work_blob = s.image
-        if cluster is not None and cluster.image is not None:
-            remaining, work_blob, timing = self._rerank_new_image(
-                doc, fruit_id, outcome, remaining, cluster, t_start
-            )
-        elif outcome == "picked" and remaining:
+        new_frame = cluster is not None and cluster.image is not None
+        if new_frame and cluster.fruits is not None:
+            self._check_frame(doc, fruit_id, outcome, remaining, cluster.fruits)
+        image = None  # a failed pick leaves the stored image as it is
+        if not remaining:
+            image = b""  # nothing is ranked again; a last photo is checked, not kept
+            if new_frame:
+                lim = self.limits
+                check_image(cluster.image, lim.max_image_bytes, lim.max_image_pixels)
+        elif new_frame:
+            remaining, image, timing = self._rerank_new_image(doc, remaining, cluster, t_start)
+        elif outcome == "picked":
             t0 = time.perf_counter()
-            work = decode_image(s.image)
-            scale = doc["scale"]
-            box = np.array(fruits[fruit_id]["box"]) * scale
-            work = remove_fruit(work, box)
-            work_blob = encode_image(work)
+            scale, origin = doc["scale"], doc.get("origin", [0.0, 0.0])  # none: a whole image
+            box = (np.array(fruits[fruit_id]["box"]) - [*origin, *origin]) * scale
+            work = remove_fruit(decode_image(s.image), box)
+            image = encode_image(work)
             inpaint_ms = _ms(t0)
             live = [Fruit(fid, np.array(fruits[fid]["box"])) for fid in remaining]
             cb = None if doc["cluster_box"] is None else np.array(doc["cluster_box"])
-            r = self._score(work, scale, live, cb, 0.0, t_start)
+            r = self._score(work, scale, live, cb, 0.0, t_start, origin)
             for fid, sc in r.scores.items():
                 fruits[fid]["score"] = sc
             timing = {"inpaint": inpaint_ms, **r.timing}
@@ -255,33 +280,37 @@ class Picker:
         )
         if outcome == "picked":
             doc["harvested"] = [*doc["harvested"], fruit_id]
+        doc["history"] = [
+            *doc["history"],
+            {"step": s.step, "fruit_id": fruit_id, "outcome": outcome},
+        ]
         timing["total"] = _ms(t_start)
-        entry = {"step": s.step, "fruit_id": fruit_id, "outcome": outcome}
-        doc["history"] = [*doc["history"], entry]
-        after = Session(s.id, s.step + 1, time.time() + self.store.ttl_s, doc, work_blob)
-        entry["response"] = self.state(after, timing)
-        return doc, work_blob
+        return doc, image, timing
+
+    @staticmethod
+    def _check_frame(
+        doc: dict, fruit_id: str, outcome: str, remaining: list[str], frame: list[Fruit]
+    ) -> None:
+        """A new image's fruits name, by id, exactly the fruit still on the truss."""
+        for i, f in enumerate(frame):
+            if not f.named:
+                raise BadInput(f"fruits[{i}].id: required with a new image")
+            if f.id not in doc["fruits"] or f.id in doc["harvested"]:
+                raise BadInput(f"fruits[{i}].id: {f.id!r} is not on the cluster")
+            if f.id == fruit_id and outcome == "picked":
+                raise BadInput(f"fruits[{i}].id: {f.id!r} was just picked")
+        seen = {f.id for f in frame}
+        missing = [fid for fid in remaining if fid not in seen]
+        if missing:
+            raise BadInput(f"fruits: missing from the new image: {', '.join(map(repr, missing))}")
 
     def _rerank_new_image(
-        self,
-        doc: dict,
-        fruit_id: str,
-        outcome: str,
-        remaining: list[str],
-        cluster: ClusterInput,
-        t_start: float,
-    ):
+        self, doc: dict, remaining: list[str], cluster: ClusterInput, t_start: float
+    ) -> tuple[list[str], bytes, dict]:
         fruits = doc["fruits"]
         if cluster.fruits is not None:
-            for i, f in enumerate(cluster.fruits):
-                if f.id not in fruits or f.id in doc["harvested"]:
-                    raise BadInput(f"fruits[{i}].id: {f.id!r} is not on the cluster")
-                if f.id == fruit_id and outcome == "picked":
-                    raise BadInput(f"fruits[{i}].id: {f.id!r} was just picked")
             live = cluster.fruits
         else:
-            if not remaining:
-                raise BadInput("fruits: nothing is left to rank on the new image")
             live = [Fruit(fid, np.array(fruits[fid]["box"])) for fid in remaining]
         cb = cluster.cluster_box
         if cb is None and doc["cluster_box"] is not None:
@@ -294,5 +323,5 @@ class Picker:
             fruits[f.id].update(box=f.box.tolist(), clipped=f.clipped, score=r.scores[f.id])
         doc["size"] = [w, h]
         doc["cluster_box"] = None if cb is None else [float(v) for v in cb]
-        work, doc["scale"] = self._working_image(r)
+        work, doc["scale"], doc["origin"] = self._working_image(r)
         return [f.id for f in live], encode_image(work), r.timing

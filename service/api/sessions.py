@@ -3,17 +3,27 @@
 from __future__ import annotations
 
 import time
+from typing import Annotated
 
-from fastapi import APIRouter, Request, Response
+from fastapi import APIRouter, Header, Request, Response
+from fastapi.responses import JSONResponse
 from starlette.concurrency import run_in_threadpool
 
 from service.api.openapi import HARVEST_BODY, RANK_BODY
 from service.api.rank import json_answer
 from service.deps import MetricsDep, PickerDep, SettingsDep
+from service.errors import BadInput, StoreFull
 from service.requests import harvest_fields, read_cluster
 from service.schemas import Problem, SessionState
 
 router = APIRouter(prefix="/sessions", tags=["sessions"])
+
+MAX_KEY_LENGTH = 255
+KEY_TEXT = (
+    "any 1 to 255 visible ASCII characters, new for each new session: a retry with the same "
+    "key and body gets the session it opened, with the same answer (201, header "
+    "Idempotent-Replayed: true); the same key with another body gets 409"
+)
 
 NOT_FOUND = {404: {"model": Problem}}
 INPUT_ERRORS = {413: {"model": Problem}, 415: {"model": Problem}, 422: {"model": Problem}}
@@ -25,26 +35,54 @@ def _timed(state: dict, metrics, status: int = 200) -> Response:
     return json_answer(state, status, state.get("timing_ms"))
 
 
+def client_of(request: Request) -> str:
+    """Who opened a session, for the per-client bound and the scope of idempotency keys: the
+    peer's address (behind a proxy, uvicorn's --proxy-headers makes it the forwarded one)."""
+    return request.client.host if request.client else "unknown"
+
+
+def idempotency_key(value: str | None) -> str | None:
+    if value is None:
+        return None
+    if not 1 <= len(value) <= MAX_KEY_LENGTH or not all(" " < c <= "~" for c in value):
+        raise BadInput(f"Idempotency-Key: expected 1 to {MAX_KEY_LENGTH} visible ASCII characters")
+    return value
+
+
 @router.post(
     "",
     status_code=201,
     response_model=SessionState,
     response_model_exclude_unset=True,
     openapi_extra=RANK_BODY,
-    responses={**INPUT_ERRORS, 503: {"model": Problem}},
+    responses={
+        **INPUT_ERRORS,
+        409: {"model": Problem},
+        429: {"model": Problem, "description": "this client holds its most sessions"},
+        503: {"model": Problem, "description": "the store is full"},
+    },
 )
 async def open_session(
     request: Request,
     picker: PickerDep,
     settings: SettingsDep,
     metrics: MetricsDep,
+    key: Annotated[str | None, Header(alias="Idempotency-Key", description=KEY_TEXT)] = None,
 ) -> Response:
     """Open a picking session for one cluster (same input as /rank), at step 0."""
     t0 = time.perf_counter()
+    key = idempotency_key(key)
     cluster = await read_cluster(request, settings.max_fruits, settings.max_image_bytes)
-    state = await run_in_threadpool(picker.open, cluster, t0)
+    try:
+        state, created = await run_in_threadpool(picker.open, cluster, t0, client_of(request), key)
+    except StoreFull as exc:  # 503 or 429, with the seconds until a session expires
+        headers = {"Retry-After": str(exc.retry_after)}
+        return JSONResponse({"detail": exc.detail}, exc.status, headers=headers)
     metrics.sessions.set(picker.store.count_live())
-    return _timed(state, metrics, 201)
+    response = _timed(state, metrics, 201)
+    if not created:
+        response.headers["Idempotent-Replayed"] = "true"
+    return response
 
 
 @router.get(
