@@ -9,12 +9,14 @@
 
 Every harvest report carries the session's step, so a report retried after a time-out or a
 dropped connection is applied at most once: the service answers a repeated step with the
-answer it gave the first time.
+answer it gave the first time. Likewise ``open_session`` sends an ``Idempotency-Key``, so a
+retried opening opens one session.
 """
 
 from __future__ import annotations
 
 import base64
+import secrets
 import time
 from collections.abc import Callable, Sequence
 
@@ -96,8 +98,10 @@ class Client:
         return self.request("POST", "/rank", json=_payload(image, fruits, cluster_box))
 
     def open_session(self, image: bytes, fruits: Sequence[dict], cluster_box=None) -> Session:
-        state = self.request("POST", "/sessions", json=_payload(image, fruits, cluster_box))
-        return Session(self, state)
+        """A new session; its retries carry one Idempotency-Key, so they open it only once."""
+        headers = {"Idempotency-Key": secrets.token_urlsafe(16)}
+        body = _payload(image, fruits, cluster_box)
+        return Session(self, self.request("POST", "/sessions", json=body, headers=headers))
 
     def resume(self, session_id: str) -> Session:
         """A session opened earlier (for instance before the controller restarted)."""
