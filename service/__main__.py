@@ -4,9 +4,22 @@ from __future__ import annotations
 
 import argparse
 import logging
+import re
 import sys
 
 from pydantic import ValidationError
+
+
+def config_error(exc: Exception) -> str:
+    """The settings' complaint, each naming the environment variable it is about."""
+    if not isinstance(exc, ValidationError):  # a value that is not JSON, for a list setting
+        field = re.search(r'field "(\w+)"', str(exc))
+        return f"GLSEQ_{field.group(1).upper()}: not valid JSON" if field else str(exc)
+    msgs = []
+    for e in exc.errors():
+        msg = e["msg"].removeprefix("Value error, ")
+        msgs.append(f"GLSEQ_{str(e['loc'][0]).upper()}: {msg}" if e["loc"] else msg)
+    return "; ".join(msgs)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -20,13 +33,14 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(name)s %(message)s")
 
+    from pydantic_settings import SettingsError
+
     from service.config import get_settings
 
     try:
-        get_settings()
-    except ValidationError as exc:
-        msgs = "; ".join(e["msg"].removeprefix("Value error, ") for e in exc.errors())
-        print(f"glseqnet: configuration error: {msgs}", file=sys.stderr)
+        settings = get_settings()
+    except (ValidationError, SettingsError) as exc:
+        print(f"glseqnet: configuration error: {config_error(exc)}", file=sys.stderr)
         return 2
 
     import uvicorn
@@ -42,6 +56,9 @@ def main(argv: list[str] | None = None) -> int:
         workers=args.workers,
         log_level=args.log_level,
         access_log=False,
+        # Header size, request deadline and connection limit (service/server.py).
+        http="service.server:LimitedHttpToolsProtocol",
+        timeout_keep_alive=settings.keep_alive_s,
     )
     return 0
 

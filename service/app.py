@@ -9,6 +9,7 @@ import re
 import secrets
 import time
 from contextlib import asynccontextmanager
+from dataclasses import dataclass
 from typing import ClassVar
 
 from fastapi import FastAPI, Request
@@ -21,6 +22,7 @@ from service.errors import ServiceError, SlowBody, TooLarge
 from service.metrics import Metrics
 from service.picking import Limits, Picker
 from service.ranker import Ranker
+from service.server import request_start
 from service.sessions import SessionStore
 
 log = logging.getLogger("service")
@@ -49,7 +51,11 @@ _KNOWN = {
 
 
 class Observe:
-    """Counts and times every answer by route and status; tags it with the worker."""
+    """Counts and times every answer by route and status, and tags it with the worker.
+
+    The edge of the application: an unexpected error is logged once and answered 500 with
+    ``Connection: close`` (what the connection holds after it is unknown); a client that went
+    away before its answer counts as status 499, never as an error of ours."""
 
     def __init__(self, app, metrics: Metrics, worker: str):
         self.app = app
@@ -60,7 +66,14 @@ class Observe:
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
         t0 = time.perf_counter()
-        status = 500
+        status, gone = None, False
+
+        async def watched_receive():
+            nonlocal gone
+            message = await receive()
+            if message["type"] == "http.disconnect" and status is None:
+                gone = True
+            return message
 
         async def tagged_send(message):
             nonlocal status
@@ -70,19 +83,31 @@ class Observe:
             await send(message)
 
         try:
-            await self.app(scope, receive, tagged_send)
+            await self.app(scope, watched_receive, tagged_send)
+        except Exception:
+            if status is not None:
+                raise  # the answer has begun: uvicorn closes the connection
+            if not gone:
+                log.exception("unexpected error on %s", scope["path"])
+                answer = JSONResponse(
+                    {"detail": "internal error"}, 500, headers={"Connection": "close"}
+                )
+                await answer(scope, receive, tagged_send)
         finally:
             label = route_label(scope["path"])
-            self.metrics.requests.labels(label, scope["method"], str(status)).inc()
+            code = "499" if gone else str(status or 500)
+            self.metrics.requests.labels(label, scope["method"], code).inc()
             self.metrics.latency.labels(label).observe(time.perf_counter() - t0)
-            if status >= 400:
-                self.metrics.errors.labels(label, str(status)).inc()
+            if not gone and (status or 500) >= 400:
+                self.metrics.errors.labels(label, code).inc()
 
 
 class ApiKey:
-    """With a key configured, every route but /healthz needs it (compared in constant time)."""
+    """With a key configured, every route but /healthz and /readyz needs it (compared in
+    constant time). Both reveal nothing, and probes (a Docker HEALTHCHECK, a load balancer)
+    seldom carry secrets."""
 
-    OPEN: ClassVar[set[str]] = {"/healthz"}
+    OPEN: ClassVar[set[str]] = {"/healthz", "/readyz"}
 
     def __init__(self, app, key_of):
         self.app = app
@@ -107,52 +132,81 @@ class ApiKey:
         return await self.app(scope, receive, send)
 
 
+@dataclass(frozen=True)
+class BodyLimits:
+    max_bytes: int  # the whole body
+    chunk_timeout_s: float  # the longest wait for its next chunk
+    request_timeout_s: float  # the whole request, from its first byte
+
+
 class BodyGuard:
-    """Refuses a body over the byte limit before it is read whole (413), and one whose next
-    chunk takes longer than the timeout to arrive (408): a slow client cannot hold a worker."""
+    """Refuses a body over the byte limit before it is read whole (413), one whose next chunk
+    is slow to come, and one not complete by the request's deadline (408; see
+    service.server): a slow client cannot hold a worker, nor a socket for long.
+
+    Its refusal is the answer whatever the route made of it (a multipart parser that reports
+    any failure as an invalid form, say), and closes the connection: the rest of the body
+    is not read."""
 
     def __init__(self, app, limits_of):
         self.app = app
-        self.limits_of = limits_of  # () -> (max_body_bytes, body_timeout_s)
+        self.limits_of = limits_of  # () -> BodyLimits
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
-        limit, timeout = self.limits_of()
-        too_big = TooLarge(f"request body exceeds {limit} bytes")
+        limits = self.limits_of()
+        too_big = TooLarge(f"request body exceeds {limits.max_bytes} bytes")
         declared = dict(scope.get("headers") or []).get(b"content-length")
-        if declared is not None and declared.isdigit() and int(declared) > limit:
-            return await JSONResponse({"detail": too_big.detail}, 413)(scope, receive, send)
+        if declared is not None and declared.isdigit() and int(declared) > limits.max_bytes:
+            return await refusal(too_big)(scope, receive, send)
+        deadline = (request_start(scope) or time.monotonic()) + limits.request_timeout_s
         seen, done = 0, False
+        refused: ServiceError | None = None
+        answered = False
 
         async def guarded_receive():
-            nonlocal seen, done
+            nonlocal seen, done, refused
             if done:
                 return await receive()
+            if refused is not None:
+                raise refused
+            left = deadline - time.monotonic()
+            wait = min(limits.chunk_timeout_s, left)
             try:
-                message = await asyncio.wait_for(receive(), timeout)
+                message = await asyncio.wait_for(receive(), max(wait, 0))
             except TimeoutError:
-                raise SlowBody(f"request body not received within {timeout:g} s") from None
+                late = f"request not received within {limits.request_timeout_s:g} s"
+                slow = f"request body not received within {limits.chunk_timeout_s:g} s"
+                refused = SlowBody(late if wait == left else slow)
+                raise refused from None
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
                 done = not message.get("more_body", False)
-                if seen > limit:
-                    raise too_big
+                if seen > limits.max_bytes:
+                    refused = too_big
+                    raise refused
             return message
 
-        started = False
-
-        async def tracking_send(message):
-            nonlocal started
-            if message["type"] == "http.response.start":
-                started = True
-            await send(message)
+        async def guarded_send(message):
+            nonlocal answered
+            if refused is None:
+                return await send(message)
+            if message["type"] == "http.response.start" and not answered:
+                answered = True
+                await refusal(refused)(scope, receive, send)
 
         try:
-            await self.app(scope, guarded_receive, tracking_send)
-        except ServiceError as exc:
-            if not started:
-                await JSONResponse({"detail": exc.detail}, exc.status)(scope, receive, send)
+            await self.app(scope, guarded_receive, guarded_send)
+        except Exception:
+            if refused is None or answered:
+                raise
+            answered = True
+            await refusal(refused)(scope, receive, send)
+
+
+def refusal(exc: ServiceError) -> JSONResponse:
+    return JSONResponse({"detail": exc.detail}, exc.status, headers={"Connection": "close"})
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -198,7 +252,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @app.exception_handler(ServiceError)
     async def service_error(request: Request, exc: ServiceError):
-        return JSONResponse({"detail": exc.detail}, exc.status)
+        retry = getattr(exc, "retry_after", None)  # a full store says when to come back
+        headers = None if retry is None else {"Retry-After": str(retry)}
+        return JSONResponse({"detail": exc.detail}, exc.status, headers=headers)
 
     @app.exception_handler(RequestValidationError)
     async def validation_error(request: Request, exc: RequestValidationError):
@@ -206,16 +262,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         field = ".".join(str(p) for p in err.get("loc", ()) if p not in ("body", "path"))
         return JSONResponse({"detail": f"{field or 'body'}: {err.get('msg', 'invalid')}"}, 422)
 
-    @app.exception_handler(Exception)
-    async def unexpected(request: Request, exc: Exception):
-        log.exception("unexpected error on %s", request.url.path)
-        return JSONResponse({"detail": "internal error"}, 500)
-
     def current() -> Settings:
         return app.dependency_overrides.get(get_settings, get_settings)()
 
-    def body_limits() -> tuple[int, float]:
-        return current().max_body_bytes, current().body_timeout_s
+    def body_limits() -> BodyLimits:
+        s = current()
+        return BodyLimits(s.max_body_bytes, s.body_timeout_s, s.request_timeout_s)
 
     # Added inner first: Observe sees every answer, the API key is checked before the body.
     app.add_middleware(BodyGuard, limits_of=body_limits)

@@ -51,6 +51,20 @@ class Settings(BaseSettings):
     max_image_pixels: int = Field(4096 * 4096, ge=64 * 64, description="decoded width x height")
     max_body_bytes: int = Field(24 * 1024 * 1024, ge=4096, description="whole request body")
     body_timeout_s: float = Field(10.0, gt=0, description="longest wait for the next body chunk")
+    # The per-chunk wait alone let a body trickled a byte every 8 s hold its socket forever.
+    request_timeout_s: float = Field(
+        30.0,
+        gt=0,
+        description="a whole request (headers and body) must arrive within this time of its "
+        "first byte (of the connection's opening, for its first request), or it gets 408",
+    )
+    max_header_bytes: int = Field(
+        32 * 1024, ge=1024, description="request line and headers together; more gets 431"
+    )
+    max_connections: int = Field(
+        512, ge=1, description="open connections per worker; one more is answered 503 and closed"
+    )
+    keep_alive_s: float = Field(5.0, gt=0, description="idle keep-alive connections close after")
 
     session_db: str = Field("var/sessions.db", description="SQLite file, or ':memory:'")
     session_ttl_s: float = Field(15 * 60, gt=0, description="idle time before a session expires")
@@ -71,8 +85,8 @@ class Settings(BaseSettings):
     api_key: str | None = Field(
         None,
         min_length=16,
-        description="required on every route but "
-        "/healthz when set (Authorization: Bearer or X-API-Key)",
+        description="required on every route but /healthz and /readyz when set "
+        "(Authorization: Bearer or X-API-Key)",
     )
     cors_origins: list[str] = Field([], description="origins allowed by CORS; none: CORS off")
 

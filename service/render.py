@@ -32,3 +32,9 @@ def png_bytes(image: np.ndarray) -> bytes:
     if not ok:
         raise RuntimeError("PNG encoding failed")
     return buf.tobytes()
+
+
+def ranking_png(image: np.ndarray, fruits: list[dict], scale: float = 1.0) -> bytes:
+    """``draw_ranking`` encoded as PNG: one call, made in a worker thread, since a 4096-pixel
+    image takes about a second to draw and encode."""
+    return png_bytes(draw_ranking(image, fruits, scale))

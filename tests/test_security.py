@@ -10,15 +10,16 @@ from tests.test_api import make_settings
 KEY = "k" * 32
 
 
-def test_api_key_required_everywhere_but_healthz():
+def test_api_key_required_everywhere_but_the_probes():
     with TestClient(create_app(make_settings(api_key=KEY))) as c:
         assert c.get("/healthz").status_code == 200
-        for path in ("/readyz", "/model", "/metrics", "/sessions/x"):
+        assert c.get("/readyz").status_code == 200  # what a Docker HEALTHCHECK polls
+        for path in ("/model", "/metrics", "/sessions/x"):
             r = c.get(path)
             assert (r.status_code, r.json()["detail"]) == (401, "missing or invalid API key")
-        assert c.get("/readyz", headers={"X-API-Key": "wrong" * 8}).status_code == 401
-        assert c.get("/readyz", headers={"Authorization": f"Bearer {KEY}"}).status_code == 200
-        assert c.get("/readyz", headers={"X-API-Key": KEY}).status_code == 200
+        assert c.get("/model", headers={"X-API-Key": "wrong" * 8}).status_code == 401
+        assert c.get("/model", headers={"Authorization": f"Bearer {KEY}"}).status_code == 200
+        assert c.get("/model", headers={"X-API-Key": KEY}).status_code == 200
 
 
 def test_no_api_key_means_open():

@@ -11,14 +11,19 @@ from service.schemas import Health
 router = APIRouter(tags=["operations"])
 
 
+# HEAD too, for probes that ask for no body. Both answer on the event loop itself (a plain
+# def would wait for a worker thread, behind any rendering or parsing there), and both are
+# open with an API key configured: they reveal nothing.
 @router.get("/healthz", response_model=Health)
-def healthz() -> dict:
+@router.head("/healthz", response_model=Health, include_in_schema=False)
+async def healthz() -> dict:
     """The process is up."""
     return {"status": "ok"}
 
 
 @router.get("/readyz", response_model=Health, responses={503: {"model": Health}})
-def readyz(request: Request, response: Response) -> dict:
+@router.head("/readyz", response_model=Health, include_in_schema=False)
+async def readyz(request: Request, response: Response) -> dict:
     """200 once the model is loaded and warmed up, 503 before."""
     if not getattr(request.app.state, "ready", False):
         response.status_code = 503

@@ -11,7 +11,7 @@ from starlette.concurrency import run_in_threadpool
 
 from service.api.openapi import RANK_BODY
 from service.deps import MetricsDep, PickerDep, SettingsDep
-from service.render import draw_ranking, png_bytes
+from service.render import ranking_png
 from service.requests import read_cluster
 from service.schemas import Problem, RankResponse
 
@@ -67,6 +67,6 @@ async def rank(
     metrics.fruits.observe(len(out["fruits"]))
     timing = server_timing(out["timing_ms"])
     if render == "png":
-        image = await run_in_threadpool(draw_ranking, ranked.image, out["fruits"], ranked.scale)
-        return Response(png_bytes(image), media_type="image/png", headers={"Server-Timing": timing})
+        png = await run_in_threadpool(ranking_png, ranked.image, out["fruits"], ranked.scale)
+        return Response(png, media_type="image/png", headers={"Server-Timing": timing})
     return json_answer(out, timing=out["timing_ms"])

@@ -1,0 +1,123 @@
+"""The HTTP protocol uvicorn runs: its httptools protocol, with the limits a hostile client needs.
+
+uvicorn alone bounds neither the size of a request's headers (a 50 MB header was read whole
+and answered 200), nor the time a request may take to arrive (its only timer is for idle
+keep-alive connections), nor the sockets it holds open. Per worker process, here:
+
+- a connection beyond ``max_connections`` open ones is answered 503 and closed at once;
+- a request line and headers over ``max_header_bytes`` are answered 431, and closed;
+- headers not complete ``request_timeout_s`` after the request's first byte (after the
+  connection's opening, for its first request) are answered 408, and closed. The same
+  deadline, stamped into the scope, bounds the body too (``service.app.BodyGuard``).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import time
+from typing import Any
+
+from uvicorn.config import Config
+from uvicorn.protocols.http.httptools_impl import STATUS_LINE, HttpToolsProtocol
+from uvicorn.server import ServerState
+
+from service.config import get_settings
+
+REQUEST_START = "glseq.request_start"  # scope["extensions"] key: {"monotonic": first byte}
+
+
+def request_start(scope) -> float | None:
+    """time.monotonic() at the request's first byte, where this protocol served it."""
+    return scope.get("extensions", {}).get(REQUEST_START, {}).get("monotonic")
+
+
+class LimitedHttpToolsProtocol(HttpToolsProtocol):
+    def __init__(
+        self,
+        config: Config,
+        server_state: ServerState,
+        app_state: dict[str, Any],
+        _loop: asyncio.AbstractEventLoop | None = None,
+    ) -> None:
+        super().__init__(config, server_state, app_state, _loop)
+        s = get_settings()
+        self.max_connections = s.max_connections
+        self.max_header_bytes = s.max_header_bytes
+        self.request_timeout = s.request_timeout_s
+        self.reading_headers = True  # the bytes that arrive now belong to a request's headers
+        self.header_bytes = 0
+        self.started = 0.0
+        self.header_timer: asyncio.TimerHandle | None = None
+
+    def connection_made(self, transport) -> None:  # type: ignore[override]
+        super().connection_made(transport)
+        if len(self.connections) > self.max_connections:
+            detail = f"too many connections (at most {self.max_connections})"
+            self.refuse(503, detail, b"retry-after: 1\r\n")
+            return
+        self._start_clock()
+
+    def connection_lost(self, exc: Exception | None) -> None:
+        self._stop_clock()
+        super().connection_lost(exc)
+
+    def data_received(self, data: bytes) -> None:
+        # Counted before parsing: httptools buffers an unfinished header itself, so its
+        # callbacks come too late to bound the memory it takes.
+        if self.reading_headers:
+            self.header_bytes += len(data)
+        super().data_received(data)
+        too_big = self.reading_headers and self.header_bytes > self.max_header_bytes
+        if too_big and not self.transport.is_closing():
+            self.refuse(431, f"request headers exceed {self.max_header_bytes} bytes")
+
+    def on_message_begin(self) -> None:
+        super().on_message_begin()
+        self._start_clock()
+
+    def on_headers_complete(self) -> None:
+        self._stop_clock()
+        self.reading_headers, self.header_bytes = False, 0
+        self.scope["extensions"] = {REQUEST_START: {"monotonic": self.started}}
+        super().on_headers_complete()
+
+    def on_message_complete(self) -> None:
+        super().on_message_complete()
+        self.reading_headers = True
+
+    def _start_clock(self) -> None:
+        if self.header_timer is None:
+            self.started = time.monotonic()
+            self.header_timer = self.loop.call_later(self.request_timeout, self._headers_late)
+
+    def _stop_clock(self) -> None:
+        if self.header_timer is not None:
+            self.header_timer.cancel()
+            self.header_timer = None
+
+    def _headers_late(self) -> None:
+        self.header_timer = None
+        if self.transport.is_closing():
+            return
+        if self.cycle is not None and not self.cycle.response_complete:
+            self.cycle.keep_alive = False  # a pipelined answer is under way: close after it
+            return
+        self.refuse(408, f"request not received within {self.request_timeout:g} s")
+
+    def refuse(self, status: int, detail: str, extra_headers: bytes = b"") -> None:
+        """Answers before (or instead of) the application, and closes the connection."""
+        body = json.dumps({"detail": detail}).encode()
+        head = [STATUS_LINE[status]]
+        for name, value in self.server_state.default_headers:
+            head += [name, b": ", value, b"\r\n"]
+        head += [
+            b"content-type: application/json\r\ncontent-length: ",
+            str(len(body)).encode(),
+            b"\r\nconnection: close\r\n",
+            extra_headers,
+            b"\r\n",
+            body,
+        ]
+        self.transport.write(b"".join(head))
+        self.transport.close()
