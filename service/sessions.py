@@ -39,6 +39,7 @@ import cv2
 import numpy as np
 
 from service.errors import Conflict, NotFound, StoreFull, TooManySessions
+from service.imageio import IMAGE_FRAME
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS sessions (
@@ -259,6 +260,18 @@ class SessionStore:
                 raise
         return cur.rowcount == 1
 
+    def footprint(self, sid: str) -> dict[str, int]:
+        """Bytes the session's rows hold: its doc, its working image, its stored answers."""
+        with self._lock:
+            doc, image = self._db.execute(
+                "SELECT length(doc), length(image) FROM sessions WHERE id = ?", (sid,)
+            ).fetchone()
+            answers, n = self._db.execute(
+                "SELECT COALESCE(SUM(length(answer)), 0), COUNT(*) FROM answers WHERE id = ?",
+                (sid,),
+            ).fetchone()
+        return {"doc": doc, "image": image, "answers": answers, "answer_rows": n}
+
     def delete(self, sid: str) -> None:
         self.get(sid)
         with self._lock:
@@ -307,13 +320,11 @@ def working_region(
         return 0, 0, width, height
     squares = np.array([crop_square(cluster_box, 0.0), *(crop_square(b, margin) for b in boxes)])
     (x0, y0), (x1, y1) = squares[:, :2].min(0), squares[:, 2:].max(0)
-    # A pixel of slack each side for preprocess's rounding of the crop's corner.
-    return (
-        max(0, math.floor(x0) - 1),
-        max(0, math.floor(y0) - 1),
-        min(width, math.ceil(x1) + 1),
-        min(height, math.ceil(y1) + 1),
-    )
+    # A pixel of slack for preprocess's rounding of crop corners, and an even origin: round()
+    # takes half pixels to even, so only an even shift leaves every crop where it was.
+    x0, y0 = (max(0, math.floor(v) - 1) for v in (x0, y0))
+    x1, y1 = min(width, math.ceil(x1) + 1), min(height, math.ceil(y1) + 1)
+    return x0 - x0 % 2, y0 - y0 % 2, x1, y1
 
 
 def working_scale(
@@ -400,6 +411,7 @@ def answer(sid: str, step: int, record: dict, doc: dict) -> dict:
         "done": not order,
         "expires_at": record["expires_at"],
         "model": doc["model"],
+        "image_frame": IMAGE_FRAME,
         "timing_ms": record["timing_ms"],
     }
 
