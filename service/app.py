@@ -227,6 +227,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             s.max_image_pixels,
             s.session_steps_per_fruit,
             s.session_image_max_side,
+            s.max_image_aspect,
         )
         app.state.picker = Picker(ranker, store, limits)
         app.state.ready = True

@@ -49,6 +49,9 @@ class Settings(BaseSettings):
     max_fruits: int = Field(32, ge=1, le=1024, description="fruit boxes per request")
     max_image_bytes: int = Field(16 * 1024 * 1024, ge=1024, description="encoded image size")
     max_image_pixels: int = Field(4096 * 4096, ge=64 * 64, description="decoded width x height")
+    max_image_aspect: float = Field(
+        8.0, ge=1.0, description="longest image side over shortest; more gets 422 before decoding"
+    )
     max_body_bytes: int = Field(24 * 1024 * 1024, ge=4096, description="whole request body")
     body_timeout_s: float = Field(10.0, gt=0, description="longest wait for the next body chunk")
     # The per-chunk wait alone let a body trickled a byte every 8 s hold its socket forever.

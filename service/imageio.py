@@ -2,22 +2,45 @@
 
 The declared size is read from the header before anything is decoded, so a small file that
 claims a huge picture (a decompression bomb) is refused without allocating it.
+
+Orientation: the EXIF orientation (a JPEG's APP1 Exif segment, a PNG's eXIf chunk) is
+applied, as OpenCV's ``imread``/``imdecode``, Pillow's ``exif_transpose`` and detector
+pipelines apply it: sizes and boxes are in the image as displayed. OpenCV applies it while
+decoding, here as in training and evaluation, so all of them see the same pixels; the header
+is read for it only to know the displayed size before decoding.
+
+Completeness: the file is walked up to its end marker (JPEG EOI, PNG IEND); what follows
+it (a motion photo's video) is ignored, a file that stops before it is refused. A JPEG cut
+short and given an end marker back decodes without an error (libjpeg fills the missing
+blocks with grey), so its restart markers are counted and, when a corner is that grey or the
+file has several scans, it is decoded again with filler where the scan ended: only a scan
+that stopped early reads the filler, and changes.
 """
 
 from __future__ import annotations
 
 import base64
 import binascii
+import re
 import struct
+from dataclasses import dataclass
 
 import cv2
 import numpy as np
 
-from service.errors import BadInput, TooLarge, UnsupportedMedia
+from service.errors import BadInput, ServiceError, TooLarge, UnsupportedMedia
 
 JPEG_MAGIC = b"\xff\xd8\xff"
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 _SOF = {0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF}
+_SEQUENTIAL_HUFFMAN = {0xC0, 0xC1}  # baseline and extended: the grey-corner test holds
+_PROGRESSIVE = {0xC2, 0xC6, 0xCA, 0xCE}
+_ALL = (1 << 64) - 1  # coefficients 0..63 of a block
+_SCAN_END = re.compile(rb"\xff(?=[^\x00\xd0-\xd7\xff])")  # the marker after a scan's data
+_RESTART = re.compile(rb"\xff[\xd0-\xd7]")
+_FILLER = bytes(np.random.default_rng(12).integers(0, 255, 512, dtype=np.uint8))  # no 0xFF
+CORRUPT = "image is corrupt or truncated"
+IMAGE_FRAME = "exif-oriented"  # the frame of every box, in requests and answers
 
 
 def image_kind(data: bytes) -> str:
@@ -28,39 +51,168 @@ def image_kind(data: bytes) -> str:
     raise UnsupportedMedia("image must be JPEG or PNG")
 
 
-def _jpeg_size(data: bytes) -> tuple[int, int]:
-    i = 2
+@dataclass(frozen=True)
+class Layout:
+    """What the walk over a file's segments or chunks found."""
+
+    kind: str  # "jpeg" or "png"
+    width: int  # as stored, before the orientation
+    height: int
+    orientation: int = 1  # EXIF orientation 1..8; 5 to 8 swap width and height
+    end: int = 0  # offset just past the end marker; 0: not walked that far
+    single_scan: bool = True  # JPEG: one sequential Huffman scan (most cameras' output)
+
+    @property
+    def size(self) -> tuple[int, int]:
+        """(width, height) as displayed: the frame boxes are in."""
+        return (self.height, self.width) if self.orientation >= 5 else (self.width, self.height)
+
+
+def _exif_orientation(tiff: bytes) -> int:
+    """The orientation tag (0x0112) of IFD0 of a TIFF-structured Exif block; 1 if absent."""
+    order = {b"II": "<", b"MM": ">"}.get(tiff[:2])
+    if order is None or len(tiff) < 8:
+        return 1
+    magic, ifd = struct.unpack(order + "HI", tiff[2:8])
+    if magic != 42 or ifd + 2 > len(tiff):
+        return 1
+    (count,) = struct.unpack(order + "H", tiff[ifd : ifd + 2])
+    for k in range(count):
+        at = ifd + 2 + 12 * k
+        if at + 10 > len(tiff):
+            break
+        tag, _, _, value = struct.unpack(order + "HHIH", tiff[at : at + 10])
+        if tag == 0x0112:
+            return value if 1 <= value <= 8 else 1
+    return 1
+
+
+def _ceil(a: int, b: int) -> int:
+    return -(-a // b)
+
+
+def _scan_units(sof: bytes, scan_components: list[int]) -> int:
+    """MCUs of a scan (blocks, for a one-component scan), from the frame header ``sof``."""
+    h, w = struct.unpack(">HH", sof[1:5])
+    comps = {sof[6 + 3 * k]: (sof[7 + 3 * k] >> 4, sof[7 + 3 * k] & 15) for k in range(sof[5])}
+    hmax = max(c[0] for c in comps.values())
+    vmax = max(c[1] for c in comps.values())
+    if len(scan_components) > 1:
+        return _ceil(w, 8 * hmax) * _ceil(h, 8 * vmax)
+    hi, vi = comps.get(scan_components[0], (hmax, vmax))
+    return _ceil(_ceil(w * hi, hmax), 8) * _ceil(_ceil(h * vi, vmax), 8)
+
+
+def _jpeg_layout(data: bytes, header_only: bool) -> Layout:
     n = len(data)
-    while i + 4 <= n:
-        if data[i] != 0xFF:
+    i, frame, coding, orientation, restart, scans, exif_seen = 2, b"", 0, 1, 0, 0, False
+    components, scanned, final = set(), set(), {}  # final: coefficients sent in full, per id
+    while i + 2 <= n:
+        if data[i] != 0xFF:  # stray bytes between segments, which libjpeg skips too
             i += 1
             continue
         marker = data[i + 1]
-        if marker in (0xD8, 0x01) or 0xD0 <= marker <= 0xD7 or marker == 0xFF:
-            i += 1 if marker == 0xFF else 2
+        if marker == 0xFF:
+            i += 1
             continue
-        (length,) = struct.unpack(">H", data[i + 2 : i + 4])
-        if marker in _SOF:
-            if i + 9 > n:
+        if marker == 0x01 or 0xD0 <= marker <= 0xD7:
+            i += 2
+            continue
+        if marker in (0xD8, 0xD9):
+            if marker == 0xD8 or not scans or not components <= scanned:
                 break
-            h, w = struct.unpack(">HH", data[i + 5 : i + 9])
-            return w, h
+            if coding in _PROGRESSIVE and any(final.get(c) != _ALL for c in components):
+                break  # a scan is missing: cut between two, and an end marker appended
+            h, w = struct.unpack(">HH", frame[1:5])
+            single = scans == 1 and coding in _SEQUENTIAL_HUFFMAN
+            return Layout("jpeg", w, h, orientation, i + 2, single)
+        if i + 4 > n:
+            break
+        (length,) = struct.unpack(">H", data[i + 2 : i + 4])
+        seg = data[i + 4 : i + 2 + length]
+        if length < 2 or len(seg) != length - 2:
+            break
+        if marker in _SOF and not frame:
+            if len(seg) < 6 or len(seg) < 6 + 3 * seg[5]:
+                break
+            frame, coding = seg, marker
+            components = {seg[6 + 3 * k] for k in range(seg[5])}
+            if header_only:
+                h, w = struct.unpack(">HH", frame[1:5])
+                return Layout("jpeg", w, h)
+        elif marker == 0xE1 and seg.startswith(b"Exif\x00\x00") and not exif_seen:
+            exif_seen = True
+            orientation = _exif_orientation(seg[6:])
+        elif marker == 0xDD and len(seg) >= 2:
+            (restart,) = struct.unpack(">H", seg[:2])
+        elif marker == 0xDA:
+            if not frame or not seg or len(seg) < 1 + 2 * seg[0]:
+                break
+            ids = [seg[1 + 2 * k] for k in range(seg[0])]
+            scanned.update(ids)
+            ss, se, approx = seg[1 + 2 * len(ids) : 4 + 2 * len(ids)].ljust(3, b"\x00")
+            if approx & 15 == 0:  # the last bit of coefficients ss..se
+                for c in ids:
+                    final[c] = final.get(c, 0) | ((1 << (se + 1)) - (1 << ss))
+            scans += 1
+            start = i + 2 + length
+            found = _SCAN_END.search(data, start)
+            if found is None:
+                break
+            restarts = len(_RESTART.findall(data, start, found.start()))
+            if restart and restarts != _ceil(_scan_units(frame, ids), restart) - 1:
+                break  # restart intervals missing: cut at one, and an end marker appended
+            i = found.start()
+            continue
         i += 2 + length
-    raise BadInput("image is corrupt or truncated")
+    raise BadInput(CORRUPT)
+
+
+def _png_layout(data: bytes, header_only: bool) -> Layout:
+    if len(data) < 33 or data[12:16] != b"IHDR":
+        raise BadInput(CORRUPT)
+    w, h = struct.unpack(">II", data[16:24])
+    if header_only:
+        return Layout("png", w, h)
+    i, n, orientation, exif_seen = 8, len(data), 1, False
+    while i + 12 <= n:
+        length, ctype = struct.unpack(">I4s", data[i : i + 8])
+        end = i + 12 + length
+        if end > n:
+            break
+        if ctype == b"IEND":
+            return Layout("png", w, h, orientation, end)
+        if ctype == b"eXIf" and not exif_seen:
+            exif_seen = True
+            tiff = data[i + 8 : end - 4]
+            orientation = _exif_orientation(tiff[6:] if tiff.startswith(b"Exif\x00\x00") else tiff)
+        i = end
+    raise BadInput(CORRUPT)
+
+
+def layout(data: bytes, header_only: bool = False) -> Layout:
+    """The file's structure; ``header_only`` stops at the stored size (no orientation, no
+    end). A file that does not reach its end marker is BadInput."""
+    if image_kind(data) == "png":
+        return _png_layout(data, header_only)
+    return _jpeg_layout(data, header_only)
 
 
 def declared_size(data: bytes) -> tuple[int, int]:
-    """(width, height) from the header, without decoding."""
-    if image_kind(data) == "png":
-        if len(data) < 24 or data[12:16] != b"IHDR":
-            raise BadInput("image is corrupt or truncated")
-        return struct.unpack(">II", data[16:24])
-    return _jpeg_size(data)
+    """(width, height) as displayed (EXIF orientation applied), without decoding."""
+    return layout(data).size
 
 
-def _complete(data: bytes, kind: str) -> bool:
-    tail = data.rstrip(b"\x00")[-12:]
-    return tail.endswith(b"\xff\xd9") if kind == "jpeg" else b"IEND" in tail
+def check_aspect(data: bytes, max_aspect: float) -> None:
+    """Refuses an image whose long side exceeds ``max_aspect`` times its short side, from its
+    header alone; every other problem is left to ``check_image``."""
+    try:
+        lay = layout(data, header_only=True)
+    except ServiceError:
+        return
+    short, long = sorted((lay.width, lay.height))
+    if short > 0 and long > max_aspect * short:
+        raise BadInput(f"image aspect ratio exceeds {max_aspect:g}:1")
 
 
 _REDUCED = {
@@ -72,20 +224,19 @@ _REDUCED = {
 
 
 def check_image(data: bytes, max_bytes: int, max_pixels: int) -> tuple[str, int, int]:
-    """(kind, width, height) of a whole JPEG/PNG within the limits, read from its header."""
+    """(kind, width, height) of a whole JPEG/PNG within the limits, read from its header;
+    width and height are as displayed (EXIF orientation applied)."""
     if not data:
         raise BadInput("image is empty")
     if len(data) > max_bytes:
         raise TooLarge(f"image exceeds {max_bytes} bytes")
-    kind = image_kind(data)
-    w, h = declared_size(data)
+    lay = layout(data)
+    w, h = lay.size
     if w <= 0 or h <= 0:
-        raise BadInput("image is corrupt or truncated")
+        raise BadInput(CORRUPT)
     if w * h > max_pixels:
         raise TooLarge(f"image exceeds {max_pixels} pixels")
-    if not _complete(data, kind):
-        raise BadInput("image is corrupt or truncated")
-    return kind, w, h
+    return lay.kind, w, h
 
 
 def decode_image(data: bytes, max_bytes: int, max_pixels: int, reduce: int = 1) -> np.ndarray:
@@ -94,13 +245,38 @@ def decode_image(data: bytes, max_bytes: int, max_pixels: int, reduce: int = 1) 
 
 
 def decode_checked(data: bytes, kind: str, w: int, h: int, reduce: int = 1) -> np.ndarray:
-    """Decodes an image that check_image has passed as (kind, w, h)."""
+    """Decodes an image that check_image has passed as (kind, w, h), its orientation applied;
+    anything after the end marker is left out."""
+    lay = layout(data)
     if kind != "jpeg":
         reduce = 1
-    img = cv2.imdecode(np.frombuffer(data, np.uint8), _REDUCED[reduce])
+    img = cv2.imdecode(np.frombuffer(data, np.uint8, count=lay.end), _REDUCED[reduce])
     if img is None or img.shape[1] != -(-w // reduce) or img.shape[0] != -(-h // reduce):
-        raise BadInput("image is corrupt or truncated")
+        raise BadInput(CORRUPT)
+    if kind == "jpeg" and _cut_short(data, lay, img):
+        raise BadInput(CORRUPT)
     return img
+
+
+def _grey_corner(img: np.ndarray) -> bool:
+    """Whether a corner has the luma of an all-zero JPEG block (128), where a scan that
+    stopped early leaves its last block, whatever the orientation."""
+    corners = img[[0, 0, -1, -1], [0, -1, 0, -1]].astype(np.float32)
+    luma = corners @ np.array([0.114, 0.587, 0.299], np.float32)
+    return bool(np.any(np.abs(luma - 128.0) <= 2.0))
+
+
+def _cut_short(data: bytes, lay: Layout, img: np.ndarray) -> bool:
+    """Whether a JPEG's last scan stops before its last block (then given an end marker):
+    decoded again with filler before the end marker, only such a scan reads it and changes.
+    A cut between two scans of a progressive JPEG leaves a whole, blurrier picture."""
+    if lay.single_scan and not _grey_corner(img):
+        return False
+    flags = cv2.IMREAD_REDUCED_COLOR_8 | cv2.IMREAD_IGNORE_ORIENTATION
+    eoi = lay.end - 2
+    whole = cv2.imdecode(np.frombuffer(data, np.uint8, count=lay.end), flags)
+    probe = cv2.imdecode(np.frombuffer(data[:eoi] + _FILLER + b"\xff\xd9", np.uint8), flags)
+    return whole is None or probe is None or not np.array_equal(whole, probe)
 
 
 def reduction(
@@ -116,14 +292,24 @@ def reduction(
     return 1
 
 
+# Line breaks (MIME wraps at 76 columns) and spaces go; the URL-safe alphabet maps to the
+# standard one; padding is restored.
+_BASE64_FORMS = str.maketrans({"\n": None, "\r": None, " ": None, "\t": None, "-": "+", "_": "/"})
+
+
 def decode_base64(text: str, max_bytes: int) -> bytes:
+    """Bytes of a base64 image: standard or URL-safe, wrapped or not, padded or not, or a
+    ``data:`` URL."""
     if not isinstance(text, str) or not text:
         raise BadInput("image must be a non-empty base64 string")
-    if len(text) > (max_bytes * 4) // 3 + 8:
-        raise TooLarge(f"image exceeds {max_bytes} bytes")
     if text.startswith("data:") and "," in text:
         text = text.split(",", 1)[1]
+    text = text.translate(_BASE64_FORMS).rstrip("=")
+    if len(text) > (max_bytes * 4) // 3 + 8:
+        raise TooLarge(f"image exceeds {max_bytes} bytes")
+    if len(text) % 4 == 1:
+        raise BadInput("image is not valid base64")
     try:
-        return base64.b64decode(text, validate=True)
+        return base64.b64decode(text + "=" * (-len(text) % 4), validate=True)
     except (binascii.Error, ValueError) as exc:
         raise BadInput("image is not valid base64") from exc

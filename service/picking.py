@@ -9,7 +9,7 @@ import cv2
 import numpy as np
 
 from service.errors import BadInput, Conflict
-from service.imageio import check_image
+from service.imageio import IMAGE_FRAME, check_aspect, check_image
 from service.inpaint import remove_fruit
 from service.ranker import Ranker
 from service.requests import ClusterInput, Fruit
@@ -35,6 +35,7 @@ class Limits:
     max_image_pixels: int
     steps_per_fruit: int  # harvest reports a session takes, per fruit it opened with
     image_max_side: int  # longest side of a session's working image, pixels
+    max_image_aspect: float = 8.0  # longest image side over its shortest
 
 
 @dataclass
@@ -63,6 +64,7 @@ class Picker:
         """(image, scale, clipped cluster box, (w, h), ms): boxes are clipped in place."""
         t0 = time.perf_counter()
         lim = self.limits
+        check_aspect(data, lim.max_image_aspect)
         image, scale, cb, size = self.ranker.load_cluster(
             data, fruits, cluster_box, lim.max_image_bytes, lim.max_image_pixels
         )
@@ -123,6 +125,7 @@ class Picker:
             "next": order[0],
             "fruits": fruits,
             "model": model,
+            "image_frame": IMAGE_FRAME,
             "timing_ms": r.timing,
         }
 

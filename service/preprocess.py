@@ -55,8 +55,17 @@ class PreprocessConfig:
         return cls.from_dict(json.loads(Path(path).read_text())["preprocess"])
 
 
+PAD_FIRST_PIXELS = 1 << 20  # a padded square this small is cheap, whatever the image
+
+
 def _square_crop(image: np.ndarray, cx: float, cy: float, side: float, size: int) -> np.ndarray:
-    """The square of ``side`` px centred on (cx, cy), black outside the image, as size x size."""
+    """The square of ``side`` px centred on (cx, cy), black outside the image, as size x size.
+
+    Padding the square first (what the shipped weights were trained on) is kept while the
+    padded square costs at most twice the part inside the image, or a megapixel. Past that
+    (a 512 x 32768 image padded to 3 GB) the part inside the image is resized at the
+    square's scale and placed on the black output, within half an output pixel of where
+    padding puts it: memory follows the image and the output, never side x side."""
     s = max(1, round(side))
     x0, y0 = round(cx - s / 2), round(cy - s / 2)
     h, w = image.shape[:2]
@@ -64,12 +73,24 @@ def _square_crop(image: np.ndarray, cx: float, cy: float, side: float, size: int
     if ix1 <= ix0 or iy1 <= iy0:
         return np.zeros((size, size, 3), dtype=np.uint8)
     roi = image[iy0:iy1, ix0:ix1]
-    if (ix0 - x0, iy0 - y0, x0 + s - ix1, y0 + s - iy1) != (0, 0, 0, 0):
-        roi = cv2.copyMakeBorder(
-            roi, iy0 - y0, y0 + s - iy1, ix0 - x0, x0 + s - ix1, cv2.BORDER_CONSTANT, value=0
-        )
     interp = cv2.INTER_AREA if s > size else cv2.INTER_LINEAR
-    return cv2.resize(roi, (size, size), interpolation=interp)
+    pad = (ix0 - x0, iy0 - y0, x0 + s - ix1, y0 + s - iy1)
+    if pad == (0, 0, 0, 0):
+        return cv2.resize(roi, (size, size), interpolation=interp)
+    if s * s <= max(2 * roi.shape[0] * roi.shape[1], PAD_FIRST_PIXELS):
+        roi = cv2.copyMakeBorder(roi, pad[1], pad[3], pad[0], pad[2], cv2.BORDER_CONSTANT, value=0)
+        return cv2.resize(roi, (size, size), interpolation=interp)
+    scale = size / s
+    pw, ph = round((ix1 - ix0) * scale), round((iy1 - iy0) * scale)
+    if pw >= 1 and ph >= 1:  # the exact scale, so the part keeps its shape
+        part = cv2.resize(roi, None, fx=scale, fy=scale, interpolation=interp)
+    else:  # a sliver thinner than an output pixel
+        part = cv2.resize(roi, (max(pw, 1), max(ph, 1)), interpolation=interp)
+    out = np.zeros((size, size, 3), dtype=np.uint8)
+    px, py = min(round(pad[0] * scale), size - 1), min(round(pad[1] * scale), size - 1)
+    part = part[: size - py, : size - px]
+    out[py : py + part.shape[0], px : px + part.shape[1]] = part
+    return out
 
 
 def crop_global(image: np.ndarray, size: int, cluster_box=None) -> np.ndarray:

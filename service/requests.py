@@ -43,7 +43,10 @@ def _box(value, field: str) -> np.ndarray:
         raise BadInput(f"{field}: expected 4 numbers [x1, y1, x2, y2]")
     if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in value):
         raise BadInput(f"{field}: expected 4 numbers [x1, y1, x2, y2]")
-    box = np.array(value, np.float64)
+    try:
+        box = np.array([float(v) for v in value], np.float64)
+    except OverflowError as exc:  # an integer of hundreds of digits
+        raise BadInput(f"{field}: must be finite numbers") from exc
     if not np.all(np.isfinite(box)):
         raise BadInput(f"{field}: must be finite numbers")
     if box[2] <= box[0] or box[3] <= box[1]:
@@ -77,21 +80,24 @@ def parse_cluster_box(value) -> np.ndarray | None:
     return None if value is None else _box(value, "cluster_box")
 
 
+def _clip(box: np.ndarray, limit: np.ndarray, field: str) -> np.ndarray:
+    """The box clipped to the image; it must be at least a pixel wide and high, inside it."""
+    if box[2] - box[0] < 1 or box[3] - box[1] < 1:
+        raise BadInput(f"{field}: must be at least 1 pixel wide and high")
+    clipped = np.clip(box, 0, limit)
+    if clipped[2] - clipped[0] < 1 or clipped[3] - clipped[1] < 1:
+        raise BadInput(f"{field}: entirely outside the image")
+    return clipped
+
+
 def clip_to_image(fruits: list[Fruit], cluster_box, width: int, height: int):
-    """Clips boxes to the image in place; a box entirely outside is an error."""
+    """Clips boxes to the image in place; a box under a pixel, or outside, is an error."""
     limit = np.array([width, height, width, height], np.float64)
     for i, f in enumerate(fruits):
-        clipped = np.clip(f.box, 0, limit)
-        if clipped[2] - clipped[0] < 1 or clipped[3] - clipped[1] < 1:
-            raise BadInput(f"fruits[{i}].box: entirely outside the image")
+        clipped = _clip(f.box, limit, f"fruits[{i}].box")
         f.clipped = bool(np.any(clipped != f.box))
         f.box = clipped
-    if cluster_box is None:
-        return None
-    cb = np.clip(cluster_box, 0, limit)
-    if cb[2] - cb[0] < 1 or cb[3] - cb[1] < 1:
-        raise BadInput("cluster_box: entirely outside the image")
-    return cb
+    return None if cluster_box is None else _clip(cluster_box, limit, "cluster_box")
 
 
 def _json_field(raw, field: str):
@@ -103,6 +109,8 @@ def _json_field(raw, field: str):
         return json.loads(raw)
     except ValueError as exc:
         raise BadInput(f"{field}: invalid JSON") from exc
+    except RecursionError as exc:
+        raise BadInput(f"{field}: nested too deeply") from exc
 
 
 INLINE_BYTES = 128 * 1024  # parsed on the event loop up to this size: a thread hand-off costs more
@@ -129,6 +137,8 @@ async def read_cluster(
             body = await off_loop(json.loads, await request.body())
         except ValueError as exc:
             raise BadInput("body: invalid JSON") from exc
+        except RecursionError as exc:
+            raise BadInput("body: nested too deeply") from exc
         if not isinstance(body, dict):
             raise BadInput("body: expected a JSON object")
         image = body.get("image")

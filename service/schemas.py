@@ -3,18 +3,30 @@ types share one set of rules); these models document them and shape every answer
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import BaseModel, Field
 
 Box = list[float]
+ImageFrame = Annotated[
+    Literal["exif-oriented"],
+    Field(
+        description="boxes are in the pixels of the image as displayed: its EXIF orientation "
+        "applied, as OpenCV and Pillow's exif_transpose apply it"
+    ),
+]
 
 # ---------------------------------------------------------------------------------- requests
 
 
 class FruitIn(BaseModel):
     id: str | None = Field(None, max_length=64, description="client's id; default: its index")
-    box: Box = Field(..., min_length=4, max_length=4, description="[x1, y1, x2, y2], pixels")
+    box: Box = Field(
+        ...,
+        min_length=4,
+        max_length=4,
+        description="[x1, y1, x2, y2], pixels of the image as displayed",
+    )
 
 
 class RankJSON(BaseModel):
@@ -87,6 +99,7 @@ class RankResponse(BaseModel):
     next: str
     fruits: list[FruitOut]
     model: ModelInfo
+    image_frame: ImageFrame = "exif-oriented"
     timing_ms: Timing
 
 
@@ -108,6 +121,7 @@ class SessionState(BaseModel):
     done: bool
     expires_at: float = Field(..., description="unix time")
     model: ModelInfo
+    image_frame: ImageFrame = "exif-oriented"
     timing_ms: Timing | None = None
 
 
