@@ -107,9 +107,21 @@ def _check_fruits(fruits, where: str, width, height) -> list[str]:
     return problems
 
 
+def _size_problems(st: dict, width, height, where: str) -> list[str]:
+    """The annotated size against the image's, as displayed (its EXIF orientation applied)."""
+    size = (st.get("width"), st.get("height"))
+    if width is None or None in size or size == (width, height):
+        return []
+    turned = size == (height, width)
+    why = ": its EXIF orientation turns it, boxes must be in the turned frame" if turned else ""
+    return [f"{where}: size {size[0]}x{size[1]} differs from the image's {width}x{height}{why}"]
+
+
 def check(root: str | Path) -> list[str]:
-    """Every problem of a dataset folder, as 'file: field: message' lines."""
-    import cv2
+    """Every problem of a dataset folder, as 'file: field: message' lines. Images are
+    decoded as the service decodes them: whole files only, EXIF orientation applied."""
+    from service.errors import ServiceError
+    from service.imageio import decode_image
 
     root = Path(root)
     try:
@@ -131,12 +143,12 @@ def check(root: str | Path) -> list[str]:
                 problems.append(f"{where}.image: missing file {image.name}")
                 w = h = None
             else:
-                img = cv2.imread(str(image), cv2.IMREAD_COLOR)
-                if img is None:
-                    problems.append(f"{where}.image: unreadable file {image.name}")
+                try:
+                    h, w = decode_image(image.read_bytes(), 1 << 40, 1 << 40).shape[:2]
+                except ServiceError as exc:
+                    problems.append(f"{where}.image: unreadable file {image.name} ({exc.detail})")
                     w = h = None
-                else:
-                    h, w = img.shape[:2]
+                problems += _size_problems(st, w, h, where)
             problems += _check_fruits(st.get("fruits", []), where, w, h)
     return problems
 
@@ -318,9 +330,15 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(build_states(args.dir)))
         return 0
     if args.cmd == "import":
-        problems = import_annotations(
-            args.fmt, args.src, args.out, args.images, args.category, args.order
-        )
+        from export.formats import FormatError
+
+        try:
+            problems = import_annotations(
+                args.fmt, args.src, args.out, args.images, args.category, args.order
+            )
+        except FormatError as exc:
+            print(exc)
+            return 1
     else:
         problems = check(args.dir)
     for p in problems:

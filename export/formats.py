@@ -10,15 +10,25 @@ LabelMe JSON (one file per image): each ``rectangle`` or ``polygon`` shape is a 
 rank is ``group_id``; its id is ``description`` when set, else its index.
 
 CVAT for images 1.1 XML: each ``<box>`` or ``<polygon>`` is a fruit with
-``<attribute name="rank">`` and optionally ``<attribute name="id">``.
+``<attribute name="rank">`` and optionally ``<attribute name="id">``. It is parsed with
+``defusedxml``: entity declarations (a "billion laughs" file) and external references are
+refused.
+
+Boxes are in the pixels of the image as displayed, its EXIF orientation applied (what the
+service, training and evaluation decode; LabelMe, and CVAT since 2022, show images that
+way). ``dataset check`` flags a size that matches the image only turned.
 """
 
 from __future__ import annotations
 
 import json
-import xml.etree.ElementTree as ET
+import xml.etree.ElementTree as ET  # writing only; reading goes through defusedxml
 from dataclasses import dataclass, field
 from pathlib import Path
+
+
+class FormatError(ValueError):
+    """An annotation file that cannot be read safely or at all."""
 
 
 @dataclass
@@ -193,8 +203,20 @@ def write_labelme(items: list[Annotated], out: Path) -> None:
 # ------------------------------------------------------------------------------------ CVAT
 
 
+def _parse_xml(src: Path) -> ET.Element:
+    from defusedxml import DefusedXmlException
+    from defusedxml.ElementTree import parse
+
+    try:
+        return parse(src).getroot()
+    except DefusedXmlException as exc:
+        raise FormatError(f"{src.name}: refused, XML entities or external references") from exc
+    except ET.ParseError as exc:
+        raise FormatError(f"{src.name}: not well-formed XML ({exc})") from exc
+
+
 def read_cvat(src: Path, images_dir: Path | None = None) -> list[Annotated]:
-    root = ET.parse(src).getroot()
+    root = _parse_xml(src)
     images_dir = images_dir or src.parent
     out = []
     for img in root.iter("image"):
