@@ -673,8 +673,9 @@ def report(results: Path, out_md: Path) -> str:
     notes = {
         "ablation": "Global only: the global stream's feature map pooled inside each fruit's "
         "box, beside the pooled global feature (no crops). Local only: each crop scored alone. "
-        "Sum: the two 64-d features added instead of concatenated. The one-stream models do "
-        "not have the service's three inputs, so they are not timed.",
+        "Sum: the two 64-d features added instead of concatenated. The global-only model takes "
+        "the fruit boxes as a fourth input; the local-only one has no global input (its "
+        "export drops it), so the service cannot load it and it is not timed.",
         "losses": "ListMLE: the Plackett-Luce likelihood of the annotated order. LambdaLoss: "
         "RankNet's pairs weighted by the NDCG change of swapping them (`export/losses.py`).",
     }
