@@ -1,7 +1,8 @@
 """A model that needs the fruit boxes is exported with a fourth input and served with it.
 
 Small untrained models (nothing is trained here), exported by ``export.export.export_all``
-into a temporary folder and loaded by ``service.ranker.Ranker`` as the service loads them."""
+(parity on the tiny dataset's states, int8 calibration, precision gates) into a temporary
+folder and loaded by ``service.ranker.Ranker`` as the service loads them."""
 
 from __future__ import annotations
 
@@ -32,13 +33,14 @@ CLUSTER_BOX = np.array([20, 10, 210, 180], np.float64)
 
 
 @pytest.fixture(scope="module", params=list(CONFIGS))
-def exported(request, tmp_path_factory):
+def exported(request, tmp_path_factory, tiny_dataset):
     """(eager model, weights folder) of one untrained model that needs the boxes."""
     torch.manual_seed(0)
     model = GLSeqNet(CONFIGS[request.param]).eval()
     out = tmp_path_factory.mktemp(request.param)
-    save_checkpoint(out / "untrained.pt", model, PCFG, {})
-    export_all(out / "untrained.pt", out / "weights", data=None)
+    meta = {"train_data": {"path": str(tiny_dataset)}}  # where the int8 model calibrates
+    save_checkpoint(out / "untrained.pt", model, PCFG, meta)
+    export_all(out / "untrained.pt", out / "weights", data=tiny_dataset)
     return model, out / "weights"
 
 
@@ -67,6 +69,16 @@ def test_model_card_lists_the_boxes_input(exported):
     boxes = card.raw["inputs"][3]
     assert boxes["shape"] == ["batch", "candidates", 4] and boxes["dtype"] == "float32"
     assert card.raw["parity"]["passed"] is True
+    assert card.raw["parity"]["cases"] > 5  # random cases plus the dataset's real states
+    assert card.raw["quantization"]["states"] > 0
+    assert card.raw["precision_gates"]["onnxruntime-int8"]["states"] > 0
+
+
+def test_the_int8_model_takes_the_boxes_too(exported):
+    _, weights = exported
+    ranker = Ranker.from_files(weights / "glseqnet.onnx", backend="onnxruntime-int8")
+    scores = ranker.score(_image(), BOXES, CLUSTER_BOX)
+    assert scores.shape == (len(BOXES),) and np.isfinite(scores).all()
 
 
 @pytest.mark.parametrize("backend", ["onnxruntime", "torchscript", "openvino"])
