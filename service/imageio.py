@@ -253,29 +253,41 @@ def decode_checked(data: bytes, kind: str, w: int, h: int, reduce: int = 1) -> n
     img = cv2.imdecode(np.frombuffer(data, np.uint8, count=lay.end), _REDUCED[reduce])
     if img is None or img.shape[1] != -(-w // reduce) or img.shape[0] != -(-h // reduce):
         raise BadInput(CORRUPT)
-    if kind == "jpeg" and _cut_short(data, lay, img):
+    if kind == "jpeg" and _cut_short(data, lay, img, reduce):
         raise BadInput(CORRUPT)
     return img
 
 
-def _grey_corner(img: np.ndarray) -> bool:
-    """Whether a corner has the luma of an all-zero JPEG block (128), where a scan that
-    stopped early leaves its last block, whatever the orientation."""
-    corners = img[[0, 0, -1, -1], [0, -1, 0, -1]].astype(np.float32)
-    luma = corners @ np.array([0.114, 0.587, 0.299], np.float32)
-    return bool(np.any(np.abs(luma - 128.0) <= 2.0))
+# Where the stored image's last block (bottom right) shows, per orientation: top row or
+# bottom (0 / -1), left column or right.
+_LAST_CORNER = {1: (-1, -1), 2: (-1, 0), 3: (0, 0), 4: (0, -1)}
+_LAST_CORNER.update({o + 4: corner for o, corner in _LAST_CORNER.items()})
 
 
-def _cut_short(data: bytes, lay: Layout, img: np.ndarray) -> bool:
+def _last_block_grey(img: np.ndarray, lay: Layout, reduce: int) -> bool:
+    """Whether the stored image's last block shows flat mid-grey (luma 128): what libjpeg
+    decodes a block to when the scan ended before it."""
+    kx = max(1, ((lay.width - 1) % 8 + 1) // reduce)  # its columns inside the image
+    ky = max(1, ((lay.height - 1) % 8 + 1) // reduce)
+    rows, cols = (kx, ky) if lay.orientation >= 5 else (ky, kx)
+    bottom, right = _LAST_CORNER[lay.orientation]
+    patch = img[-rows:] if bottom else img[:rows]
+    patch = patch[:, -cols:] if right else patch[:, :cols]
+    luma = patch.astype(np.float32) @ np.array([0.114, 0.587, 0.299], np.float32)
+    return bool(np.all(np.abs(luma - 128.0) <= 2.0))
+
+
+def _cut_short(data: bytes, lay: Layout, img: np.ndarray, reduce: int) -> bool:
     """Whether a JPEG's last scan stops before its last block (then given an end marker):
     decoded again with filler before the end marker, only such a scan reads it and changes.
-    A cut between two scans of a progressive JPEG leaves a whole, blurrier picture."""
-    if lay.single_scan and not _grey_corner(img):
+    A cut inside the last refinement scans of a progressive JPEG goes unseen: the picture
+    is whole, less sharp where that scan stops."""
+    if lay.single_scan and not _last_block_grey(img, lay, reduce):
         return False
     flags = cv2.IMREAD_REDUCED_COLOR_8 | cv2.IMREAD_IGNORE_ORIENTATION
-    eoi = lay.end - 2
+    scan = data[: lay.end - 2].rstrip(b"\xff")  # fill bytes, or half a stuffed 0xFF 0x00
     whole = cv2.imdecode(np.frombuffer(data, np.uint8, count=lay.end), flags)
-    probe = cv2.imdecode(np.frombuffer(data[:eoi] + _FILLER + b"\xff\xd9", np.uint8), flags)
+    probe = cv2.imdecode(np.frombuffer(scan + _FILLER + b"\xff\xd9", np.uint8), flags)
     return whole is None or probe is None or not np.array_equal(whole, probe)
 
 
@@ -304,9 +316,15 @@ def decode_base64(text: str, max_bytes: int) -> bytes:
         raise BadInput("image must be a non-empty base64 string")
     if text.startswith("data:") and "," in text:
         text = text.split(",", 1)[1]
+    if len(text) > (max_bytes * 4) // 3 + 8:  # the line breaks of wrapped text included
+        text = text.translate(_BASE64_FORMS)
+        if len(text) > (max_bytes * 4) // 3 + 8:
+            raise TooLarge(f"image exceeds {max_bytes} bytes")
+    try:
+        return base64.b64decode(text, validate=True)
+    except (binascii.Error, ValueError):
+        pass  # the other forms cost a second pass
     text = text.translate(_BASE64_FORMS).rstrip("=")
-    if len(text) > (max_bytes * 4) // 3 + 8:
-        raise TooLarge(f"image exceeds {max_bytes} bytes")
     if len(text) % 4 == 1:
         raise BadInput("image is not valid base64")
     try:
