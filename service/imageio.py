@@ -140,8 +140,8 @@ def _jpeg_layout(data: bytes, header_only: bool) -> Layout:
             if header_only:
                 h, w = struct.unpack(">HH", frame[1:5])
                 return Layout("jpeg", w, h)
-        elif marker == 0xE1 and seg.startswith(b"Exif\x00\x00") and not exif_seen:
-            exif_seen = True
+        elif marker == 0xE1 and seg.startswith(b"Exif\x00\x00") and not (exif_seen or scans):
+            exif_seen = True  # the first Exif segment before the first scan, as OpenCV reads
             orientation = _exif_orientation(seg[6:])
         elif marker == 0xDD and len(seg) >= 2:
             (restart,) = struct.unpack(">H", seg[:2])
