@@ -292,7 +292,7 @@ class GLSeqNet(nn.Module):
         if self.cfg.needs_boxes and boxes is None:
             raise ValueError("this model needs the fruit boxes")
         if self.cfg.local_mask:
-            target = crop_box_mask(boxes, local_imgs.shape[-1], self.cfg.crop_margin)
+            target = crop_box_mask(boxes, int(local_imgs.shape[-1]), self.cfg.crop_margin)
             local_imgs = torch.cat([local_imgs, (2 * target - 1).to(local_imgs.dtype)], 2)
         if streams == "global":
             fmap = self.global_backbone.feature_map(global_img)

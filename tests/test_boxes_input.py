@@ -82,14 +82,10 @@ def test_the_int8_model_takes_the_boxes_too(exported):
 
 
 @pytest.mark.parametrize("backend", ["onnxruntime", "torchscript", "openvino"])
-def test_ranker_scores_equal_the_eager_models(exported, backend, request):
+def test_ranker_scores_equal_the_eager_models(exported, backend):
     model, weights = exported
     if backend == "openvino":
         pytest.importorskip("openvino")
-        if model.cfg.local_mask:
-            # OpenVINO (2026.4) computes crop_box_mask wrongly when its size comes from the
-            # dynamic shape of ``local`` (twice the cells set); a constant size is right.
-            request.applymarker(pytest.mark.xfail(reason="OpenVINO box mask", strict=True))
     ranker = Ranker.from_files(weights / "glseqnet.onnx", backend=backend)
     image = _image()
     np.testing.assert_allclose(
