@@ -12,9 +12,9 @@ is read for it only to know the displayed size before decoding.
 Completeness: the file is walked up to its end marker (JPEG EOI, PNG IEND); what follows
 it (a motion photo's video) is ignored, a file that stops before it is refused. A JPEG cut
 short and given an end marker back decodes without an error (libjpeg fills the missing
-blocks with grey), so its restart markers are counted and, when a corner is that grey or the
-file has several scans, it is decoded again with filler where the scan ended: only a scan
-that stopped early reads the filler, and changes.
+blocks with grey), so its restart markers are counted and, when the stored image's last
+block is that grey or the file has several scans, it is decoded again with filler where the
+scan ended: only a scan that stopped early reads the filler, and changes.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ from service.errors import BadInput, ServiceError, TooLarge, UnsupportedMedia
 JPEG_MAGIC = b"\xff\xd8\xff"
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 _SOF = {0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF}
-_SEQUENTIAL_HUFFMAN = {0xC0, 0xC1}  # baseline and extended: the grey-corner test holds
+_SEQUENTIAL_HUFFMAN = {0xC0, 0xC1}  # baseline and extended: the last-block test holds
 _PROGRESSIVE = {0xC2, 0xC6, 0xCA, 0xCE}
 _ALL = (1 << 64) - 1  # coefficients 0..63 of a block
 _SCAN_END = re.compile(rb"\xff(?=[^\x00\xd0-\xd7\xff])")  # the marker after a scan's data
@@ -133,8 +133,10 @@ def _jpeg_layout(data: bytes, header_only: bool) -> Layout:
         if length < 2 or len(seg) != length - 2:
             break
         if marker in _SOF and not frame:
-            if len(seg) < 6 or len(seg) < 6 + 3 * seg[5]:
+            if len(seg) < 6 or not seg[5] or len(seg) < 6 + 3 * seg[5]:
                 break
+            if not all(1 <= f >> 4 <= 4 and 1 <= f & 15 <= 4 for f in seg[7 : 6 + 3 * seg[5] : 3]):
+                break  # sampling factors outside 1..4
             frame, coding = seg, marker
             components = {seg[6 + 3 * k] for k in range(seg[5])}
             if header_only:
