@@ -177,6 +177,9 @@ def plot_curves(history: list[dict], path: Path) -> None:
 
 
 def save_checkpoint(path: Path, model: GLSeqNet, pcfg: PreprocessConfig, meta: dict) -> None:
+    """Written beside ``path`` and renamed over it, so a run killed while saving keeps the
+    previous checkpoint whole (``--resume`` reads it)."""
+    tmp = path.with_name(path.name + ".tmp")
     torch.save(
         {
             "model": model.state_dict(),
@@ -184,8 +187,9 @@ def save_checkpoint(path: Path, model: GLSeqNet, pcfg: PreprocessConfig, meta: d
             "preprocess": pcfg.to_dict(),
             **meta,
         },
-        path,
+        tmp,
     )
+    tmp.replace(path)
 
 
 def transfer_weights(model: GLSeqNet, state: dict) -> list[str]:

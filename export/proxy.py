@@ -1,0 +1,187 @@
+"""The sim-to-real proxy: models and heuristics on what the training generator leaves out.
+
+    python -m export.proxy --model weights/glseqnet.onnx --model shipped=runs/old.onnx \\
+        --json docs/results/proxy.json --markdown docs/results/proxy.md
+
+No real greenhouse photo is on these machines, so a model is judged on sets the training
+distribution does not hold, besides the default generator's own held-out seed:
+
+- ``greenhouse``: the default ("greenhouse") style, a seed no training run uses (4244).
+- ``heldout_style``: the "heldout" style (matte shading, extra-close framing, sky and
+  concrete backgrounds), never used in training (seed 4245).
+- ``classic``: the first generator's look on its held-out seed (4242, 150 clusters).
+- ``hard/<family>``: the hard cases of ``export.hardcases`` (seed 7).
+- ``inpainted``: the greenhouse set's harvests made as the service makes a harvest without
+  a new image (``service.inpaint`` on the first image, at each hole size).
+
+For every set: Top-1, PMR and the blocked-before-free pair accuracy (the fraction of
+(blocked, free) fruit pairs of a state where the free fruit scores higher), for every model
+and every heuristic of ``export.baselines``. The sets are generated under ``--data`` once.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from export import hardcases
+from export.baselines import BASELINES
+from export.dataset import load_states
+from export.evaluate import score_encoded
+from export.experiments import inpainted_copy, service_inpaint_scores
+from export.metrics import ranking_metrics
+from export.synth import SceneGeometry, SynthParams, generate, priorities
+from service.ranker import Ranker
+
+SETS = {  # name: (style, seed, clusters)
+    "greenhouse": ("greenhouse", 4244, 150),
+    "heldout_style": ("heldout", 4245, 150),
+    "classic": ("classic", 4242, 150),
+}
+HARD_SEED, HARD_PER_FAMILY = 7, 60
+
+
+def build_sets(root: Path, clusters: int | None = None, per_family: int | None = None) -> dict:
+    """{set name: dataset folder}, generating what is missing under ``root``."""
+    out = {}
+    for name, (style, seed, n) in SETS.items():
+        path = root / name
+        if not (path / "dataset.json").is_file():
+            generate(path, clusters or n, seed, SynthParams(style=style))
+        out[name] = path
+    hard = root / "hard"
+    missing = [f for f in hardcases.FAMILIES if not (hard / f / "dataset.json").is_file()]
+    if missing:
+        hardcases.generate(hard, per_family or HARD_PER_FAMILY, HARD_SEED, missing)
+    for family in hardcases.FAMILIES:
+        out[f"hard/{family}"] = hard / family
+    return out
+
+
+def blocked_flags(root: Path) -> dict[tuple[str, int], dict[str, bool]]:
+    """{(cluster, state): {fruit id: blocked}} from each cluster's scene, by the picking rule."""
+    doc = json.loads((root / "dataset.json").read_text())
+    out = {}
+    for cid in doc["clusters"]:
+        ann = json.loads((root / cid / "annotations.json").read_text())
+        scene = ann.get("scene")
+        if scene is None:
+            continue
+        geometry = SceneGeometry(scene)
+        present = {f["id"] for f in scene["fruits"]}
+        for st in ann["states"]:
+            pr = priorities(scene, present, geometry)
+            out[(cid, int(st["state"]))] = {k: m["blocked"] for k, m in pr.items()}
+            present = present - {st["harvested"]}
+    return out
+
+
+def pair_accuracy(samples: list[tuple[np.ndarray, list[bool]]]) -> tuple[float, int]:
+    """(fraction of (blocked, free) pairs where the free fruit scores higher, pairs)."""
+    right = total = 0
+    for scores, blocked in samples:
+        b = np.asarray(blocked, bool)
+        s = np.asarray(scores, np.float64)
+        diff = s[~b][:, None] - s[b][None, :]  # free minus blocked
+        right += int((diff > 0).sum())
+        total += diff.size
+    return (right / total if total else float("nan")), total
+
+
+def _summary(pairs, blocked_pairs) -> dict:
+    m = ranking_metrics(pairs)
+    acc, n_pairs = pair_accuracy(blocked_pairs)
+    return {"top1": m["top1"], "pmr": m["pmr"], "pair_acc": acc, "states": m["n"], "pairs": n_pairs}
+
+
+def score_set(rankers: dict[str, Ranker], root: Path) -> dict:
+    """{method: {"top1", "pmr", "pair_acc", "states", "pairs"}} on one dataset folder."""
+    flags = blocked_flags(root)
+    methods = [*rankers, *BASELINES]
+    pairs = {m: [] for m in methods}
+    bpairs = {m: [] for m in methods}
+    for st in load_states(root):
+        blob = st.image.read_bytes()
+        image = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
+        scores = {}
+        boxes = st.boxes.astype(np.float64)
+        for name, ranker in rankers.items():
+            scores[name], clipped = score_encoded(ranker, blob, st.ids, boxes.copy())
+        for name, fn in BASELINES.items():
+            scores[name] = fn(image, clipped)
+        blocked = flags.get((st.cluster_id, st.index))
+        for name in methods:
+            pairs[name].append((scores[name], st.ranks))
+            if blocked is not None:
+                bpairs[name].append((scores[name], [blocked[i] for i in st.ids]))
+    return {name: _summary(pairs[name], bpairs[name]) for name in methods}
+
+
+def run(models: dict[str, Path], data: Path, holes=(None, 24)) -> dict:
+    sets = build_sets(data)
+    rankers = {name: Ranker.from_files(path) for name, path in models.items()}
+    out = {"models": {k: str(v) for k, v in models.items()}, "sets": {}}
+    for name, root in sets.items():
+        out["sets"][name] = score_set(rankers, root)
+    out["inpainted"] = {
+        name: service_inpaint_scores(path, sets["greenhouse"], holes)
+        for name, path in models.items()
+    }
+    # The same harvests as a training set would hold them (inpainted at full resolution).
+    inpainted = inpainted_copy(sets["greenhouse"], data / "greenhouse-inpainted")
+    out["sets"]["inpainted_full"] = score_set(rankers, inpainted)
+    return out
+
+
+def markdown(result: dict) -> str:
+    """One table per set: Top-1, PMR and pair accuracy of every method."""
+    lines = []
+    for name, rows in result["sets"].items():
+        first = next(iter(rows.values()))
+        lines += [
+            f"### {name} ({first['states']} states, {first['pairs']} blocked/free pairs)",
+            "",
+            "| method | Top-1 | PMR | blocked-before-free pairs |",
+            "| --- | --- | --- | --- |",
+        ]
+        for method, r in rows.items():
+            acc = "n/a" if r["pairs"] == 0 else f"{r['pair_acc']:.3f}"
+            lines.append(f"| {method} | {r['top1']:.3f} | {r['pmr']:.3f} | {acc} |")
+        lines.append("")
+    lines += ["### harvest without a new image (service inpainting, by largest hole side)", ""]
+    lines += ["| model | hole | Top-1 | PMR | states |", "| --- | --- | --- | --- | --- |"]
+    for model, by_hole in result["inpainted"].items():
+        for hole, r in by_hole.items():
+            lines.append(f"| {model} | {hole} | {r['top1']:.3f} | {r['pmr']:.3f} | {r['states']} |")
+    return "\n".join(lines) + "\n"
+
+
+def _model_arg(text: str) -> tuple[str, Path]:
+    name, sep, path = text.partition("=")
+    return (name, Path(path)) if sep else (Path(text).stem, Path(text))
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument(
+        "--model", type=_model_arg, action="append", required=True, help="[NAME=]PATH, repeatable"
+    )
+    ap.add_argument("--data", type=Path, default=Path("data/proxy"), help="where the sets live")
+    ap.add_argument("--json", type=Path, default=None)
+    ap.add_argument("--markdown", type=Path, default=None)
+    args = ap.parse_args(argv)
+    result = run(dict(args.model), args.data)
+    text = markdown(result)
+    if args.json:
+        args.json.write_text(json.dumps(result, indent=1))
+    if args.markdown:
+        args.markdown.write_text(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
