@@ -3,12 +3,18 @@
     python -m export.visualize sheet --data data/val --out docs/synthetic_examples.png
     python -m export.visualize rankings --model weights/glseqnet.onnx --data data/val \
         --out runs/pictures
+    python -m export.visualize styles --data data/proxy --out docs/generator_styles.png
+    python -m export.visualize hard --model weights/glseqnet.onnx --data data/proxy/hard \
+        --out docs/hard_cases.png
 
 ``sheet``: each strip is one cluster, left to right its states (a fruit is harvested between
 two states); every mature fruit carries its box and its annotated rank (1 = pick first).
 ``rankings``: as the paper's Figs. 6-7, per state the global image with each fruit's predicted
 (P) and ground-truth (G) rank, beside the local crops the model saw; one PNG per state and
 ``worst.png``, a contact sheet of the states with the most misplaced fruit.
+``styles``: one row per generator style (the first states of the proxy's sets of
+``export.proxy``), annotated ranks. ``hard``: one row per hard-case family, each state with
+the model's predicted (P) and the rule's (G) rank of every fruit; a red box is misplaced.
 """
 
 from __future__ import annotations
@@ -152,6 +158,64 @@ def rankings(model: Path, data: Path, out: Path, worst: int = 12) -> dict:
     }
 
 
+def styles_sheet(data: Path, out: Path, per_style: int = 6) -> Path:
+    """Rows: classic, greenhouse, held-out style; the first state of ``per_style`` clusters."""
+    rows = []
+    for name in ("classic", "greenhouse", "heldout_style"):
+        tiles = []
+        for cid in read_manifest(data / name)["clusters"][:per_style]:
+            st = json.loads((data / name / cid / "annotations.json").read_text())["states"][0]
+            image = cv2.imread(str(data / name / cid / st["image"]))
+            tiles.append(_tile(image, st["fruits"], f"{name} {cid}"))
+        rows.append(
+            np.hstack([np.pad(t, ((2, 2), (2, 2), (0, 0)), constant_values=255) for t in tiles])
+        )
+    return _write(out, np.vstack(rows))
+
+
+def _write(out: Path, image: np.ndarray) -> Path:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    cv2.imwrite(str(out), image, [cv2.IMWRITE_PNG_COMPRESSION, 9])
+    return out
+
+
+def hard_sheet(model: Path, data: Path, out: Path, per_family: int = 4) -> Path:
+    """One row per hard-case family under ``data``: each state with predicted and true ranks."""
+    from export.dataset import load_states
+    from export.evaluate import score_encoded
+    from service.preprocess import crop_all
+    from service.ranker import Ranker
+
+    ranker = Ranker.from_files(model)
+    rows = []
+    for family in sorted(p.name for p in data.iterdir() if (p / "dataset.json").is_file()):
+        tiles = []
+        for st in load_states(data / family)[:per_family]:
+            blob = st.image.read_bytes()
+            scores, boxes = score_encoded(ranker, blob, st.ids, st.boxes.astype(np.float64))
+            pred = np.empty(len(scores), np.int64)
+            pred[np.argsort(-scores, kind="stable")] = np.arange(1, len(scores) + 1)
+            image = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
+            _, locs = crop_all(image, boxes, ranker.cfg)
+            tile = ranking_picture(image, boxes, pred, st.ranks, locs)
+            tile = cv2.resize(tile, (tile.shape[1] * 220 // tile.shape[0], 220))
+            label = np.full((18, tile.shape[1], 3), 255, np.uint8)
+            cv2.putText(label, f"{family} {st.cluster_id}", (4, 13), cv2.FONT_HERSHEY_SIMPLEX,
+                        0.4, (40, 40, 40), 1)  # fmt: skip
+            tiles.append(
+                np.pad(np.vstack([tile, label]), ((3, 3), (3, 3), (0, 0)), constant_values=255)
+            )
+        width = sum(t.shape[1] for t in tiles)
+        rows.append((np.hstack(tiles), width))
+    widest = max(w for _, w in rows)
+    return _write(
+        out,
+        np.vstack(
+            [np.pad(r, ((0, 0), (0, widest - w), (0, 0)), constant_values=255) for r, w in rows]
+        ),
+    )
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -164,9 +228,20 @@ def main(argv: list[str] | None = None) -> None:
     rk.add_argument("--model", type=Path, required=True)
     rk.add_argument("--data", type=Path, required=True)
     rk.add_argument("--out", type=Path, required=True)
+    st = sub.add_parser("styles", help="the generator's styles side by side")
+    st.add_argument("--data", type=Path, default=Path("data/proxy"))
+    st.add_argument("--out", type=Path, required=True)
+    hd = sub.add_parser("hard", help="the hard-case families with a model's ranks")
+    hd.add_argument("--model", type=Path, required=True)
+    hd.add_argument("--data", type=Path, default=Path("data/proxy/hard"))
+    hd.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
     if args.cmd == "sheet":
         print(contact_sheet(args.data, args.out, args.clusters, args.states))
+    elif args.cmd == "styles":
+        print(styles_sheet(args.data, args.out))
+    elif args.cmd == "hard":
+        print(hard_sheet(args.model, args.data, args.out))
     else:
         print(json.dumps(rankings(args.model, args.data, args.out)))
 
