@@ -5,14 +5,18 @@ BIN := $(VENV)/bin
 HOST ?= 127.0.0.1
 PORT ?= 8000
 
-TRAIN_CLUSTERS ?= 2400
-TRAIN_SEED ?= 1
+# The shipped model's recipe (issue 13): greenhouse-style clusters, classic ones so the old
+# look keeps its accuracy, and inpainted harvests as the service makes them without a new
+# image; it starts from the previous (paper-architecture) weights in runs/shipped/.
+GH_CLUSTERS ?= 1800
+CLASSIC_CLUSTERS ?= 800
+INPAINT_CLUSTERS ?= 400
 VAL_CLUSTERS ?= 150
-VAL_SEED ?= 2
-EPOCHS ?= 14
-RUN ?= runs/main
+EPOCHS ?= 7
+RUN ?= runs/sim2real
+INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train export evaluate bench lint install-serve install-all
+.PHONY: serve test data train export evaluate proxy bench lint install-serve install-all
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -36,12 +40,31 @@ test: $(VENV)/.all
 	$(BIN)/python -m pytest
 
 data: $(VENV)/.all
-	$(BIN)/python -m export.synth --out data/train --clusters $(TRAIN_CLUSTERS) --seed $(TRAIN_SEED)
-	$(BIN)/python -m export.synth --out data/val --clusters $(VAL_CLUSTERS) --seed $(VAL_SEED)
+	$(BIN)/python -m export.synth --out data/gh-train --clusters $(GH_CLUSTERS) --seed 21
+	$(BIN)/python -m export.synth --out data/gh-val --clusters $(VAL_CLUSTERS) --seed 22
+	$(BIN)/python -m export.synth --style classic --out data/classic-train \
+		--clusters $(CLASSIC_CLUSTERS) --seed 1
+	$(BIN)/python -m export.synth --out data/gh-inpaint-src --clusters $(INPAINT_CLUSTERS) --seed 23
+	$(BIN)/python -m export.dataset inpaint --from data/gh-inpaint-src --out data/gh-inpainted
 
-train: $(VENV)/.all
-	$(BIN)/python -m export.train --data data/train --val data/val --out $(RUN) \
-		--loss ranknet --global-size 112 --local-size 56 --epochs $(EPOCHS)
+# The weights shipped before this recipe (the paper's architecture), from git history.
+runs/shipped/glseqnet.pt:
+	mkdir -p $(dir $@)
+	git show 0dffc58:weights/glseqnet.pt > $@
+	git show 0dffc58:weights/glseqnet.onnx > $(dir $@)glseqnet.onnx
+	git show 0dffc58:weights/model.json > $(dir $@)model.json
+
+# Resumable: run it again after an interruption and it continues from $(RUN)/last.pt.
+train: $(VENV)/.all $(INIT)
+	$(BIN)/python -m export.train --data data/gh-train data/classic-train data/gh-inpainted \
+		--data-weight 3 1 1 --val data/gh-val --out $(RUN) --epochs $(EPOCHS) --lr 2e-3 \
+		--color-jitter 0.3 --local-mask --geometry --attention 1 --init $(INIT) \
+		$(if $(wildcard $(RUN)/last.pt),--resume)
+
+proxy: $(VENV)/.all runs/shipped/glseqnet.pt
+	$(BIN)/python -m export.proxy --model weights/glseqnet.onnx \
+		--model shipped-2026-12-12=runs/shipped/glseqnet.onnx \
+		--json docs/results/proxy.json --markdown docs/results/proxy.md
 
 export: $(VENV)/.all
 	$(BIN)/python -m export.export --checkpoint $(RUN)/best.pt --out weights/

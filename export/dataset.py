@@ -302,6 +302,34 @@ def build_states(root: str | Path) -> dict:
     return {"clusters_built": built, "clusters_skipped": skipped}
 
 
+def inpainted_copy(src: Path, dst: Path) -> Path:
+    """``src`` rebuilt from its first states by inpainting, with the exact ranks kept as
+    annotator overrides (so only the images differ from the exact renders)."""
+    import shutil
+
+    if (dst / "dataset.json").is_file():
+        return dst
+    if dst.exists():
+        shutil.rmtree(dst)
+    doc = json.loads((src / "dataset.json").read_text())
+    dst.mkdir(parents=True)
+    for cid in doc["clusters"]:
+        ann = json.loads((src / cid / "annotations.json").read_text())
+        (dst / cid).mkdir()
+        shutil.copy(src / cid / ann["states"][0]["image"], dst / cid)
+        overrides = {
+            str(st["state"]): {f["id"]: f["rank"] for f in st["fruits"]} for st in ann["states"][1:]
+        }
+        (dst / cid / "ranks_override.json").write_text(json.dumps(overrides))
+        ann["states"] = ann["states"][:1]
+        ann.pop("scene", None)
+        (dst / cid / "annotations.json").write_text(json.dumps(ann))
+    doc["source"] = f"inpainted from {src.name}"
+    (dst / "dataset.json").write_text(json.dumps(doc, indent=1))
+    build_states(dst)
+    return dst
+
+
 def main(argv: list[str] | None = None) -> int:
     import argparse
 
@@ -318,6 +346,9 @@ def main(argv: list[str] | None = None) -> int:
     ck.add_argument("dir", type=Path)
     st = sub.add_parser("states", help="post-harvest states by inpainting")
     st.add_argument("dir", type=Path)
+    ip = sub.add_parser("inpaint", help="a synthetic dataset's harvests made by inpainting")
+    ip.add_argument("--from", dest="src", type=Path, required=True)
+    ip.add_argument("--out", type=Path, required=True)
     ex = sub.add_parser("export", help="first states -> an annotation format")
     ex.add_argument("dir", type=Path)
     ex.add_argument("--to", choices=["coco", "labelme", "cvat"], required=True)
@@ -328,6 +359,9 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if args.cmd == "states":
         print(json.dumps(build_states(args.dir)))
+        return 0
+    if args.cmd == "inpaint":
+        print(inpainted_copy(args.src, args.out))
         return 0
     if args.cmd == "import":
         from export.formats import FormatError

@@ -36,6 +36,7 @@ import cv2
 import numpy as np
 
 from export.baselines import BASELINES
+from export.dataset import inpainted_copy
 from export.synth import SHIFTED, SynthParams, generate, make_cluster, priorities
 from export.synth import Renderer as SceneRenderer
 
@@ -446,34 +447,6 @@ def robustness(model: Path, budget_name: str, paths: dict) -> dict:
 
 
 # ------------------------------------------------------------------------------ inpainting
-
-
-def inpainted_copy(src: Path, dst: Path) -> Path:
-    """``src`` rebuilt from its first states by inpainting, with the exact ranks kept as
-    annotator overrides (so only the images differ from the exact renders)."""
-    from export.dataset import build_states
-
-    if (dst / "dataset.json").is_file():
-        return dst
-    if dst.exists():
-        shutil.rmtree(dst)
-    doc = json.loads((src / "dataset.json").read_text())
-    dst.mkdir(parents=True)
-    for cid in doc["clusters"]:
-        ann = json.loads((src / cid / "annotations.json").read_text())
-        (dst / cid).mkdir()
-        shutil.copy(src / cid / ann["states"][0]["image"], dst / cid)
-        overrides = {
-            str(st["state"]): {f["id"]: f["rank"] for f in st["fruits"]} for st in ann["states"][1:]
-        }
-        (dst / cid / "ranks_override.json").write_text(json.dumps(overrides))
-        ann["states"] = ann["states"][:1]
-        ann.pop("scene", None)
-        (dst / cid / "annotations.json").write_text(json.dumps(ann))
-    doc["source"] = f"inpainted from {src.name}"
-    (dst / "dataset.json").write_text(json.dumps(doc, indent=1))
-    build_states(dst)
-    return dst
 
 
 def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) -> dict:
