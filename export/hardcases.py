@@ -98,9 +98,9 @@ def _stems(rng, w, h, r) -> tuple[list[dict], list[dict]]:
         rng.uniform(0.7, 0.85),
         rng=rng,
     )
-    red = _fruit(
-        cx + r * rng.uniform(2.2, 2.8),
-        cy + rng.uniform(-0.3, 0.6) * r,
+    red = _fruit(  # beside, higher or lower: the height tells nothing
+        cx + r * rng.uniform(2.2, 2.8) * rng.choice([-1, 1]),
+        cy + rng.uniform(-1.2, 1.4) * r,
         r * rng.uniform(0.9, 1.05),
         rng.uniform(0.2, 0.6),
         rng.uniform(0.92, 1.0),
