@@ -11,7 +11,6 @@ import json
 from dataclasses import dataclass
 
 import numpy as np
-from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
 from starlette.requests import Request
 
@@ -100,28 +99,31 @@ def clip_to_image(fruits: list[Fruit], cluster_box, width: int, height: int):
     return None if cluster_box is None else _clip(cluster_box, limit, "cluster_box")
 
 
-def _json_field(raw, field: str):
+# json.loads holds the GIL from start to end, in a worker thread too: a 23 MB list of 480,000
+# objects stalled the event loop for 1.5 s there, and took 270 MB. Counting first what a JSON
+# text could hold (str/bytes.count is about 100 times faster than parsing) bounds the parse.
+def too_many_values(raw: str | bytes, max_fruits: int) -> bool:
+    """More values than ``max_fruits`` fruits could need (each id full of commas, and spare)?
+
+    Each value of an array or object but the first follows a comma, so a text holds at most
+    its commas plus its nesting depth (which the parser bounds) values. Base64 has no comma."""
+    comma = "," if isinstance(raw, str) else b","
+    return raw.count(comma) > (max_fruits + 4) * (MAX_ID_LENGTH + 16)
+
+
+def _json_field(raw, field: str, max_fruits: int):
     if raw is None:
         return None
     if not isinstance(raw, str):
         raise BadInput(f"{field}: expected a JSON text field")
+    if too_many_values(raw, max_fruits):
+        raise BadInput(f"{field}: too many JSON values")
     try:
         return json.loads(raw)
     except ValueError as exc:
         raise BadInput(f"{field}: invalid JSON") from exc
     except RecursionError as exc:
         raise BadInput(f"{field}: nested too deeply") from exc
-
-
-INLINE_BYTES = 128 * 1024  # parsed on the event loop up to this size: a thread hand-off costs more
-
-
-async def off_loop(parse, data, *args):
-    """``parse(data, *args)``, in a worker thread when ``data`` is big: parsing megabytes on
-    the event loop stalled every other request (/healthz waited 2.8 s for a 23 MB body)."""
-    if not isinstance(data, str | bytes) or len(data) <= INLINE_BYTES:
-        return parse(data, *args)
-    return await run_in_threadpool(parse, data, *args)
 
 
 async def read_cluster(
@@ -133,8 +135,11 @@ async def read_cluster(
 ) -> ClusterInput:
     ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
     if ctype == "application/json":
+        raw = await request.body()
+        if too_many_values(raw, max_fruits):
+            raise BadInput("body: too many JSON values")
         try:
-            body = await off_loop(json.loads, await request.body())
+            body = json.loads(raw)
         except ValueError as exc:
             raise BadInput("body: invalid JSON") from exc
         except RecursionError as exc:
@@ -142,9 +147,7 @@ async def read_cluster(
         if not isinstance(body, dict):
             raise BadInput("body: expected a JSON object")
         image = body.get("image")
-        image_bytes = (
-            None if image is None else await off_loop(decode_base64, image, max_image_bytes)
-        )
+        image_bytes = None if image is None else decode_base64(image, max_image_bytes)
         fruits_raw, box_raw = body.get("fruits"), body.get("cluster_box")
         fields = {k: v for k, v in body.items() if k not in ("image", "fruits", "cluster_box")}
     elif ctype == "multipart/form-data":
@@ -158,8 +161,8 @@ async def read_cluster(
         if upload is not None and not isinstance(upload, UploadFile):
             raise BadInput("image: expected a file upload")
         image_bytes = None if upload is None else await upload.read()
-        fruits_raw = _json_field(form.get("fruits"), "fruits")
-        box_raw = _json_field(form.get("cluster_box"), "cluster_box")
+        fruits_raw = _json_field(form.get("fruits"), "fruits", max_fruits)
+        box_raw = _json_field(form.get("cluster_box"), "cluster_box", max_fruits)
         fields = {k: v for k, v in form.items() if k not in ("image", "fruits", "cluster_box")}
     else:
         raise UnsupportedMedia("content type must be application/json or multipart/form-data")

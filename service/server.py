@@ -107,7 +107,7 @@ class LimitedHttpToolsProtocol(HttpToolsProtocol):
 
     def refuse(self, status: int, detail: str, extra_headers: bytes = b"") -> None:
         """Answers before (or instead of) the application, and closes the connection."""
-        body = json.dumps({"detail": detail}).encode()
+        body = json.dumps({"detail": detail}, separators=(",", ":")).encode()  # as JSONResponse
         head = [STATUS_LINE[status]]
         for name, value in self.server_state.default_headers:
             head += [name, b": ", value, b"\r\n"]
