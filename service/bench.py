@@ -278,7 +278,9 @@ class Worker:
             data={"fruits": json.dumps(st["fruits"])},
         )
         r.raise_for_status()
-        self.session = {"cluster": c, "state": r.json()}
+        # In step with the cluster's rendered states while every pick was the annotated one;
+        # after another pick no rendered image shows the session's fruit, so none is sent.
+        self.session = {"cluster": c, "state": r.json(), "in_step": True}
 
     def next_request(self, client):
         if self.load.kind == "rank":
@@ -291,11 +293,9 @@ class Worker:
         fid, step = state["next"], state["step"]
         body = {"fruit_id": fid, "step": step, "outcome": "picked"}
         nxt = step + 1
-        use_image = (
-            self.load.kind == "harvest_image"
-            and nxt < len(c["states"])
-            and c["states"][step]["harvested"] == fid
-        )
+        s["in_step"] = s["in_step"] and nxt < len(c["states"])
+        s["in_step"] = s["in_step"] and c["states"][step]["harvested"] == fid
+        use_image = self.load.kind == "harvest_image" and s["in_step"]
 
         def send():
             if use_image:

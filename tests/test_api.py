@@ -431,7 +431,8 @@ def test_rank_render_png_draws_the_ranking(client, clusters):
     drawn = cv2.imdecode(np.frombuffer(r.content, np.uint8), cv2.IMREAD_COLOR)
     plain = cv2.imdecode(np.frombuffer(c["jpeg"], np.uint8), cv2.IMREAD_COLOR)
     scale = drawn.shape[1] / plain.shape[1]  # drawn on the image as decoded for the model
-    assert scale in (1.0, 0.5, 0.25, 0.125)
+    # A reduced JPEG decode rounds odd sides up: 1/2, 1/4 or 1/8 of the side, plus under 1 px.
+    assert any(abs(drawn.shape[1] - plain.shape[1] * f) < 1 for f in (1, 0.5, 0.25, 0.125))
     first = rank_json(client, c).json()["fruits"][0]["box"]
     x1, y1 = round(first[0] * scale), round(first[1] * scale)
     assert tuple(drawn[y1, x1 + 3]) == (0, 230, 255)  # the yellow box of the first pick
