@@ -43,6 +43,9 @@ from export.synth import Renderer as SceneRenderer
 log = logging.getLogger(__name__)
 
 ROOT = Path(__file__).resolve().parent.parent
+# The paper's tables are reproduced on the first generator's look, so rows stay comparable
+# with the results already in docs/results; the sim-to-real sets are export.proxy's.
+CLASSIC = SynthParams(style="classic")
 SEEDS = {"train": 1024, "val": 1025, "test": 4242, "shifted": 4243, "inpaint": 11}
 PAPER = {  # Tables 1 and 2 of the paper: Top-1, PMR, time per inference (ms), GFLOPs
     "ranknet-g224-l224": (0.925, 0.950, 22.8, None),
@@ -124,7 +127,7 @@ def _dataset(root: Path, split: str, clusters: int, params: SynthParams | None =
     if not (path / "dataset.json").is_file():
         if path.exists():
             shutil.rmtree(path)
-        summary = generate(path, clusters, SEEDS[split], params or SynthParams())
+        summary = generate(path, clusters, SEEDS[split], params or CLASSIC)
         log.info("generated %s: %s", path, summary)
     return path
 
@@ -375,7 +378,7 @@ def closed_loop(model: Path, clusters: int, seed: int = SEEDS["test"]) -> dict:
     keys = ("picks", "blocked", "avoidable", "clean", "first_blocked")
     tally = {name: dict.fromkeys(keys, 0) for name in policies}
     for index in range(clusters):
-        scene, _, _, geometry = make_cluster(seed, index, SynthParams())
+        scene, _, _, geometry = make_cluster(seed, index, CLASSIC)
         for name, fn in policies.items():
             renderer = SceneRenderer(scene, geometry)
             present = {f["id"] for f in scene["fruits"]}
