@@ -28,7 +28,7 @@ class Metrics:
         self.registry = CollectorRegistry()
         self.requests = Counter(
             "glseq_requests_total",
-            "HTTP requests by route and status",
+            "HTTP requests by route and status (499: the client went away before its answer)",
             ["route", "method", "status"],
             registry=self.registry,
         )
