@@ -6,9 +6,10 @@ keep-alive connections), nor the sockets it holds open. Per worker process, here
 
 - a connection beyond ``max_connections`` open ones is answered 503 and closed at once;
 - a request line and headers over ``max_header_bytes`` are answered 431, and closed;
-- headers not complete ``request_timeout_s`` after the request's first byte (after the
-  connection's opening, for its first request) are answered 408, and closed. The same
-  deadline, stamped into the scope, bounds the body too (``service.app.BodyGuard``).
+- a request not whole ``request_timeout_s`` after its first byte (after the connection's
+  opening, for its first request) is answered 408 and closed: here while its headers come,
+  by ``service.app.BodyGuard`` (the deadline is stamped into the scope) while the
+  application reads its body; one answered without reading its body is closed.
 """
 
 from __future__ import annotations
@@ -48,7 +49,7 @@ class LimitedHttpToolsProtocol(HttpToolsProtocol):
         self.reading_headers = True  # the bytes that arrive now belong to a request's headers
         self.header_bytes = 0
         self.started = 0.0
-        self.header_timer: asyncio.TimerHandle | None = None
+        self.timer: asyncio.TimerHandle | None = None  # the request's deadline
 
     def connection_made(self, transport) -> None:  # type: ignore[override]
         super().connection_made(transport)
@@ -77,33 +78,44 @@ class LimitedHttpToolsProtocol(HttpToolsProtocol):
         self._start_clock()
 
     def on_headers_complete(self) -> None:
-        self._stop_clock()
         self.reading_headers, self.header_bytes = False, 0
         self.scope["extensions"] = {REQUEST_START: {"monotonic": self.started}}
         super().on_headers_complete()
 
     def on_message_complete(self) -> None:
         super().on_message_complete()
+        self._stop_clock()
         self.reading_headers = True
 
     def _start_clock(self) -> None:
-        if self.header_timer is None:
+        if self.timer is None:
             self.started = time.monotonic()
-            self.header_timer = self.loop.call_later(self.request_timeout, self._headers_late)
+            self.timer = self.loop.call_later(self.request_timeout, self._late)
 
     def _stop_clock(self) -> None:
-        if self.header_timer is not None:
-            self.header_timer.cancel()
-            self.header_timer = None
+        if self.timer is not None:
+            self.timer.cancel()
+            self.timer = None
 
-    def _headers_late(self) -> None:
-        self.header_timer = None
+    def _late(self) -> None:
+        """The request's deadline passed before all of it arrived."""
+        self.timer = None
+        cycle = self.cycle
         if self.transport.is_closing():
             return
-        if self.cycle is not None and not self.cycle.response_complete:
-            self.cycle.keep_alive = False  # a pipelined answer is under way: close after it
-            return
-        self.refuse(408, f"request not received within {self.request_timeout:g} s")
+        if self.reading_headers and (cycle is None or cycle.response_complete):
+            self.refuse(408, f"request not received within {self.request_timeout:g} s")
+        elif self.reading_headers:
+            cycle.keep_alive = False  # a pipelined answer is under way: close after it
+        elif cycle.response_complete:
+            # Answered without its body (a 401, a 404), which is still trickling in: the
+            # keep-alive timer never runs out while bytes arrive.
+            self.transport.close()
+        else:
+            # The application refuses it at this same deadline (BodyGuard); if it has not
+            # within a second, the connection goes anyway.
+            cycle.keep_alive = False
+            self.timer = self.loop.call_later(1.0, self.transport.close)
 
     def refuse(self, status: int, detail: str, extra_headers: bytes = b"") -> None:
         """Answers before (or instead of) the application, and closes the connection."""

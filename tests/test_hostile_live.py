@@ -151,9 +151,9 @@ def send(url: str, path: str, built: tuple[str, bytes]) -> httpx.Response:
     return httpx.post(url + path, content=body, headers=headers, timeout=60)
 
 
-def raw_head(port: int, length: int, ctype: str = "application/json") -> bytes:
+def raw_head(port: int, length: int, ctype: str = "application/json", key: str = KEY) -> bytes:
     return (
-        f"POST /rank HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nX-API-Key: {KEY}\r\n"
+        f"POST /rank HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nX-API-Key: {key}\r\n"
         f"Content-Type: {ctype}\r\nContent-Length: {length}\r\n\r\n"
     ).encode()
 
@@ -252,6 +252,29 @@ def test_trickled_bodies_and_huge_headers_leave_real_requests_served(server, url
     assert set(results["unfinished"]) <= {"431", "reset"}
     assert results["complete_50mb"] in ("431", "reset")
     assert rss_mb(proc.pid) < rss0 + 50
+
+
+def test_body_trickled_after_its_answer_is_cut_off_at_the_deadline(server):
+    """A 401 (or 404) is answered without reading the body; the bytes that keep coming each
+    reset uvicorn's keep-alive timer, so only the request deadline ends the connection."""
+    port = server[0]
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as s:
+        t0 = time.monotonic()
+        s.sendall(raw_head(port, 100_000, key="wrong") + START["application/json"])
+        answer, closed = s.recv(65536), False
+        while not closed and time.monotonic() - t0 < DEADLINE_S + 5:
+            time.sleep(0.5)
+            try:
+                s.send(b" ")
+                s.settimeout(0.01)
+                closed = s.recv(65536) == b""
+            except TimeoutError:
+                pass
+            except OSError:
+                closed = True
+        waited = time.monotonic() - t0
+    assert raw_answer(answer)[0] == 401
+    assert closed and DEADLINE_S - 0.5 < waited < DEADLINE_S + 2
 
 
 def test_header_just_over_the_limit_is_431(server):
