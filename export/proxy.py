@@ -11,8 +11,9 @@ distribution does not hold, besides the default generator's own held-out seed:
   concrete backgrounds), never used in training (seed 4245).
 - ``classic``: the first generator's look on its held-out seed (4242, 150 clusters).
 - ``hard/<family>``: the hard cases of ``export.hardcases`` (seed 7).
-- ``inpainted``: the greenhouse set's harvests made as the service makes a harvest without
-  a new image (``service.inpaint`` on the first image, at each hole size).
+- ``inpainted``: the greenhouse and classic sets' harvests made as the service makes a
+  harvest without a new image (``service.inpaint`` on the first image, at each hole size;
+  ``inpainted_full``: the greenhouse set inpainted at full resolution, as training data is).
 
 For every set: Top-1, PMR and the blocked-before-free pair accuracy (the fraction of
 (blocked, free) fruit pairs of a state where the free fruit scores higher), for every model
@@ -128,7 +129,7 @@ def run(models: dict[str, Path], data: Path, holes=(None, 24)) -> dict:
     for name, root in sets.items():
         out["sets"][name] = score_set(rankers, root)
     out["inpainted"] = {
-        name: service_inpaint_scores(path, sets["greenhouse"], holes)
+        name: {s: service_inpaint_scores(path, sets[s], holes) for s in ("greenhouse", "classic")}
         for name, path in models.items()
     }
     # The same harvests as a training set would hold them (inpainted at full resolution).
@@ -153,10 +154,17 @@ def markdown(result: dict) -> str:
             lines.append(f"| {method} | {r['top1']:.3f} | {r['pmr']:.3f} | {acc} |")
         lines.append("")
     lines += ["### harvest without a new image (service inpainting, by largest hole side)", ""]
-    lines += ["| model | hole | Top-1 | PMR | states |", "| --- | --- | --- | --- | --- |"]
-    for model, by_hole in result["inpainted"].items():
-        for hole, r in by_hole.items():
-            lines.append(f"| {model} | {hole} | {r['top1']:.3f} | {r['pmr']:.3f} | {r['states']} |")
+    lines += [
+        "| model | set | hole | Top-1 | PMR | states |",
+        "| --- | --- | --- | --- | --- | --- |",
+    ]
+    for model, by_set in result["inpainted"].items():
+        for name, by_hole in by_set.items():
+            for hole, r in by_hole.items():
+                lines.append(
+                    f"| {model} | {name} | {hole} | {r['top1']:.3f} | {r['pmr']:.3f} "
+                    f"| {r['states']} |"
+                )
     return "\n".join(lines) + "\n"
 
 

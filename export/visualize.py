@@ -175,7 +175,10 @@ def styles_sheet(data: Path, out: Path, per_style: int = 6) -> Path:
 
 def _write(out: Path, image: np.ndarray) -> Path:
     out.parent.mkdir(parents=True, exist_ok=True)
-    cv2.imwrite(str(out), image, [cv2.IMWRITE_PNG_COMPRESSION, 9])
+    png = out.suffix.lower() == ".png"
+    cv2.imwrite(
+        str(out), image, [cv2.IMWRITE_PNG_COMPRESSION, 9] if png else [cv2.IMWRITE_JPEG_QUALITY, 85]
+    )
     return out
 
 
