@@ -70,7 +70,7 @@ export: $(VENV)/.all
 	$(BIN)/python -m export.export --checkpoint $(RUN)/best.pt --out weights/
 
 evaluate: $(VENV)/.all
-	$(BIN)/python -m export.synth --out data/heldout --clusters 150 --seed 4242
+	$(BIN)/python -m export.synth --style classic --out data/heldout --clusters 150 --seed 4242
 	$(BIN)/python -m export.evaluate --model weights/glseqnet.onnx --data data/heldout
 
 bench: $(VENV)/.all
