@@ -6,6 +6,8 @@ folder and loaded by ``service.ranker.Ranker`` as the service loads them."""
 
 from __future__ import annotations
 
+import json
+
 import cv2
 import numpy as np
 import pytest
@@ -14,7 +16,6 @@ import torch
 from export.export import export_all
 from export.model import GLSeqNet, GLSeqNetConfig
 from export.train import save_checkpoint
-from service.config import REPO_WEIGHTS
 from service.preprocess import PreprocessConfig, global_boxes, prepare
 from service.ranker import ModelCard, ModelCardError, Ranker
 
@@ -114,7 +115,10 @@ def test_lanes_feed_the_boxes_too(exported):
         np.testing.assert_allclose(lane.run(inputs)[0], _eager(model, image, BOXES), atol=1e-4)
 
 
-def test_a_card_without_the_boxes_input_is_refused(exported):
+def test_a_card_without_the_boxes_input_is_refused(exported, tmp_path):
     _, weights = exported
+    card = json.loads((weights / "model.json").read_text())
+    card["inputs"] = [i for i in card["inputs"] if i["name"] != "boxes"]  # a 3-input card
+    (tmp_path / "model.json").write_text(json.dumps(card))
     with pytest.raises(ModelCardError, match="lists inputs"):
-        Ranker.from_files(weights / "glseqnet.onnx", REPO_WEIGHTS / "model.json", "onnxruntime")
+        Ranker.from_files(weights / "glseqnet.onnx", tmp_path / "model.json", "onnxruntime")
