@@ -53,6 +53,11 @@ class Settings(BaseSettings):
         8.0, ge=1.0, description="longest image side over shortest; more gets 422 before decoding"
     )
     max_body_bytes: int = Field(24 * 1024 * 1024, ge=4096, description="whole request body")
+    # Parsing JSON (and its base64 image) holds the GIL on the event loop, about 10 ms a MB, a
+    # worker thread included: a JSON body is bounded so a /healthz beside it waits < 100 ms.
+    max_json_bytes: int = Field(
+        6 * 1024 * 1024, ge=4096, description="JSON request body; larger images go as multipart"
+    )
     body_timeout_s: float = Field(10.0, gt=0, description="longest wait for the next body chunk")
     # The per-chunk wait alone let a body trickled a byte every 8 s hold its socket forever.
     request_timeout_s: float = Field(

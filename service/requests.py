@@ -132,10 +132,13 @@ async def read_cluster(
     max_image_bytes: int,
     fruits_required: bool = True,
     image_required: bool = True,
+    max_json_bytes: int = 1 << 62,
 ) -> ClusterInput:
     ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
     if ctype == "application/json":
         raw = await request.body()
+        if len(raw) > max_json_bytes:
+            raise TooLarge(f"JSON body exceeds {max_json_bytes} bytes: send the image as multipart")
         if too_many_values(raw, max_fruits):
             raise BadInput("body: too many JSON values")
         try:

@@ -412,3 +412,13 @@ def test_cvat_billion_laughs_is_refused(tmp_path):
         read_cvat(bomb)
     assert str(err.value) == "bomb.xml: refused, XML entities or external references"
     assert main(["import", str(bomb), "--from", "cvat", "--out", str(tmp_path / "out")]) == 1
+
+
+def test_json_body_over_its_limit_is_413_and_multipart_carries_it():
+    image = np.random.default_rng(1).integers(0, 256, (1200, 1600, 3), dtype=np.uint8)
+    data = png(image)  # noise: about 5.8 MB, 7.7 MB as base64
+    fruits = [{"id": "a", "box": [100, 100, 300, 300]}, {"id": "b", "box": [500, 500, 700, 700]}]
+    with TestClient(create_app(make_settings(max_json_bytes=4 * 1024 * 1024))) as c:
+        r = rank_b64(c, base64.b64encode(data).decode(), fruits)
+        assert refused(r) == (413, "JSON body exceeds 4194304 bytes: send the image as multipart")
+        assert rank(c, data, fruits).status_code == 200

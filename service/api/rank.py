@@ -60,7 +60,12 @@ async def rank(
 ):
     """Rank the fruit of one cluster: the first in `order` is the one to pick now."""
     t0 = time.perf_counter()
-    cluster = await read_cluster(request, settings.max_fruits, settings.max_image_bytes)
+    cluster = await read_cluster(
+        request,
+        settings.max_fruits,
+        settings.max_image_bytes,
+        max_json_bytes=settings.max_json_bytes,
+    )
     ranked = await run_in_threadpool(picker.rank, cluster, t0)
     out = picker.rank_response(ranked, picker.ranker.info)
     metrics.observe_timing(out["timing_ms"])

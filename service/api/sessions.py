@@ -72,7 +72,12 @@ async def open_session(
     """Open a picking session for one cluster (same input as /rank), at step 0."""
     t0 = time.perf_counter()
     key = idempotency_key(key)
-    cluster = await read_cluster(request, settings.max_fruits, settings.max_image_bytes)
+    cluster = await read_cluster(
+        request,
+        settings.max_fruits,
+        settings.max_image_bytes,
+        max_json_bytes=settings.max_json_bytes,
+    )
     try:
         state, created = await run_in_threadpool(picker.open, cluster, t0, client_of(request), key)
     except StoreFull as exc:  # 503 or 429, with the seconds until a session expires
@@ -126,6 +131,7 @@ async def harvest(
         settings.max_image_bytes,
         fruits_required=False,
         image_required=False,
+        max_json_bytes=settings.max_json_bytes,
     )
     fruit_id, step, outcome = harvest_fields(cluster.fields)
     if cluster.image is None and cluster.fruits is not None:
