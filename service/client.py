@@ -15,7 +15,7 @@ retried opening opens one session.
 
 from __future__ import annotations
 
-import base64
+import json
 import secrets
 import time
 from collections.abc import Callable, Sequence
@@ -34,15 +34,22 @@ class ServiceError(RuntimeError):
         self.detail = detail
 
 
-def _payload(image: bytes | None, fruits: Sequence[dict] | None, cluster_box=None) -> dict:
-    body: dict = {}
-    if image is not None:
-        body["image"] = base64.b64encode(image).decode("ascii")
+def _body(image: bytes | None, fruits: Sequence[dict] | None, cluster_box=None, **fields) -> dict:
+    """httpx keyword arguments of a request: multipart when it carries an image (the raw bytes,
+    a third smaller than base64 and parsed off the event loop), else JSON."""
+    listed = None
     if fruits is not None:
-        body["fruits"] = [{"id": f.get("id"), "box": list(map(float, f["box"]))} for f in fruits]
-    if cluster_box is not None:
-        body["cluster_box"] = list(map(float, cluster_box))
-    return body
+        listed = [{"id": f.get("id"), "box": list(map(float, f["box"]))} for f in fruits]
+    box = None if cluster_box is None else list(map(float, cluster_box))
+    if image is None:
+        body = {**fields, "fruits": listed, "cluster_box": box}
+        return {"json": {k: v for k, v in body.items() if v is not None}}
+    data = {k: str(v) for k, v in fields.items()}
+    if listed is not None:
+        data["fruits"] = json.dumps(listed)
+    if box is not None:
+        data["cluster_box"] = json.dumps(box)
+    return {"files": {"image": ("image", image, "application/octet-stream")}, "data": data}
 
 
 class Client:
@@ -95,13 +102,13 @@ class Client:
 
     def rank(self, image: bytes, fruits: Sequence[dict], cluster_box=None) -> dict:
         """Scores and order for one cluster image and its fruit boxes."""
-        return self.request("POST", "/rank", json=_payload(image, fruits, cluster_box))
+        return self.request("POST", "/rank", **_body(image, fruits, cluster_box))
 
     def open_session(self, image: bytes, fruits: Sequence[dict], cluster_box=None) -> Session:
         """A new session; its retries carry one Idempotency-Key, so they open it only once."""
         headers = {"Idempotency-Key": secrets.token_urlsafe(16)}
-        body = _payload(image, fruits, cluster_box)
-        return Session(self, self.request("POST", "/sessions", json=body, headers=headers))
+        body = _body(image, fruits, cluster_box)
+        return Session(self, self.request("POST", "/sessions", headers=headers, **body))
 
     def resume(self, session_id: str) -> Session:
         """A session opened earlier (for instance before the controller restarted)."""
@@ -136,13 +143,8 @@ class Session:
         cluster_box=None,
     ) -> dict:
         """Report the pick of ``fruit_id`` at the current step; retries reuse the step."""
-        body = {
-            "fruit_id": fruit_id,
-            "step": self.step,
-            "outcome": outcome,
-            **_payload(image, fruits, cluster_box),
-        }
-        self.state = self.client.request("POST", f"/sessions/{self.id}/harvest", json=body)
+        body = _body(image, fruits, cluster_box, fruit_id=fruit_id, step=self.step, outcome=outcome)
+        self.state = self.client.request("POST", f"/sessions/{self.id}/harvest", **body)
         return self.state
 
     def refresh(self) -> dict:

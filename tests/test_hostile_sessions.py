@@ -135,7 +135,10 @@ def test_working_image_of_a_camera_frame_is_its_cluster_region(client, clusters)
     assert s.doc["scale"] == 1.0  # crops under 56 px: nothing to scale down
     work = decode_image(s.image)
     assert work.shape[0] * work.shape[1] < frame.shape[0] * frame.shape[1] / 4
-    assert stored_scores(client, st["session_id"]) == {f["id"]: f["score"] for f in st["fruits"]}
+    # The same pixels; the boxes, shifted to the region's origin, round differently in float32
+    # when the model reads them as fractions of its view.
+    expected = {f["id"]: pytest.approx(f["score"], abs=1e-4) for f in st["fruits"]}
+    assert stored_scores(client, st["session_id"]) == expected
 
     frame, moved, cb = framed(image, c["fruits"])  # fruit of 100 px and more: scaled down
     st = open_json(client, png(frame), moved, cluster_box=cb).json()
