@@ -117,7 +117,7 @@ def _json_field(raw, field: str, max_fruits: int):
     if not isinstance(raw, str):
         raise BadInput(f"{field}: expected a JSON text field")
     if too_many_values(raw, max_fruits):
-        raise BadInput(f"{field}: too many JSON values")
+        raise BadInput(f"{field}: too many JSON values (at most {max_fruits} fruits)")
     try:
         return json.loads(raw)
     except ValueError as exc:
@@ -140,7 +140,7 @@ async def read_cluster(
         if len(raw) > max_json_bytes:
             raise TooLarge(f"JSON body exceeds {max_json_bytes} bytes: send the image as multipart")
         if too_many_values(raw, max_fruits):
-            raise BadInput("body: too many JSON values")
+            raise BadInput(f"body: too many JSON values (at most {max_fruits} fruits)")
         try:
             body = json.loads(raw)
         except ValueError as exc:

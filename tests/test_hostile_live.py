@@ -317,14 +317,27 @@ def test_23_mb_of_json_objects_is_refused_before_it_is_parsed(server, url, clust
     body = rank_body(image, fruits)
     assert 22e6 < len(body) < 24 * 1024 * 1024
     r = measured(server, "23 MB JSON, 480,000 fruit objects", lambda: post_json(url, "/rank", body))
-    assert (r.status_code, r.json()["detail"]) == (422, "body: too many JSON values")
+    assert (r.status_code, r.json()["detail"]) == (
+        413,
+        "JSON body exceeds 6291456 bytes: send the image as multipart",
+    )
+    body = rank_body(image, fruits[:100_000])  # under the JSON limit
+    assert len(body) < 6291456
+    r = measured(server, "5 MB JSON, 100,000 fruit objects", lambda: post_json(url, "/rank", body))
+    assert (r.status_code, r.json()["detail"]) == (
+        422,
+        "body: too many JSON values (at most 32 fruits)",
+    )
     ctype, body = multipart({"image": image, "fruits": json.dumps(fruits[:300_000])})
     r = measured(
         server,
         "multipart, a 13 MB fruits field of 300,000 objects",
         lambda: send(url, "/rank", (ctype, body)),
     )
-    assert (r.status_code, r.json()["detail"]) == (422, "fruits: too many JSON values")
+    assert (r.status_code, r.json()["detail"]) == (
+        422,
+        "fruits: too many JSON values (at most 32 fruits)",
+    )
 
 
 def test_render_of_a_4096_pixel_image_runs_off_the_event_loop(server, url):
@@ -516,26 +529,32 @@ def test_healthz_answered_fast_and_memory_bounded_throughout(server):
     assert figures["max_ms"] < HEALTHZ_MS, figures
 
 
-def test_a_16_mb_jpeg_as_base64_json_is_ranked(server, url):
-    """Not a case of issue 12, and after its /healthz figures: a JSON body costs the event
-    loop about 10 ms a MB, which no worker thread takes off it (json.loads and base64 decoding
-    hold the GIL throughout). The stall is printed, not asserted; images this big belong in a
-    multipart body (README, limits)."""
+def test_a_16_mb_jpeg_goes_as_multipart_and_a_4_mb_one_as_json(server, url):
+    """After issue 12's /healthz figures: a JSON body costs the event loop about 10 ms a MB,
+    which no worker thread takes off it (json.loads and base64 decoding hold the GIL), so a
+    JSON body is bounded (GLSEQ_MAX_JSON_BYTES) and a big image goes as multipart. The stalls
+    are printed, not asserted."""
     noise = np.random.default_rng(0).integers(0, 256, (2800, 2800, 3), np.uint8)
     image = cv2.imencode(".jpg", noise, [cv2.IMWRITE_JPEG_QUALITY, 100])[1].tobytes()
     assert 10e6 < len(image) < 16 * 1024 * 1024
-    fruits = [{"id": "a", "box": [100, 100, 600, 600]}, {"id": "b", "box": [900, 900, 1500, 1500]}]
-    name = f"a {len(image) / 1e6:.1f} MB JPEG of 2800x2800"
+    fruits = [{"id": "a", "box": [100, 100, 600, 600]}, {"id": "b", "box": [900, 100, 1500, 700]}]
+    r = post_json(url, "/rank", rank_body(image, fruits))
+    assert r.status_code == 413, r.text[:200]
+    small = cv2.imencode(".jpg", noise[:780], [cv2.IMWRITE_JPEG_QUALITY, 100])[1].tobytes()
+    assert len(small) > 4e6 and len(rank_body(small, fruits)) < 6291456
     stalls = {}
     for kind, built in (
-        ("base64 in JSON", (JSON, rank_body(image, fruits))),
-        ("multipart", multipart({"image": image, "fruits": json.dumps(fruits)})),
+        (f"a {len(small) / 1e6:.1f} MB JPEG as base64 JSON", (JSON, rank_body(small, fruits))),
+        (
+            f"a {len(image) / 1e6:.1f} MB JPEG as multipart",
+            multipart({"image": image, "fruits": json.dumps(fruits)}),
+        ),
     ):
         poller = HealthPoller(server[0], server[1].pid)
         time.sleep(0.5)
-        r = measured(server, f"{name}, {kind}", lambda built=built: send(url, "/rank", built))
+        r = measured(server, kind, lambda built=built: send(url, "/rank", built))
         time.sleep(0.5)
         stalls[kind] = round(poller.stop()["max_ms"], 1)
         assert r.status_code == 200, r.text[:200]
     print("\nlongest /healthz answer while it was ranked (ms):", json.dumps(stalls))
-    print("memory:", json.dumps({k: v for k, v in PEAKS.items() if k.startswith(name)}))
+    print("memory:", json.dumps({k: v for k, v in PEAKS.items() if k in stalls}))

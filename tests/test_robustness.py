@@ -241,7 +241,11 @@ def test_ten_thousand_fruits_is_422(tmp_path, clusters):
             pytest.raises(ServiceError) as err,
         ):
             client.rank(image, fruits)
-        assert (err.value.status, err.value.detail) == (422, "fruits: expected 1 to 32 fruits")
+        # The client sends an image as multipart, whose fruits field is counted before parsing.
+        assert (err.value.status, err.value.detail) == (
+            422,
+            "fruits: too many JSON values (at most 32 fruits)",
+        )
     finally:
         server.kill()
         server.wait(timeout=10)
