@@ -32,12 +32,13 @@ from export.synth import (
     FORMAT_VERSION,
     SceneGeometry,
     SynthParams,
-    _band_polygon,
-    _iter_states,
-    _name_and_hang,
-    _sample_close_up,
-    _state_is_crisp,
-    _stem_points,
+    band_polygon,
+    iter_states,
+    name_and_hang,
+    sample_close_up,
+    state_is_crisp,
+    stem_points,
+    write_states,
 )
 
 FAMILIES = ("sliver", "stems", "big_blocked", "edge")
@@ -115,7 +116,7 @@ def _stems(rng, w, h, r) -> tuple[list[dict], list[dict]]:
         rgb = rng.uniform([70, 110, 40], [125, 155, 75])
         stems.append(
             {
-                "poly": _band_polygon(pts, max(2.0, r * rng.uniform(0.1, 0.18))),
+                "poly": band_polygon(pts, max(2.0, r * rng.uniform(0.1, 0.18))),
                 "rgb": [round(float(v), 1) for v in rgb],
                 "stem": True,
             }
@@ -194,7 +195,7 @@ def make_case(family: str, seed: int, index: int, max_attempts: int = 200):
     params = SynthParams(mature=(3, 3), immature=(0, 0))
     for attempt in range(max_attempts):
         rng = np.random.default_rng([seed, FAMILIES.index(family), index, attempt])
-        scene = _sample_close_up(rng, params)  # lighting, background, camera
+        scene = sample_close_up(rng, params)  # lighting, background, camera
         w, h = scene["width"], scene["height"]
         r = min(w, h) * rng.uniform(0.1, 0.14)
         fruits, stems = BUILDERS[family](rng, w, h, r)
@@ -210,24 +211,22 @@ def make_case(family: str, seed: int, index: int, max_attempts: int = 200):
                 rng=rng,
             )
             fruits.append(green)
-        stem = _stem_points(rng, w, h, w / 2, h * 0.3, r * 2)
-        _name_and_hang(fruits, stem)
+        stem = stem_points(rng, w, h, w / 2, h * 0.3, r * 2)
+        name_and_hang(fruits, stem)
         scene.update(
             stem=stem, fruits=fruits, leaves=[*stems, *scene["leaves"][:1]], hard_case=family
         )
         geometry = SceneGeometry(scene)
-        first = next(_iter_states(scene, geometry), None)
+        first = next(iter_states(scene, geometry), None)
         if first is None or len(first["priorities"]) < 2:
             continue
-        if _state_is_crisp(first, "greenhouse") and _holds(family, first):
+        if state_is_crisp(first, "greenhouse") and _holds(family, first):
             return scene, first, geometry
     raise RuntimeError(f"no {family} case in {max_attempts} attempts (seed {seed}, {index})")
 
 
 def generate(out: Path, per_family: int, seed: int, families=FAMILIES) -> dict:
     """Writes one dataset folder per family under ``out``; returns states per family."""
-    from export.synth import write_states
-
     params = SynthParams()
     summary = {}
     for family in families:

@@ -135,7 +135,7 @@ def _u(rng, lo, hi) -> float:
     return float(rng.uniform(lo, hi))
 
 
-def _stem_points(rng, w: int, h: int, cx: float, cy: float, spread: float) -> list[list[float]]:
+def stem_points(rng, w: int, h: int, cx: float, cy: float, spread: float) -> list[list[float]]:
     x0 = cx + _u(rng, -0.25, 0.25) * w
     pts = []
     for k in range(7):
@@ -193,7 +193,7 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
     if params.style not in STYLES:
         raise ValueError(f"style must be one of {', '.join(STYLES)}, not {params.style!r}")
     if params.style != "classic":
-        return _sample_close_up(rng, params)
+        return sample_close_up(rng, params)
     w = int(rng.integers(params.size[0], params.size[1] + 1))
     h = int(np.clip(w * _u(rng, 0.75, 1.33), params.size[0], params.size[1]))
     n_m = int(rng.integers(params.mature[0], params.mature[1] + 1))
@@ -203,7 +203,7 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
     r0 = side * _u(rng, 0.30, 0.38) / np.sqrt(n + 1.5)
     cx, cy = w * _u(rng, 0.42, 0.58), h * _u(rng, 0.45, 0.6)
     spread = r0 * np.sqrt(n) * 0.95
-    stem = _stem_points(rng, w, h, cx, cy - spread * 0.6, spread)
+    stem = stem_points(rng, w, h, cx, cy - spread * 0.6, spread)
 
     fruits: list[dict] = []
     kinds = ["m"] * n_m + ["g"] * n_g
@@ -244,7 +244,7 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
             }
         )
     mature_i = [i for i, f in enumerate(fruits) if f["kind"] == "m"]
-    _name_and_hang(fruits, stem)
+    name_and_hang(fruits, stem)
 
     leaves = []
     for _ in range(int(rng.integers(0, 4)) if mature_i else 0):
@@ -281,7 +281,7 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
     }
 
 
-def _name_and_hang(fruits: list[dict], stem: list[list[float]]) -> None:
+def name_and_hang(fruits: list[dict], stem: list[list[float]]) -> None:
     """Ids (f0.. mature, g0.. green) and each fruit's pedicel end on the stem, in place."""
     for prefix, kind in (("f", "m"), ("g", "g")):
         for k, f in enumerate(f for f in fruits if f["kind"] == kind):
@@ -293,7 +293,7 @@ def _name_and_hang(fruits: list[dict], stem: list[list[float]]) -> None:
         f["pedicel"] = [round(float(v), 1) for v in pts[j]]
 
 
-def _band_polygon(pts: np.ndarray, width: float) -> list[list[float]]:
+def band_polygon(pts: np.ndarray, width: float) -> list[list[float]]:
     """A stem of ``width`` along the polyline ``pts`` as a closed polygon."""
     d = np.gradient(pts, axis=0)
     n = np.stack([-d[:, 1], d[:, 0]], 1) / (np.linalg.norm(d, axis=1, keepdims=True) + 1e-9)
@@ -323,7 +323,7 @@ def _place_close_up(rng, fruits, kind, r, depth, cx, cy, spread, w, h, edge_ok):
     return None
 
 
-def _sample_close_up(rng: np.random.Generator, params: SynthParams) -> dict:
+def sample_close_up(rng: np.random.Generator, params: SynthParams) -> dict:
     """A close-up scene of the "greenhouse" or "heldout" style."""
     held = params.style == "heldout"
     w = int(rng.integers(params.size[0], params.size[1] + 1))
@@ -337,7 +337,7 @@ def _sample_close_up(rng: np.random.Generator, params: SynthParams) -> dict:
     r0 = side * _u(rng, *framing) / np.sqrt(n + 1.0) * (0.8 if variety == "cherry" else 1.0)
     cx, cy = w * _u(rng, 0.38, 0.62), h * _u(rng, 0.4, 0.62)
     spread = r0 * np.sqrt(n) * 0.9
-    stem = _stem_points(rng, w, h, cx, cy - spread * 0.6, spread)
+    stem = stem_points(rng, w, h, cx, cy - spread * 0.6, spread)
     edge_ok = rng.random() < 0.4
     kinds = ["m"] * n_m + ["g"] * n_g
     rng.shuffle(kinds)
@@ -371,7 +371,7 @@ def _sample_close_up(rng: np.random.Generator, params: SynthParams) -> dict:
                 "tint": round(_u(rng, -0.08, 0.08), 3),  # fruit-to-fruit colour spread
             }
         )
-    _name_and_hang(fruits, stem)
+    name_and_hang(fruits, stem)
     stem_rgb = rng.uniform([70, 110, 40], [125, 155, 75])
     leaves = []
     for _ in range(int(rng.integers(0, 5))):
@@ -396,7 +396,7 @@ def _sample_close_up(rng: np.random.Generator, params: SynthParams) -> dict:
         pts += bend * np.array([[-np.sin(a), np.cos(a)]])
         leaves.append(
             {
-                "poly": _band_polygon(pts, max(2.0, r0 * _u(rng, 0.08, 0.16))),
+                "poly": band_polygon(pts, max(2.0, r0 * _u(rng, 0.08, 0.16))),
                 "rgb": [round(float(v * _u(rng, 0.8, 1.1)), 1) for v in stem_rgb],
                 "stem": True,
             }
@@ -846,7 +846,7 @@ class Renderer:
 # Clusters and states
 
 
-def _iter_states(scene: dict, geometry: SceneGeometry):
+def iter_states(scene: dict, geometry: SceneGeometry):
     """The states of a cluster, first to last: each harvests the previous state's first pick."""
     present = {f["id"] for f in scene["fruits"]}
     while True:
@@ -858,7 +858,7 @@ def _iter_states(scene: dict, geometry: SceneGeometry):
         present = present - {order[0]}
 
 
-def _state_is_crisp(st: dict, style: str = "classic") -> bool:
+def state_is_crisp(st: dict, style: str = "classic") -> bool:
     """Every label is far from the rule's thresholds, and every fruit can be seen.
 
     Classic: every fruit shows 35 %. Other styles: a blocked fruit may show as a sliver
@@ -885,10 +885,10 @@ def _state_is_crisp(st: dict, style: str = "classic") -> bool:
 def _crisp_states(scene: dict, geometry: SceneGeometry, params: SynthParams) -> list | None:
     """All states, or None as soon as one is not crisp (the scene is then re-drawn)."""
     states = []
-    for st in _iter_states(scene, geometry):
+    for st in iter_states(scene, geometry):
         if not states and len(st["priorities"]) < params.mature[0]:
             return None
-        if not _state_is_crisp(st, params.style):
+        if not state_is_crisp(st, params.style):
             return None
         states.append(st)
     return states or None
@@ -905,7 +905,7 @@ def make_cluster(
         states = _crisp_states(scene, geometry, params)
         if states is not None:
             return scene, states, attempt + 1, geometry
-    return scene, list(_iter_states(scene, geometry)), params.max_attempts, geometry
+    return scene, list(iter_states(scene, geometry)), params.max_attempts, geometry
 
 
 def _noisy_annotations(states, params: SynthParams, rng) -> list[dict]:
