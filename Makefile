@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train export evaluate proxy bench lint install-serve install-all
+.PHONY: serve test data train export evaluate proxy variants bench lint install-serve install-all
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -60,6 +60,24 @@ train: $(VENV)/.all $(INIT)
 		--data-weight 3 1 1 --val data/gh-val --out $(RUN) --epochs $(EPOCHS) --lr 2e-3 \
 		--color-jitter 0.3 --local-mask --geometry --attention 1 --init $(INIT) \
 		$(if $(wildcard $(RUN)/last.pt),--resume)
+
+# The architecture comparison of docs/results/variants.json: the paper's model and the three
+# additions, at one small greenhouse budget, each from the previous weights, on the proxy.
+VARIANTS := paper:none mask-geometry-attention:--local-mask_--geometry_--attention_1
+variants: $(VENV)/.all runs/shipped/glseqnet.pt
+	[ -f data/gh-small/dataset.json ] || $(BIN)/python -m export.synth --out data/gh-small \
+		--clusters 600 --seed 31
+	for v in $(VARIANTS); do \
+		name=$${v%%:*}; flags=$$(echo $${v#*:} | tr _ ' ' | sed 's/^none$$//'); \
+		$(BIN)/python -m export.train --data data/gh-small --val data/gh-val \
+			--out runs/variants/$$name --epochs 6 --lr 2e-3 --color-jitter 0.3 \
+			--init runs/shipped/glseqnet.pt $$flags \
+			$$( [ -f runs/variants/$$name/last.pt ] && echo --resume ) && \
+		$(BIN)/python -m export.export --checkpoint runs/variants/$$name/best.pt \
+			--out runs/variants/$$name/weights && \
+		$(BIN)/python -m export.proxy --model $$name-small=runs/variants/$$name/weights/glseqnet.onnx \
+			--json runs/variants/$$name/proxy.json || exit 1; \
+	done
 
 proxy: $(VENV)/.all runs/shipped/glseqnet.pt
 	$(BIN)/python -m export.proxy --model weights/glseqnet.onnx \
