@@ -80,7 +80,7 @@ variants: $(VENV)/.all runs/shipped/glseqnet.pt
 	done
 
 proxy: $(VENV)/.all runs/shipped/glseqnet.pt
-	$(BIN)/python -m export.proxy --model weights/glseqnet.onnx \
+	$(BIN)/python -m export.proxy --model new=weights/glseqnet.onnx \
 		--model shipped-2026-12-12=runs/shipped/glseqnet.onnx \
 		--json docs/results/proxy.json --markdown docs/results/proxy.md
 
