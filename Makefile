@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train export evaluate proxy variants bench lint install-serve install-all
+.PHONY: serve test data train train2 export evaluate proxy variants bench lint install-serve install-all
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -45,6 +45,7 @@ data: $(VENV)/.all
 	$(BIN)/python -m export.synth --style classic --out data/classic-train \
 		--clusters $(CLASSIC_CLUSTERS) --seed 1
 	$(BIN)/python -m export.synth --out data/gh-inpaint-src --clusters $(INPAINT_CLUSTERS) --seed 23
+	$(BIN)/python -m export.synth --out data/gh-train2 --clusters $(GH_CLUSTERS) --seed 24
 	$(BIN)/python -m export.dataset inpaint --from data/gh-inpaint-src --out data/gh-inpainted
 
 # The weights shipped before this recipe (the paper's architecture), from git history.
@@ -79,13 +80,20 @@ variants: $(VENV)/.all runs/shipped/glseqnet.pt
 			--json runs/variants/$$name/proxy.json || exit 1; \
 	done
 
+# Phase 2, from phase 1's best epoch with more greenhouse clusters: the shipped weights.
+train2: $(VENV)/.all
+	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/classic-train \
+		data/gh-inpainted --data-weight 3 3 1 1 --val data/gh-val --out $(RUN)-2 --epochs 4 \
+		--lr 1e-3 --color-jitter 0.3 --local-mask --geometry --attention 1 \
+		--init $(RUN)/best.pt $(if $(wildcard $(RUN)-2/last.pt),--resume)
+
 proxy: $(VENV)/.all runs/shipped/glseqnet.pt
 	$(BIN)/python -m export.proxy --model new=weights/glseqnet.onnx \
 		--model shipped-2026-12-12=runs/shipped/glseqnet.onnx \
 		--json docs/results/proxy.json --markdown docs/results/proxy.md
 
 export: $(VENV)/.all
-	$(BIN)/python -m export.export --checkpoint $(RUN)/best.pt --out weights/
+	$(BIN)/python -m export.export --checkpoint $(RUN)-2/best.pt --out weights/
 
 evaluate: $(VENV)/.all
 	$(BIN)/python -m export.synth --style classic --out data/heldout --clusters 150 --seed 4242
