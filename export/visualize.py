@@ -122,23 +122,29 @@ def ranking_picture(
     return canvas
 
 
-def rankings(model: Path, data: Path, out: Path, worst: int = 12) -> dict:
-    from export.dataset import load_states
+def _state_picture(ranker, st) -> tuple[np.ndarray, np.ndarray]:
+    """(predicted ranks, ranking picture) of one state, scored as POST /rank scores it."""
     from export.evaluate import score_encoded
     from service.preprocess import crop_all
+
+    blob = st.image.read_bytes()
+    scores, boxes = score_encoded(ranker, blob, st.ids, st.boxes.astype(np.float64))
+    pred = np.empty(len(scores), np.int64)
+    pred[np.argsort(-scores, kind="stable")] = np.arange(1, len(scores) + 1)
+    image = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
+    _, locs = crop_all(image, boxes, ranker.cfg)
+    return pred, ranking_picture(image, boxes, pred, st.ranks, locs)
+
+
+def rankings(model: Path, data: Path, out: Path, worst: int = 12) -> dict:
+    from export.dataset import load_states
     from service.ranker import Ranker
 
     ranker = Ranker.from_files(model)
     out.mkdir(parents=True, exist_ok=True)
     scored = []
     for st in load_states(data):
-        blob = st.image.read_bytes()
-        scores, boxes = score_encoded(ranker, blob, st.ids, st.boxes.astype(np.float64))
-        pred = np.empty(len(scores), np.int64)
-        pred[np.argsort(-scores, kind="stable")] = np.arange(1, len(scores) + 1)
-        image = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
-        _, locs = crop_all(image, boxes, ranker.cfg)
-        picture = ranking_picture(image, boxes, pred, st.ranks, locs)
+        pred, picture = _state_picture(ranker, st)
         name = f"{st.cluster_id}_state{st.index:02d}.png"
         cv2.imwrite(str(out / name), picture)
         scored.append((int((pred != st.ranks).sum()), name, picture))
@@ -185,8 +191,6 @@ def _write(out: Path, image: np.ndarray) -> Path:
 def hard_sheet(model: Path, data: Path, out: Path, per_family: int = 4) -> Path:
     """One row per hard-case family under ``data``: each state with predicted and true ranks."""
     from export.dataset import load_states
-    from export.evaluate import score_encoded
-    from service.preprocess import crop_all
     from service.ranker import Ranker
 
     ranker = Ranker.from_files(model)
@@ -194,13 +198,7 @@ def hard_sheet(model: Path, data: Path, out: Path, per_family: int = 4) -> Path:
     for family in sorted(p.name for p in data.iterdir() if (p / "dataset.json").is_file()):
         tiles = []
         for st in load_states(data / family)[:per_family]:
-            blob = st.image.read_bytes()
-            scores, boxes = score_encoded(ranker, blob, st.ids, st.boxes.astype(np.float64))
-            pred = np.empty(len(scores), np.int64)
-            pred[np.argsort(-scores, kind="stable")] = np.arange(1, len(scores) + 1)
-            image = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
-            _, locs = crop_all(image, boxes, ranker.cfg)
-            tile = ranking_picture(image, boxes, pred, st.ranks, locs)
+            _, tile = _state_picture(ranker, st)
             tile = cv2.resize(tile, (tile.shape[1] * 220 // tile.shape[0], 220))
             label = np.full((18, tile.shape[1], 3), 255, np.uint8)
             cv2.putText(label, f"{family} {st.cluster_id}", (4, 13), cv2.FONT_HERSHEY_SIMPLEX,
