@@ -24,10 +24,13 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def start_server(port: int, db: Path, env: dict[str, str] | None = None) -> subprocess.Popen:
-    """`python -m service` on ``port``, once /readyz answers 200."""
+def start_server(
+    port: int, db: Path, env: dict[str, str] | None = None, workers: int = 1
+) -> subprocess.Popen:
+    """`python -m service` on ``port`` with ``workers`` processes, once /readyz answers 200."""
     env = {**os.environ, "GLSEQ_SESSION_DB": str(db), "PYTHONPATH": str(ROOT), **(env or {})}
     cmd = [sys.executable, "-m", "service", "--port", str(port), "--log-level", "warning"]
+    cmd += ["--workers", str(workers)]
     proc = subprocess.Popen(cmd, cwd=ROOT, env=env)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:

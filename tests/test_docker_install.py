@@ -16,7 +16,7 @@ import cv2
 import httpx
 import numpy as np
 
-from tests.test_live_server import free_port
+from tests.live import free_port
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -16,7 +16,7 @@ import pytest
 
 from export.synth import SynthParams, generate
 from service.client import Client, ServiceError
-from tests.test_live_server import free_port, start_server
+from tests.live import free_port, start_server
 
 ROBOTS = 16
 STEPS = 50

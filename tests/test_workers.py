@@ -10,7 +10,7 @@ from concurrent.futures import ThreadPoolExecutor
 import httpx
 
 from export.synth import SynthParams, generate
-from tests.test_live_server import free_port, start_server
+from tests.live import free_port, start_server
 
 
 def clients_per_worker(url: str, want: int = 2, deadline_s: float = 60) -> dict:
