@@ -321,7 +321,7 @@ def train(args: argparse.Namespace) -> dict:
         "bf16": bf16,
         "init": str(args.init) if args.init else None,
     }
-    if args.init:  # where fine-tuning starts from, on the same validation states
+    if args.init and not args.resume:  # where fine-tuning starts, on the validation states
         start = evaluate_set(model, val_set, loss_fn, bf16)
         meta["init_val"] = start
         log.info("--init on validation: top1 %.4f pmr %.4f", start["top1"], start["pmr"])
@@ -329,7 +329,7 @@ def train(args: argparse.Namespace) -> dict:
     history, best, step, first = [], None, 0, 1
     t0 = time.perf_counter()
     if args.resume:
-        history, best, step, first = _resume(out / "last.pt", model, opt, sched, rng)
+        history, best, step, first = _resume(out / "last.pt", model, opt, sched, rng, meta)
         t0 -= history[-1]["elapsed_s"] if history else 0.0
         log.info("resumed after epoch %d (step %d)", first - 1, step)
     for epoch in range(first, args.epochs + 1):
@@ -412,9 +412,12 @@ def train(args: argparse.Namespace) -> dict:
     return summary
 
 
-def _resume(path: Path, model: GLSeqNet, opt, sched, rng) -> tuple[list, tuple, int, int]:
-    """Restores model, optimizer, schedule and random state from ``last.pt``: (history, best
-    key, step, first epoch to run). The run's other arguments must be the same as before."""
+def _resume(
+    path: Path, model: GLSeqNet, opt, sched, rng, meta: dict
+) -> tuple[list, tuple, int, int]:
+    """Restores model, optimizer, schedule and random state from ``last.pt``, and into
+    ``meta`` the --init score measured when the run began: (history, best key, step, first
+    epoch to run). The run's other arguments must be the same as before."""
     if not path.is_file():
         raise SystemExit(f"--resume: {path} does not exist")
     ckpt = torch.load(path, map_location="cpu", weights_only=False)
@@ -431,6 +434,8 @@ def _resume(path: Path, model: GLSeqNet, opt, sched, rng) -> tuple[list, tuple, 
     sched.load_state_dict(state["scheduler"])
     rng.bit_generator.state = state["numpy_rng"]
     torch.set_rng_state(state["torch_rng"])
+    if "init_val" in ckpt:
+        meta["init_val"] = ckpt["init_val"]
     return ckpt["history"], tuple(state["best"]), state["step"], ckpt["epoch"] + 1
 
 
