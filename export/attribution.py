@@ -21,10 +21,10 @@ import cv2
 import numpy as np
 import torch
 
+from export.checkpoint import load_checkpoint
 from export.dataset import load_states
 from export.model import crop_box_mask
 from export.proxy import blocked_flags
-from export.train import load_checkpoint
 from service.preprocess import global_boxes, prepare
 
 

@@ -19,7 +19,8 @@ import json
 import logging
 import random
 import time
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import cv2
@@ -27,6 +28,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from export.checkpoint import load_checkpoint, read_checkpoint, save_checkpoint, transfer_weights
 from export.dataset import State, load_states, read_manifest
 from export.losses import LOSSES
 from export.metrics import ranking_metrics
@@ -36,6 +38,39 @@ from service.preprocess import PreprocessConfig, crop_all, global_boxes, normali
 log = logging.getLogger(__name__)
 
 SEED = 1024  # as in the paper, for python, numpy and torch
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """One training run; ``python -m export.train`` builds it from its options."""
+
+    data: list[Path]  # training dataset folder(s), mixed by data_weight
+    out: Path  # run folder: best.pt, last.pt, metrics.json, curves.png, summary.json
+    data_weight: list[float] | None = None  # sampling weight of each data folder (None: equal)
+    val: Path | None = None  # validation dataset (None: val_fraction of each data's clusters)
+    val_fraction: float = 0.2  # share of each dataset's clusters held out when val is None
+    loss: str = "ranknet"  # a name of export.losses.LOSSES
+    global_size: int = 112  # side of the global view, px
+    local_size: int = 56  # side of each fruit's crop, px
+    streams: str = "both"  # "both", "global" or "local" (the paper's ablation)
+    fusion: str = "concat"  # "concat" or "sum" of the two streams' features
+    box_margin: float = PreprocessConfig.box_margin  # context around each box in its crop
+    local_mask: bool = False  # mark the target's box in its crop (4th channel)
+    geometry: bool = False  # box geometry features
+    attention: int = 0  # candidate self-attention layers
+    resume: bool = False  # continue the run in out from its last.pt
+    epochs: int = 30  # passes over the training states
+    batch_size: int = 32  # states per optimizer step
+    lr: float = 3e-3  # peak learning rate of the one-cycle schedule
+    weight_decay: float = 1e-4  # AdamW weight decay
+    box_jitter: float = 0.1  # each box edge moves by up to this fraction of the box size
+    color_jitter: float = 0.15  # brightness/contrast/channel gains vary by up to this much
+    max_steps: int = 0  # stop after this many optimizer steps (0: every step of every epoch)
+    init: Path | None = None  # start from this checkpoint's weights
+    threads: int = 0  # torch threads (0: torch's default)
+    fp32: bool = False  # no bf16 autocast
+    seed: int = SEED  # python, numpy and torch seed; also the validation split's
+    quiet: bool = False  # no progress bar
 
 
 def seed_everything(seed: int) -> None:
@@ -122,7 +157,8 @@ def collate(samples, pcfg: PreprocessConfig):
     return g, loc, mask, ranks, boxes
 
 
-def _autocast(enabled: bool):
+def bf16_autocast(enabled: bool):
+    """bf16 autocast on the CPU when ``enabled``, else a context that does nothing."""
     if enabled:
         return torch.autocast("cpu", dtype=torch.bfloat16)
     return contextlib.nullcontext()
@@ -140,7 +176,7 @@ def evaluate_set(model: GLSeqNet, data: StateSet, loss_fn, bf16: bool, batch: in
     for start in range(0, len(data), batch):
         samples = [data.sample(i, None, None) for i in range(start, min(start + batch, len(data)))]
         g, loc, mask, ranks, boxes = collate(samples, data.pcfg)
-        with _autocast(bf16):
+        with bf16_autocast(bf16):
             g = g.contiguous(memory_format=torch.channels_last)
             scores = model(g, loc, mask, boxes).float()
         losses.append(float(loss_fn(scores, ranks, mask)) * len(samples))
@@ -174,51 +210,6 @@ def plot_curves(history: list[dict], path: Path) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
-
-
-def save_checkpoint(path: Path, model: GLSeqNet, pcfg: PreprocessConfig, meta: dict) -> None:
-    """Written beside ``path`` and renamed over it, so a run killed while saving keeps the
-    previous checkpoint whole (``--resume`` reads it)."""
-    tmp = path.with_name(path.name + ".tmp")
-    torch.save(
-        {
-            "model": model.state_dict(),
-            "config": model.cfg.to_dict(),
-            "preprocess": pcfg.to_dict(),
-            **meta,
-        },
-        tmp,
-    )
-    tmp.replace(path)
-
-
-def transfer_weights(model: GLSeqNet, state: dict) -> list[str]:
-    """Copies every tensor of ``state`` whose name and shape match into ``model``; a stem
-    that gained the box-mask channel keeps the RGB filters, the new channel starting at zero.
-    Returns the names of the model's tensors left as initialized."""
-    own = model.state_dict()
-    fresh = []
-    for name, value in own.items():
-        src = state.get(name)
-        if src is not None and src.shape == value.shape:
-            own[name] = src
-        elif src is not None and src.dim() == 4 and src.shape[1] < value.shape[1]:
-            grown = torch.zeros_like(value)
-            grown[:, : src.shape[1]] = src
-            own[name] = grown
-        else:
-            fresh.append(name)
-    model.load_state_dict(own)
-    return fresh
-
-
-def load_checkpoint(path: str | Path) -> tuple[GLSeqNet, PreprocessConfig, dict]:
-    """The model (eval mode), its preprocessing and the checkpoint's other fields."""
-    ckpt = torch.load(path, map_location="cpu", weights_only=False)
-    model = GLSeqNet(GLSeqNetConfig.from_dict(ckpt["config"]))
-    model.load_state_dict(ckpt["model"])
-    model.eval()
-    return model, PreprocessConfig.from_dict(ckpt["preprocess"]), ckpt
 
 
 def split_datasets(
@@ -261,186 +252,256 @@ def split_datasets(
     return train_states, probs, val_states, sources
 
 
-def train(args: argparse.Namespace) -> dict:
-    seed_everything(args.seed)
-    torch.set_num_threads(args.threads or torch.get_num_threads())
-    pcfg = PreprocessConfig(
-        global_size=args.global_size, local_size=args.local_size, box_margin=args.box_margin
-    )
-    train_states, probs, val_states, sources = split_datasets(
-        args.data, args.data_weight, args.val, args.val_fraction, args.seed
-    )
-    train_set = StateSet(train_states, pcfg)
-    val_set = StateSet(val_states, pcfg)
-    aug = Augment(box_jitter=args.box_jitter, color_jitter=args.color_jitter)
+@dataclass
+class Run:
+    """What the steps of one training run share."""
+
+    config: TrainConfig
+    pcfg: PreprocessConfig
+    train_set: StateSet
+    val_set: StateSet
+    probs: np.ndarray | None  # sampling probability of each training state, None: uniform
+    aug: Augment
+    model: GLSeqNet
+    loss_fn: Callable
+    bf16: bool  # autocast in bf16 (a CPU with native bf16, and no --fp32)
+    opt: torch.optim.Optimizer
+    sched: torch.optim.lr_scheduler.OneCycleLR
+    steps_per_epoch: int
+    total: int  # optimizer steps of the whole run (--max-steps caps it)
+    meta: dict  # what every checkpoint and metrics.json say about the run
+    rng: np.random.Generator  # batches and augmentation; saved in last.pt for --resume
+
+
+@dataclass
+class Progress:
+    """Where a run is: restored from ``last.pt`` on --resume."""
+
+    history: list[dict] = field(default_factory=list)  # one entry per finished epoch
+    best: tuple[float, float] | None = None  # (Top-1, PMR) of best.pt
+    step: int = 0  # optimizer steps taken
+    first: int = 1  # the first epoch still to run
+
+
+def build_model(config: TrainConfig, pcfg: PreprocessConfig) -> GLSeqNet:
+    """The architecture of ``config``, from --init's weights where it names a checkpoint."""
     cfg = GLSeqNetConfig(
-        streams=args.streams,
-        fusion=args.fusion,
-        local_mask=args.local_mask,
-        geometry=args.geometry,
-        attention=args.attention,
+        streams=config.streams,
+        fusion=config.fusion,
+        local_mask=config.local_mask,
+        geometry=config.geometry,
+        attention=config.attention,
         crop_margin=pcfg.box_margin,
     )
     model = GLSeqNet(cfg)
-    if args.init:
-        init, init_pcfg, _ = load_checkpoint(args.init)
-        if init_pcfg != pcfg:
-            raise SystemExit(f"--init {args.init} was trained with other preprocessing")
-        if init.cfg == cfg:
-            model = init.train()
-        else:  # a new architecture starts from the matching parts of the old one
-            fresh = transfer_weights(model, init.state_dict())
-            log.info("--init: %d tensors start fresh (%s ...)", len(fresh), ", ".join(fresh[:4]))
-    model = model.to(memory_format=torch.channels_last)
-    bf16 = bf16_supported() and not args.fp32
-    loss_fn = LOSSES[args.loss]
-    steps_per_epoch = (len(train_set) + args.batch_size - 1) // args.batch_size
-    total = steps_per_epoch * args.epochs
-    if args.max_steps:
-        total = min(total, args.max_steps)
-    opt = torch.optim.AdamW(model.parameters(), lr=args.lr, weight_decay=args.weight_decay)
-    sched = torch.optim.lr_scheduler.OneCycleLR(opt, args.lr, total_steps=total, pct_start=0.1)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "summary.json").unlink(missing_ok=True)  # written again when this run completes
-    meta = {
-        "loss": args.loss,
+    if not config.init:
+        return model
+    init, init_pcfg, _ = load_checkpoint(config.init)
+    if init_pcfg != pcfg:
+        raise SystemExit(f"--init {config.init} was trained with other preprocessing")
+    if init.cfg == cfg:
+        return init.train()
+    # A new architecture starts from the matching parts of the old one.
+    fresh = transfer_weights(model, init.state_dict())
+    log.info("--init: %d tensors start fresh (%s ...)", len(fresh), ", ".join(fresh[:4]))
+    return model
+
+
+def run_meta(config: TrainConfig, sources: list[dict], val_states: list[State], aug, bf16) -> dict:
+    val_path = config.val or config.data[0]
+    return {
+        "loss": config.loss,
         "train_data": sources[0] if len(sources) == 1 else sources,
         "val_data": {
-            "path": str(args.val or args.data[0]),
-            "states": len(val_set),
-            "generator": read_manifest(args.val or args.data[0]).get("generator"),
-            "held_out_clusters": None if args.val else sorted({s.cluster_id for s in val_states}),
+            "path": str(val_path),
+            "states": len(val_states),
+            "generator": read_manifest(val_path).get("generator"),
+            "held_out_clusters": None if config.val else sorted({s.cluster_id for s in val_states}),
         },
         "augment": {
             "box_jitter": aug.box_jitter,
             "color_jitter": aug.color_jitter,
             "flip": aug.flip,
         },
-        "seed": args.seed,
+        "seed": config.seed,
         "bf16": bf16,
-        "init": str(args.init) if args.init else None,
+        "init": str(config.init) if config.init else None,
     }
-    if args.init and not args.resume:  # where fine-tuning starts, on the validation states
+
+
+def setup(config: TrainConfig) -> Run:
+    """Seeds, data, model, optimizer and schedule, in the order that fixes the random draws."""
+    seed_everything(config.seed)
+    torch.set_num_threads(config.threads or torch.get_num_threads())
+    pcfg = PreprocessConfig(
+        global_size=config.global_size, local_size=config.local_size, box_margin=config.box_margin
+    )
+    train_states, probs, val_states, sources = split_datasets(
+        config.data, config.data_weight, config.val, config.val_fraction, config.seed
+    )
+    train_set = StateSet(train_states, pcfg)
+    val_set = StateSet(val_states, pcfg)
+    aug = Augment(box_jitter=config.box_jitter, color_jitter=config.color_jitter)
+    model = build_model(config, pcfg).to(memory_format=torch.channels_last)
+    bf16 = bf16_supported() and not config.fp32
+    loss_fn = LOSSES[config.loss]
+    steps_per_epoch = (len(train_set) + config.batch_size - 1) // config.batch_size
+    total = steps_per_epoch * config.epochs
+    if config.max_steps:
+        total = min(total, config.max_steps)
+    opt = torch.optim.AdamW(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, config.lr, total_steps=total, pct_start=0.1)
+    out = Path(config.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "summary.json").unlink(missing_ok=True)  # written again when this run completes
+    meta = run_meta(config, sources, val_states, aug, bf16)
+    if config.init and not config.resume:  # where fine-tuning starts, on the validation states
         start = evaluate_set(model, val_set, loss_fn, bf16)
         meta["init_val"] = start
         log.info("--init on validation: top1 %.4f pmr %.4f", start["top1"], start["pmr"])
-    rng = np.random.default_rng(args.seed)
-    history, best, step, first = [], None, 0, 1
+    rng = np.random.default_rng(config.seed)
+    return Run(
+        config, pcfg, train_set, val_set, probs, aug, model, loss_fn, bf16, opt, sched,
+        steps_per_epoch, total, meta, rng,
+    )  # fmt: skip
+
+
+def train_epoch(run: Run, epoch: int, progress: Progress) -> float:
+    """One pass over the training states (or up to the run's last step): the mean loss."""
+    config, model = run.config, run.model
+    model.train()
+    if run.probs is None:
+        perm = run.rng.permutation(len(run.train_set))
+    else:  # several datasets mixed by weight
+        perm = run.rng.choice(len(run.train_set), size=len(run.train_set), p=run.probs)
+    running, seen = 0.0, 0
+    bar = tqdm(
+        range(run.steps_per_epoch),
+        desc=f"epoch {epoch}/{config.epochs}",
+        unit="batch",
+        disable=config.quiet,
+    )
+    for k in bar:
+        idx = perm[k * config.batch_size : (k + 1) * config.batch_size]
+        samples = [run.train_set.sample(int(i), run.rng, run.aug) for i in idx]
+        g, loc, mask, ranks, boxes = collate(samples, run.pcfg)
+        with bf16_autocast(run.bf16):
+            scores = model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
+        loss = run.loss_fn(scores.float(), ranks, mask)
+        run.opt.zero_grad(set_to_none=True)
+        loss.backward()
+        run.opt.step()
+        run.sched.step()
+        progress.step += 1
+        running += loss.item() * len(idx)
+        seen += len(idx)
+        bar.set_postfix(loss=f"{running / seen:.4f}")
+        if progress.step >= run.total:
+            break
+    return running / max(seen, 1)
+
+
+def end_epoch(run: Run, epoch: int, train_loss: float, progress: Progress, t0: float) -> None:
+    """Validation, then best.pt (when it improved), last.pt, metrics.json and curves.png."""
+    val = evaluate_set(run.model, run.val_set, run.loss_fn, run.bf16)
+    entry = {
+        "epoch": epoch,
+        "step": progress.step,
+        "train_loss": train_loss,
+        "val": val,
+        "elapsed_s": round(time.perf_counter() - t0, 1),
+    }
+    progress.history.append(entry)
+    log.info(
+        "epoch %d: train loss %.4f, val top1 %.4f pmr %.4f",
+        epoch,
+        train_loss,
+        val["top1"],
+        val["pmr"],
+    )
+    out = Path(run.config.out)
+    key = (val["top1"], val["pmr"])
+    state = {**run.meta, "epoch": epoch, "val": val, "history": progress.history}
+    if progress.best is None or key > progress.best:
+        progress.best = key
+        save_checkpoint(out / "best.pt", run.model, run.pcfg, state)
+    resume = {
+        "optimizer": run.opt.state_dict(),
+        "scheduler": run.sched.state_dict(),
+        "numpy_rng": run.rng.bit_generator.state,
+        "torch_rng": torch.get_rng_state(),
+        "best": list(progress.best),
+        "step": progress.step,
+        "total_steps": run.total,
+    }
+    save_checkpoint(out / "last.pt", run.model, run.pcfg, {**state, "resume": resume})
+    (out / "metrics.json").write_text(
+        json.dumps({**run.meta, "history": progress.history}, indent=1)
+    )
+    plot_curves(progress.history, out / "curves.png")
+
+
+def train(config: TrainConfig) -> dict:
+    """One training run into ``config.out``; returns what it writes as summary.json."""
+    run = setup(config)
+    progress = Progress()
     t0 = time.perf_counter()
-    if args.resume:
-        history, best, step, first = _resume(out / "last.pt", model, opt, sched, rng, meta)
-        t0 -= history[-1]["elapsed_s"] if history else 0.0
-        log.info("resumed after epoch %d (step %d)", first - 1, step)
-    for epoch in range(first, args.epochs + 1):
-        model.train()
-        if probs is None:
-            perm = rng.permutation(len(train_set))
-        else:  # several datasets mixed by weight
-            perm = rng.choice(len(train_set), size=len(train_set), p=probs)
-        running, seen = 0.0, 0
-        bar = tqdm(
-            range(steps_per_epoch),
-            desc=f"epoch {epoch}/{args.epochs}",
-            unit="batch",
-            disable=args.quiet,
-        )
-        for k in bar:
-            idx = perm[k * args.batch_size : (k + 1) * args.batch_size]
-            samples = [train_set.sample(int(i), rng, aug) for i in idx]
-            g, loc, mask, ranks, boxes = collate(samples, pcfg)
-            with _autocast(bf16):
-                scores = model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
-            loss = loss_fn(scores.float(), ranks, mask)
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            opt.step()
-            sched.step()
-            step += 1
-            running += loss.item() * len(idx)
-            seen += len(idx)
-            bar.set_postfix(loss=f"{running / seen:.4f}")
-            if step >= total:
-                break
-        val = evaluate_set(model, val_set, loss_fn, bf16)
-        entry = {
-            "epoch": epoch,
-            "step": step,
-            "train_loss": running / max(seen, 1),
-            "val": val,
-            "elapsed_s": round(time.perf_counter() - t0, 1),
-        }
-        history.append(entry)
-        log.info(
-            "epoch %d: train loss %.4f, val top1 %.4f pmr %.4f",
-            epoch,
-            entry["train_loss"],
-            val["top1"],
-            val["pmr"],
-        )
-        key = (val["top1"], val["pmr"])
-        state = {**meta, "epoch": epoch, "val": val, "history": history}
-        if best is None or key > best:
-            best = key
-            save_checkpoint(out / "best.pt", model, pcfg, state)
-        resume = {
-            "optimizer": opt.state_dict(),
-            "scheduler": sched.state_dict(),
-            "numpy_rng": rng.bit_generator.state,
-            "torch_rng": torch.get_rng_state(),
-            "best": list(best),
-            "step": step,
-            "total_steps": total,
-        }
-        save_checkpoint(out / "last.pt", model, pcfg, {**state, "resume": resume})
-        (out / "metrics.json").write_text(json.dumps({**meta, "history": history}, indent=1))
-        plot_curves(history, out / "curves.png")
-        if step >= total:
+    if config.resume:
+        progress = _resume(Path(config.out) / "last.pt", run)
+        t0 -= progress.history[-1]["elapsed_s"] if progress.history else 0.0
+        log.info("resumed after epoch %d (step %d)", progress.first - 1, progress.step)
+    for epoch in range(progress.first, config.epochs + 1):
+        train_loss = train_epoch(run, epoch, progress)
+        end_epoch(run, epoch, train_loss, progress, t0)
+        if progress.step >= run.total:
             break
     summary = {
-        "best_top1": best[0],
-        "best_pmr": best[1],
-        "epochs": len(history),
-        "steps": step,
+        "best_top1": progress.best[0],
+        "best_pmr": progress.best[1],
+        "epochs": len(progress.history),
+        "steps": progress.step,
         "train_seconds": round(time.perf_counter() - t0, 1),
-        "bf16": bf16,
+        "bf16": run.bf16,
     }
-    if "init_val" in meta:
-        summary["init_top1"] = meta["init_val"]["top1"]
-        summary["init_pmr"] = meta["init_val"]["pmr"]
-    (out / "summary.json").write_text(json.dumps(summary, indent=1))
+    if "init_val" in run.meta:
+        summary["init_top1"] = run.meta["init_val"]["top1"]
+        summary["init_pmr"] = run.meta["init_val"]["pmr"]
+    (Path(config.out) / "summary.json").write_text(json.dumps(summary, indent=1))
     return summary
 
 
-def _resume(
-    path: Path, model: GLSeqNet, opt, sched, rng, meta: dict
-) -> tuple[list, tuple, int, int]:
+def _resume(path: Path, run: Run) -> Progress:
     """Restores model, optimizer, schedule and random state from ``last.pt``, and into
-    ``meta`` the --init score measured when the run began: (history, best key, step, first
-    epoch to run). The run's other arguments must be the same as before."""
+    ``run.meta`` the --init score measured when the run began. The run's other arguments
+    must be the same as before."""
     if not path.is_file():
         raise SystemExit(f"--resume: {path} does not exist")
-    ckpt = torch.load(path, map_location="cpu", weights_only=False)
-    if ckpt["config"] != model.cfg.to_dict():
+    ckpt = read_checkpoint(path)
+    if ckpt["config"] != run.model.cfg.to_dict():
         raise SystemExit(f"--resume: {path} holds another architecture")
     state = ckpt["resume"]
-    if state["total_steps"] != sched.total_steps:
+    if state["total_steps"] != run.sched.total_steps:
         raise SystemExit(
             f"--resume: {path} was a run of {state['total_steps']} steps, not "
-            f"{sched.total_steps}: give the same --epochs, --batch-size and data"
+            f"{run.sched.total_steps}: give the same --epochs, --batch-size and data"
         )
-    model.load_state_dict(ckpt["model"])
-    opt.load_state_dict(state["optimizer"])
-    sched.load_state_dict(state["scheduler"])
-    rng.bit_generator.state = state["numpy_rng"]
+    run.model.load_state_dict(ckpt["model"])
+    run.opt.load_state_dict(state["optimizer"])
+    run.sched.load_state_dict(state["scheduler"])
+    run.rng.bit_generator.state = state["numpy_rng"]
     torch.set_rng_state(state["torch_rng"])
     if "init_val" in ckpt:
-        meta["init_val"] = ckpt["init_val"]
-    return ckpt["history"], tuple(state["best"]), state["step"], ckpt["epoch"] + 1
+        run.meta["init_val"] = ckpt["init_val"]
+    return Progress(ckpt["history"], tuple(state["best"]), state["step"], ckpt["epoch"] + 1)
 
 
-def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+def parse_args(argv: list[str] | None = None) -> TrainConfig:
+    """The command line as a TrainConfig; an option not given keeps the dataclass default."""
+    ap = argparse.ArgumentParser(
+        description=__doc__,
+        formatter_class=argparse.RawTextHelpFormatter,
+        argument_default=argparse.SUPPRESS,
+    )
     ap.add_argument(
         "--data",
         type=Path,
@@ -452,44 +513,42 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
         "--data-weight",
         type=float,
         nargs="+",
-        default=None,
         help="sampling weight of each --data (default: equal)",
     )
     ap.add_argument(
         "--val",
         type=Path,
-        default=None,
         help="validation dataset (default: --val-fraction of each --data's clusters)",
     )
-    ap.add_argument("--val-fraction", type=float, default=0.2)
+    ap.add_argument("--val-fraction", type=float)
     ap.add_argument("--out", type=Path, required=True, help="run folder")
-    ap.add_argument("--loss", choices=sorted(LOSSES), default="ranknet")
-    ap.add_argument("--global-size", type=int, default=112)
-    ap.add_argument("--local-size", type=int, default=56)
-    ap.add_argument("--streams", choices=["both", "global", "local"], default="both")
-    ap.add_argument("--fusion", choices=["concat", "sum"], default="concat")
-    ap.add_argument("--box-margin", type=float, default=PreprocessConfig.box_margin)
+    ap.add_argument("--loss", choices=sorted(LOSSES))
+    ap.add_argument("--global-size", type=int)
+    ap.add_argument("--local-size", type=int)
+    ap.add_argument("--streams", choices=["both", "global", "local"])
+    ap.add_argument("--fusion", choices=["concat", "sum"])
+    ap.add_argument("--box-margin", type=float)
     ap.add_argument(
         "--local-mask", action="store_true", help="mark the target's box in its crop (4th channel)"
     )
     ap.add_argument("--geometry", action="store_true", help="box geometry features")
-    ap.add_argument("--attention", type=int, default=0, help="candidate self-attention layers")
+    ap.add_argument("--attention", type=int, help="candidate self-attention layers")
     ap.add_argument(
         "--resume", action="store_true", help="continue the run in --out from its last.pt"
     )
-    ap.add_argument("--epochs", type=int, default=30)
-    ap.add_argument("--batch-size", type=int, default=32)
-    ap.add_argument("--lr", type=float, default=3e-3)
-    ap.add_argument("--weight-decay", type=float, default=1e-4)
-    ap.add_argument("--box-jitter", type=float, default=0.1)
-    ap.add_argument("--color-jitter", type=float, default=0.15)
-    ap.add_argument("--max-steps", type=int, default=0, help="stop after this many steps")
-    ap.add_argument("--init", type=Path, default=None, help="start from this checkpoint's weights")
-    ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--epochs", type=int)
+    ap.add_argument("--batch-size", type=int)
+    ap.add_argument("--lr", type=float)
+    ap.add_argument("--weight-decay", type=float)
+    ap.add_argument("--box-jitter", type=float)
+    ap.add_argument("--color-jitter", type=float)
+    ap.add_argument("--max-steps", type=int, help="stop after this many steps")
+    ap.add_argument("--init", type=Path, help="start from this checkpoint's weights")
+    ap.add_argument("--threads", type=int)
     ap.add_argument("--fp32", action="store_true", help="no bf16 autocast")
-    ap.add_argument("--seed", type=int, default=SEED)
+    ap.add_argument("--seed", type=int)
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
-    return ap.parse_args(argv)
+    return TrainConfig(**vars(ap.parse_args(argv)))
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -7,10 +7,11 @@ import json
 import numpy as np
 import torch
 
+from export.checkpoint import load_checkpoint, save_checkpoint
 from export.dataset import load_states
 from export.losses import ranknet_loss
 from export.model import GLSeqNet
-from export.train import StateSet, collate, load_checkpoint, save_checkpoint
+from export.train import StateSet, collate
 from service.preprocess import PreprocessConfig
 
 
