@@ -16,28 +16,19 @@ export.export`` does the same on every export. The last line printed is one JSON
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 from pathlib import Path
 
-import cv2
-import numpy as np
-
 from export.dataset import load_states
+from export.gates import precision_gates, state_inputs
 from service.backends import OnnxRuntimeBackend
-from service.bench import time_backend
-from service.preprocess import PreprocessConfig, model_inputs
-from service.ranker import ModelCard, dummy_inputs, int8_path
+from service.card import ModelCard, Quantization
+from service.preprocess import PreprocessConfig
+from service.selection import int8_path
+from service.timing import median_ms
 
 CALIBRATION_STATES = 200
-
-
-def state_inputs(states, pcfg: PreprocessConfig, with_boxes: bool = False) -> list[dict]:
-    """Named model inputs of each state, through the service's preprocessing; ``with_boxes``
-    for a model that takes the fruit boxes."""
-    return [
-        model_inputs(cv2.imread(str(st.image)), st.boxes, pcfg, with_boxes=with_boxes)
-        for st in states
-    ]
 
 
 def calibration_inputs(
@@ -83,8 +74,6 @@ def quantize(model: Path, out: Path, inputs: list[dict]) -> None:
 
 
 def main(argv: list[str] | None = None) -> None:
-    from export.export import precision_gates, sha256
-
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--model", type=Path, default=Path("weights/glseqnet.onnx"))
     ap.add_argument("--data", type=Path, required=True, help="states the gate runs on")
@@ -95,30 +84,35 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args(argv)
     card_path = args.model.parent / "model.json"
-    model_card = ModelCard.load(card_path)
-    pcfg = model_card.preprocess
+    card = ModelCard.load(card_path)
+    pcfg = card.preprocess
     calibration = args.calibration_data or args.data
-    inputs = calibration_inputs(calibration, pcfg, model_card.needs_boxes, args.calibration)
+    inputs = calibration_inputs(calibration, pcfg, card.needs_boxes, args.calibration)
     out = int8_path(args.model)
     quantize(args.model, out, inputs)
     gate = precision_gates(args.model, pcfg, args.data, ("onnxruntime-int8",))["onnxruntime-int8"]
-    paper = dummy_inputs(pcfg, model_card.input_names)
-    report = {"model": str(args.model), "int8": str(out), "threads": args.threads, "gate": gate}
+    paper = card.dummy_inputs()
+    report = {
+        "model": str(args.model),
+        "int8": str(out),
+        "threads": args.threads,
+        "gate": gate.to_dict(),
+    }
     for name, path in (("fp32", args.model), ("int8", out)):
         backend = OnnxRuntimeBackend(path, intra_threads=args.threads)
-        report[f"{name}_p50_ms"] = float(np.median(time_backend(backend, paper, args.runs, 30)))
+        report[f"{name}_p50_ms"] = median_ms(backend, paper, args.runs, 30)
     if args.card:
-        card = json.loads(card_path.read_text())
-        card["artifacts"]["onnx_int8"] = out.name
-        card["sha256"][out.name] = sha256(out)
-        card["quantization"] = {"calibration": str(calibration), "states": len(inputs)}
-        card.setdefault("precision_gates", {})["onnxruntime-int8"] = gate
-        card_path.write_text(json.dumps(card, indent=1) + "\n")
+        card = dataclasses.replace(
+            card.with_artifact("onnx_int8", out),
+            quantization=Quantization(str(calibration), len(inputs)),
+            precision_gates={**card.precision_gates, "onnxruntime-int8": gate},
+        )
+        card.save(card_path)
     print(
         f"fp32 {report['fp32_p50_ms']:.2f} ms, int8 {report['int8_p50_ms']:.2f} ms; gate "
-        f"{'passed' if gate['passed'] else 'FAILED'}: first choice as fp32 on "
-        f"{gate['top1_agreement']:.3f} of {gate['states']} states, Top-1 {gate['top1']:.3f} "
-        f"(fp32 {gate['top1_fp32']:.3f}), PMR {gate['pmr']:.3f} (fp32 {gate['pmr_fp32']:.3f})"
+        f"{'passed' if gate.passed else 'FAILED'}: first choice as fp32 on "
+        f"{gate.top1_agreement:.3f} of {gate.states} states, Top-1 {gate.top1:.3f} "
+        f"(fp32 {gate.top1_fp32:.3f}), PMR {gate.pmr:.3f} (fp32 {gate.pmr_fp32:.3f})"
     )
     print(json.dumps(report))
 

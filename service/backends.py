@@ -60,19 +60,20 @@ class Backend(Protocol):
 
 
 class OnnxRuntimeBackend:
-    name = "onnxruntime"
-
     SPIN = ("off", "run", "always")
 
-    def __init__(self, path: str | Path, intra_threads: int = 0, spin: str = "run"):
+    def __init__(
+        self, path: str | Path, intra_threads: int = 0, spin: str = "run", name: str = "onnxruntime"
+    ):
         """``spin``: whether worker threads wait for the next operator by spinning. "run":
         during a run only, they sleep once it ends (spinning saves the wake-up of every
-        operator; spinning between requests would take the cores the HTTP server needs)."""
+        operator; spinning between requests would take the cores the HTTP server needs).
+        ``name``: what the service reports (``onnxruntime-int8`` for the int8 file)."""
         import onnxruntime as ort
 
         if spin not in self.SPIN:
             raise ValueError(f"spin must be one of {self.SPIN}, not {spin!r}")
-        self.path, self.spin = Path(path), spin
+        self.name, self.path, self.spin = name, Path(path), spin
         opts = ort.SessionOptions()
         opts.intra_op_num_threads = intra_threads
         opts.inter_op_num_threads = 1  # unused: the graph runs sequentially
@@ -93,12 +94,10 @@ class OnnxRuntimeBackend:
 
     def lanes(self, n: int) -> list[Backend]:
         """n sessions of one thread each (onnxruntime sessions run concurrently)."""
-        out = []
-        for _ in range(n):
-            lane = OnnxRuntimeBackend(self.path, intra_threads=1, spin=self.spin)
-            lane.name = self.name
-            out.append(lane)
-        return out
+        return [
+            OnnxRuntimeBackend(self.path, intra_threads=1, spin=self.spin, name=self.name)
+            for _ in range(n)
+        ]
 
 
 class TorchScriptBackend:

@@ -34,8 +34,10 @@ import numpy as np
 
 from service import loadgen
 from service.backends import OnnxRuntimeBackend
+from service.card import ModelCard
 from service.config import REPO_WEIGHTS
-from service.ranker import ModelCard, dummy_inputs, int8_path, load_backend
+from service.selection import int8_path, load_backend
+from service.timing import time_backend
 
 TARGET_MS = 22.6  # the paper's time per inference on a desktop GPU
 ROOT = Path(__file__).resolve().parent.parent
@@ -85,18 +87,6 @@ def installed_backends(weights: Path) -> dict[str, Path]:
     return {k: p for k, p in found.items() if p.is_file()}
 
 
-def time_backend(backend, inputs: dict, runs: int, warmup: int) -> list[float]:
-    """Milliseconds of each of ``runs`` runs of ``backend`` on named ``inputs``."""
-    for _ in range(warmup):
-        backend.run(inputs)
-    out = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        backend.run(inputs)
-        out.append((time.perf_counter() - t0) * 1e3)
-    return out
-
-
 def matmul_gflops(dtype: str = "fp32", threads: int = 1, n: int = 1024, repeats: int = 10) -> float:
     """Measured dense matrix-multiply rate on this machine with ``threads`` threads, GFLOP/s
     (2 n^3 per product): torch (oneDNN) when installed, else numpy's BLAS; bf16 needs torch."""
@@ -122,8 +112,8 @@ def matmul_gflops(dtype: str = "fp32", threads: int = 1, n: int = 1024, repeats:
 
 def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     card = ModelCard.load(weights / "model.json")
-    inputs = dummy_inputs(card.preprocess, card.input_names)  # the paper's: 1 global, 5 local
-    gmac = card.raw.get("flops_gmac", {}).get("one_global_five_local")
+    inputs = card.dummy_inputs()  # the paper's: 1 global, 5 local
+    gmac = (card.flops_gmac or {}).get("one_global_five_local")
     rates = {"fp32": matmul_gflops("fp32", threads)}
     if importlib.util.find_spec("torch") is not None:
         rates["bf16"] = matmul_gflops("bf16", threads)

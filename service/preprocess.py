@@ -14,9 +14,7 @@ pixels outside the image are black; the square is resized to ``local_size``.
 
 from __future__ import annotations
 
-import json
 from dataclasses import asdict, dataclass
-from pathlib import Path
 
 import cv2
 import numpy as np
@@ -49,10 +47,6 @@ class PreprocessConfig:
             std=tuple(float(v) for v in d["std"]),
             channel_order=str(d.get("channel_order", "RGB")),
         )
-
-    @classmethod
-    def from_model_json(cls, path: str | Path) -> PreprocessConfig:
-        return cls.from_dict(json.loads(Path(path).read_text())["preprocess"])
 
 
 PAD_FIRST_PIXELS = 1 << 20  # a padded square this small is cheap, whatever the image

@@ -13,11 +13,12 @@ import numpy as np
 import pytest
 import torch
 
+from export.checkpoint import save_checkpoint
 from export.export import export_all
 from export.model import GLSeqNet, GLSeqNetConfig
-from export.train import save_checkpoint
+from service.card import ModelCard, ModelCardError
 from service.preprocess import PreprocessConfig, global_boxes, prepare
-from service.ranker import ModelCard, ModelCardError, Ranker
+from service.ranker import Ranker
 
 PCFG = PreprocessConfig(global_size=56, local_size=28)
 SMALL = {"widths": (8, 8, 8, 16, 16), "head_hidden": 16}
@@ -67,12 +68,12 @@ def test_model_card_lists_the_boxes_input(exported):
     _, weights = exported
     card = ModelCard.load(weights / "model.json")
     assert card.input_names == ("global", "local", "mask", "boxes")
-    boxes = card.raw["inputs"][3]
-    assert boxes["shape"] == ["batch", "candidates", 4] and boxes["dtype"] == "float32"
-    assert card.raw["parity"]["passed"] is True
-    assert card.raw["parity"]["cases"] > 5  # random cases plus the dataset's real states
-    assert card.raw["quantization"]["states"] > 0
-    assert card.raw["precision_gates"]["onnxruntime-int8"]["states"] > 0
+    boxes = card.inputs[3]
+    assert boxes.shape == ("batch", "candidates", 4) and boxes.dtype == "float32"
+    assert card.parity.passed is True
+    assert card.parity.cases > 5  # random cases plus the dataset's real states
+    assert card.quantization.states > 0
+    assert card.precision_gates["onnxruntime-int8"].states > 0
 
 
 def test_the_int8_model_takes_the_boxes_too(exported):

@@ -12,8 +12,10 @@ import numpy as np
 import pytest
 import torch
 
-from export.export import ParityError, parity_check
+from export.gates import ParityError, parity_check
 from export.model import GLSeqNet
+from service.card import ModelCard
+from service.config import REPO_WEIGHTS
 from service.preprocess import PreprocessConfig
 
 
@@ -31,7 +33,7 @@ def test_model_card_describes_preprocess_inputs_and_digests(exported_weights):
     card = _card(exported_weights)
     assert card["preprocess"]["global_size"] == 112
     assert card["preprocess"]["local_size"] == 56
-    assert PreprocessConfig.from_model_json(exported_weights / "model.json") == PreprocessConfig()
+    assert ModelCard.load(exported_weights / "model.json").preprocess == PreprocessConfig()
     assert [i["name"] for i in card["inputs"]] == ["global", "local", "mask"]
     assert [o["name"] for o in card["outputs"]] == ["scores"]
     assert card["parity"]["passed"] is True
@@ -51,6 +53,20 @@ def test_model_card_describes_preprocess_inputs_and_digests(exported_weights):
     gate = card["precision_gates"]["onnxruntime-int8"]
     assert gate["installed"] and gate["states"] > 0 and 0.0 <= gate["top1_agreement"] <= 1.0
     assert card["version"].endswith("+" + card["sha256"]["glseqnet.onnx"][:8])
+
+
+def test_a_fresh_card_has_the_keys_of_the_shipped_one(exported_weights):
+    """The service, the tests and the robots' tooling read model.json by key."""
+    card, shipped = _card(exported_weights), _card(REPO_WEIGHTS)
+    assert list(card) == list(shipped)
+    for section in ("preprocess", "training", "validation", "artifacts", "quantization", "parity"):
+        assert list(card[section]) == list(shipped[section]), section
+    # The tiny model takes no boxes: its three inputs against the shipped card's first three.
+    pairs = [*zip(card["inputs"], shipped["inputs"][:3], strict=True)]
+    for new, old in [*pairs, *zip(card["outputs"], shipped["outputs"], strict=True)]:
+        assert list(new) == list(old)
+    int8 = "onnxruntime-int8"
+    assert list(card["precision_gates"][int8]) == list(shipped["precision_gates"][int8])
 
 
 _TS_SCRIPT = """

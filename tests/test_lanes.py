@@ -11,8 +11,9 @@ import numpy as np
 import pytest
 
 from service.backends import OnnxRuntimeBackend
+from service.card import ModelCard
 from service.config import REPO_WEIGHTS as WEIGHTS
-from service.ranker import ModelCard, Ranker, dummy_inputs
+from service.ranker import Ranker
 
 
 class Recorder:
@@ -69,7 +70,7 @@ def test_overlapping_requests_never_exceed_the_limit_and_keep_their_own_scores(l
     else:
         assert any(name.startswith("lane") for name, _ in log)
     # A lane is never used by two runs at once.
-    assert ranker._running == 0 and len(ranker._free) == lanes
+    assert ranker.scheduler.running == 0 and ranker.scheduler.idle_lanes == lanes
 
 
 def test_failing_runs_give_their_lanes_back():
@@ -86,7 +87,7 @@ def test_failing_runs_give_their_lanes_back():
     with ThreadPoolExecutor(4) as pool:
         futures = [pool.submit(ranker.run, inputs(k)) for k in range(8)]
     assert all(isinstance(f.exception(), RuntimeError) for f in futures)
-    assert ranker._running == 0 and len(ranker._free) == 2
+    assert ranker.scheduler.running == 0 and ranker.scheduler.idle_lanes == 2
     for r, run in zip(runners, working, strict=True):
         r.run = run
     with ThreadPoolExecutor(4) as pool:
@@ -97,7 +98,7 @@ def test_onnxruntime_lanes_give_the_full_backends_scores():
     full = OnnxRuntimeBackend(WEIGHTS / "glseqnet.onnx", intra_threads=2)
     card = ModelCard.load(WEIGHTS / "model.json")
     ranker = Ranker(card, full, full.lanes(2))
-    batch = [dummy_inputs(card.preprocess, card.input_names, 1, 4, seed) for seed in range(6)]
+    batch = [card.dummy_inputs(1, 4, seed) for seed in range(6)]
     expected = [full.run(x) for x in batch]
     with ThreadPoolExecutor(3) as pool:
         got = list(pool.map(ranker.run, batch))
@@ -112,7 +113,7 @@ def test_openvino_lanes_give_the_full_backends_scores():
     full = OpenVinoBackend(WEIGHTS / "glseqnet.onnx", "f32", threads=2)
     lanes = full.lanes(2)
     card = ModelCard.load(WEIGHTS / "model.json")
-    x = dummy_inputs(card.preprocess, card.input_names, 1, 3, seed=1)
+    x = card.dummy_inputs(1, 3, seed=1)
     expected = full.run(x)
     with ThreadPoolExecutor(2) as pool:
         got = list(pool.map(lambda lane: lane.run(x), lanes))

@@ -43,4 +43,5 @@ def model(picker: PickerDep) -> dict:
     """The model card (weights/model.json), the backend in use and how many inferences it
     runs at once while requests overlap (``lanes``; 1: one at a time)."""
     ranker = picker.ranker
-    return {**ranker.card.raw, "backend": ranker.backend.name, "lanes": max(1, len(ranker.lanes))}
+    card = ranker.card.to_dict()
+    return {**card, "backend": ranker.backend.name, "lanes": max(1, len(ranker.lanes))}

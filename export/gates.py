@@ -1,0 +1,175 @@
+"""The checks an exported model must pass before the card lets the service use it.
+
+Parity (``parity_check``): eager PyTorch, TorchScript and onnxruntime give the same output
+names and shapes, scores within ``atol`` and identical orders; any miss raises one
+``ParityError`` listing every failure. Precision gates (``precision_gates``): each
+reduced-precision backend against fp32 onnxruntime on every state of a validation set; the
+card records the result and ``GLSEQ_BACKEND=auto`` uses only a backend that passed.
+``export.export`` and ``export.quantize`` both run them from here.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+import torch
+
+from export.dataset import load_states
+from export.metrics import ranking_metrics
+from export.model import GLSeqNet
+from service.backends import (
+    BOXES_INPUT,
+    OUTPUT_NAMES,
+    BackendError,
+    OnnxRuntimeBackend,
+    TorchScriptBackend,
+    input_names,
+)
+from service.card import Parity, PrecisionGate, dummy_inputs
+from service.preprocess import PreprocessConfig, model_inputs
+from service.selection import REDUCED_PRECISION, load_backend
+
+log = logging.getLogger(__name__)
+
+# A reduced-precision backend is used only if, against fp32 onnxruntime on a validation set,
+# it makes the same first choice on this share of states and moves Top-1 and PMR this little.
+GATE_AGREEMENT = 0.995
+GATE_MAX_DELTA = 0.005
+GATE_RULE = f"agreement >= {GATE_AGREEMENT}, |dTop-1|, |dPMR| <= {GATE_MAX_DELTA}"
+RANDOM_CASES = ((1, 1), (1, 5), (2, 3), (3, 8), (1, 32))  # (batch, candidates)
+
+
+class ParityError(RuntimeError):
+    """Exported models that disagree with the eager model."""
+
+
+@dataclass
+class ParityReport:
+    atol: float
+    cases: int = 0
+    max_abs_diff: dict = field(default_factory=dict)  # per runtime, over all cases
+    failures: list = field(default_factory=list)
+
+    def summary(self) -> Parity:
+        """What the model card records."""
+        return Parity(self.atol, self.cases, dict(self.max_abs_diff), not self.failures)
+
+    def raise_failures(self) -> None:
+        if self.failures:
+            raise ParityError(
+                f"{len(self.failures)} parity failures:\n  " + "\n  ".join(self.failures)
+            )
+
+
+def _compare(report: ParityReport, label: str, ref: np.ndarray, got: dict, mask: np.ndarray):
+    report.cases += 1
+    for runtime, out in got.items():
+        if out.shape != ref.shape:
+            report.failures.append(f"{label}: {runtime} shape {out.shape} != {ref.shape}")
+            continue
+        diff = float(np.abs(out - ref).max())
+        report.max_abs_diff[runtime] = max(report.max_abs_diff.get(runtime, 0.0), diff)
+        if diff > report.atol:
+            report.failures.append(f"{label}: {runtime} max |diff| {diff:.3g} > {report.atol}")
+        for b in range(ref.shape[0]):
+            n = int(mask[b].sum())
+            want = np.argsort(-ref[b, :n], kind="stable")
+            have = np.argsort(-out[b, :n], kind="stable")
+            if not np.array_equal(want, have):
+                report.failures.append(f"{label}[{b}]: {runtime} order {have} != {want}")
+
+
+def parity_check(
+    model: GLSeqNet,
+    pcfg: PreprocessConfig,
+    ts_path: Path,
+    onnx_path: Path,
+    data: Path | None,
+    atol: float = 1e-4,
+    real_states: int = 64,
+) -> ParityReport:
+    """Eager vs TorchScript vs onnxruntime; raises ParityError listing every failure.
+
+    Inputs are named as the model takes them (``boxes`` too where its config needs them):
+    random ones, and ``model_inputs`` of the first ``real_states`` states of ``data``."""
+    ts = TorchScriptBackend(ts_path)
+    ort_backend = OnnxRuntimeBackend(onnx_path)
+    names = input_names(model.cfg.needs_boxes)
+    report = ParityReport(atol=atol)
+    outputs = tuple(o.name for o in ort_backend.session.get_outputs())
+    if outputs != OUTPUT_NAMES:
+        report.failures.append(f"onnx output names {outputs} != {OUTPUT_NAMES}")
+    for runtime, backend in (("torchscript", ts), ("onnxruntime", ort_backend)):
+        if backend.input_names != names:
+            report.failures.append(f"{runtime} input names {backend.input_names} != {names}")
+    report.raise_failures()  # the runs below could not feed the model what it takes
+    cases = [
+        (f"random b={b} n={n}", dummy_inputs(pcfg, names, b, n, seed=b * n))
+        for b, n in RANDOM_CASES
+    ]
+    if data is not None:
+        states = load_states(data)[:real_states]
+        inputs = state_inputs(states, pcfg, BOXES_INPUT in names)
+        labels = (f"{st.cluster_id}/state {st.index}" for st in states)
+        cases.extend(zip(labels, inputs, strict=True))
+    for label, x in cases:
+        with torch.no_grad():
+            ref = model(*(torch.from_numpy(x[n]) for n in names))
+        got = {"torchscript": ts.run(x), "onnxruntime": ort_backend.run(x)}
+        _compare(report, label, ref.numpy(), got, x["mask"])
+    report.raise_failures()
+    return report
+
+
+def state_inputs(states, pcfg: PreprocessConfig, with_boxes: bool = False) -> list[dict]:
+    """Named model inputs of each state, through the service's preprocessing; ``with_boxes``
+    for a model that takes the fruit boxes."""
+    return [
+        model_inputs(cv2.imread(str(st.image)), st.boxes, pcfg, with_boxes=with_boxes)
+        for st in states
+    ]
+
+
+def precision_gates(
+    onnx_path: Path, pcfg: PreprocessConfig, data: Path, kinds=REDUCED_PRECISION
+) -> dict[str, PrecisionGate]:
+    """Each reduced-precision backend against fp32 onnxruntime on every state of ``data``."""
+    states = load_states(data)
+    ref_backend = OnnxRuntimeBackend(onnx_path)
+    inputs = state_inputs(states, pcfg, BOXES_INPUT in ref_backend.input_names)
+    ref = [ref_backend.run(x)[0] for x in inputs]
+    ref_m = ranking_metrics((s, st.ranks) for s, st in zip(ref, states, strict=True))
+    out = {}
+    for kind in kinds:
+        try:
+            backend = load_backend(kind, onnx_path)
+        except BackendError as exc:
+            out[kind] = PrecisionGate(installed=False, passed=False, reason=str(exc))
+            continue
+        got = [backend.run(x)[0] for x in inputs]
+        m = ranking_metrics((s, st.ranks) for s, st in zip(got, states, strict=True))
+        agree = float(
+            np.mean([np.argmax(a) == np.argmax(b) for a, b in zip(got, ref, strict=True)])
+        )
+        passed = (
+            agree >= GATE_AGREEMENT
+            and abs(m["top1"] - ref_m["top1"]) <= GATE_MAX_DELTA
+            and abs(m["pmr"] - ref_m["pmr"]) <= GATE_MAX_DELTA
+        )
+        out[kind] = PrecisionGate(
+            installed=True,
+            passed=bool(passed),
+            states=len(states),
+            top1_agreement=agree,
+            top1=m["top1"],
+            pmr=m["pmr"],
+            top1_fp32=ref_m["top1"],
+            pmr_fp32=ref_m["pmr"],
+            rule=GATE_RULE,
+        )
+        log.info("gate %s: %s", kind, out[kind])
+    return out

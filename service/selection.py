@@ -1,0 +1,78 @@
+"""Which backend serves: build one by name, or choose the fastest the model card allows.
+
+``GLSEQ_BACKEND=auto`` times fp32 onnxruntime and every reduced-precision backend that is
+installed and passed its precision gate in the card, and keeps the fastest."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from service.backends import (
+    Backend,
+    BackendError,
+    OnnxRuntimeBackend,
+    OpenVinoBackend,
+    TorchScriptBackend,
+)
+from service.card import ModelCard
+from service.timing import median_ms
+
+# Used only after passing the export's precision gate against fp32 onnxruntime.
+REDUCED_PRECISION = ("openvino-bf16", "onnxruntime-int8")
+AUTO_RUNS, AUTO_WARMUP = 30, 5  # a start-up cost of well under a second per candidate
+
+
+def int8_path(onnx_path: str | Path) -> Path:
+    """Where the int8 (QDQ) model of an fp32 ONNX file lives: beside it, ``-int8`` added."""
+    p = Path(onnx_path)
+    return p.with_name(f"{p.stem}-int8{p.suffix}")
+
+
+def load_backend(kind: str, model_path: str | Path, threads: int = 0, spin: str = "run") -> Backend:
+    """The backend ``kind`` on ``model_path`` (the fp32 ONNX file for every ONNX kind)."""
+    if kind == "onnxruntime":
+        return OnnxRuntimeBackend(model_path, intra_threads=threads, spin=spin)
+    if kind == "torchscript":
+        return TorchScriptBackend(model_path, threads=threads)
+    if kind == "onnxruntime-int8":
+        path = int8_path(model_path)
+        if not path.is_file():
+            raise BackendError(f"no int8 model {path} (python -m export.quantize makes it)")
+        return OnnxRuntimeBackend(path, intra_threads=threads, spin=spin, name=kind)
+    if kind == "openvino":
+        return OpenVinoBackend(model_path, "f32", threads)
+    if kind == "openvino-bf16":
+        return OpenVinoBackend(model_path, "bf16", threads)
+    raise ValueError(f"unknown backend {kind!r}")
+
+
+def auto_backend(card: ModelCard, onnx_path: Path, threads: int, spin: str = "run") -> Backend:
+    """The fastest installed backend: fp32 onnxruntime, or a reduced-precision one that passed
+    the precision gate recorded in the model card."""
+    candidates: list[Backend] = [OnnxRuntimeBackend(onnx_path, intra_threads=threads, spin=spin)]
+    for kind in REDUCED_PRECISION:
+        gate = card.gate(kind)
+        if gate is None or not gate.passed:
+            continue
+        try:
+            candidates.append(load_backend(kind, onnx_path, threads, spin))
+        except BackendError:
+            continue  # not installed here
+    x = card.dummy_inputs()
+    return min(candidates, key=lambda b: median_ms(b, x, AUTO_RUNS, AUTO_WARMUP))
+
+
+def open_backend(
+    card: ModelCard, model_path: str | Path, kind: str | None, threads: int = 0, spin: str = "run"
+) -> Backend:
+    """The backend ``kind`` (default: the one ``model_path``'s suffix names; "auto": the
+    fastest allowed), on the card's file for that format when ``model_path`` is the other's."""
+    model_path = Path(model_path)
+    kind = kind or ("torchscript" if model_path.suffix == ".ts" else "onnxruntime")
+    wanted, suffix = ("torchscript", ".ts") if kind == "torchscript" else ("onnx", ".onnx")
+    artifact = getattr(card.artifacts, wanted)
+    if artifact and model_path.suffix != suffix:
+        model_path = model_path.parent / artifact
+    if kind == "auto":
+        return auto_backend(card, model_path, threads, spin)
+    return load_backend(kind, model_path, threads, spin)
