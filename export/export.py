@@ -30,6 +30,8 @@ from service.backends import OUTPUT_NAMES, input_names
 from service.card import (
     Artifacts,
     ModelCard,
+    Parity,
+    PrecisionGate,
     Quantization,
     Training,
     Validation,
@@ -120,12 +122,27 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
     files = {"onnx": onnx_path, "torchscript": ts_path, "checkpoint": pt_path}
     if quantization is not None:
         files["onnx_int8"] = int8_path(onnx_path)
+    card = build_card(model, pcfg, ckpt, files, report.summary(), quantization, gates)
+    card.save(out / "model.json")
+    return card
+
+
+def build_card(
+    model: GLSeqNet,
+    pcfg: PreprocessConfig,
+    ckpt: dict,
+    files: dict[str, Path],
+    parity: Parity,
+    quantization: Quantization | None,
+    gates: dict[str, PrecisionGate],
+) -> ModelCard:
+    """The card of an exported ``model``: ``files`` per artifact kind, with their digests."""
     digests = {p.name: file_sha256(p) for p in files.values()}
     g, loc = pcfg.global_size, pcfg.local_size
     val = ckpt.get("val")
-    card = ModelCard(
+    return ModelCard(
         name=MODEL_NAME,
-        version=f"{dt.date.today():%Y.%m.%d}+{digests[onnx_path.name][:8]}",
+        version=f"{dt.date.today():%Y.%m.%d}+{digests[files['onnx'].name][:8]}",
         created=dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
         architecture=model.cfg.to_dict(),
         preprocess=pcfg,
@@ -147,11 +164,9 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
         artifacts=Artifacts(**{kind: p.name for kind, p in files.items()}),
         quantization=quantization,
         sha256=digests,
-        parity=report.summary(),
+        parity=parity,
         precision_gates=gates,
     )
-    card.save(out / "model.json")
-    return card
 
 
 def main(argv: list[str] | None = None) -> None:
