@@ -22,8 +22,9 @@ import numpy as np
 from export.baselines import BASELINES
 from export.dataset import load_states
 from export.metrics import ranking_metrics
+from service.domain import Fruit
+from service.inpaint import remove_fruit
 from service.ranker import Ranker
-from service.requests import Fruit
 
 
 def jitter_boxes(boxes: np.ndarray, fraction: float, rng: np.random.Generator) -> np.ndarray:
@@ -69,6 +70,36 @@ def evaluate(
             for name, p in base_pairs.items()
         },
     }
+
+
+def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) -> dict:
+    """Top-1 / PMR when each state is made as a harvest without a new image makes it: the
+    first state's image with every harvested fruit removed by ``service.inpaint`` at each
+    ``max_hole_px`` (None: full resolution), boxes as annotated in the first state."""
+    ranker = Ranker.from_files(model)
+    doc = json.loads((test / "dataset.json").read_text())
+    out = {}
+    for hole in holes:
+        pairs = []
+        for cid in doc["clusters"]:
+            ann = json.loads((test / cid / "annotations.json").read_text())
+            image = cv2.imread(str(test / cid / ann["states"][0]["image"]), cv2.IMREAD_COLOR)
+            first = {f["id"]: f["box"] for f in ann["states"][0]["fruits"]}
+            for k, st in enumerate(ann["states"]):
+                if k > 0:
+                    picked = first[ann["states"][k - 1]["harvested"]]
+                    image = remove_fruit(image, picked, max_hole_px=hole)
+                boxes = np.array([first[f["id"]] for f in st["fruits"]], np.float64)
+                pairs.append(
+                    (ranker.score(image, boxes), np.array([f["rank"] for f in st["fruits"]]))
+                )
+        m = ranking_metrics(pairs)
+        out["full" if hole is None else str(hole)] = {
+            "top1": m["top1"],
+            "pmr": m["pmr"],
+            "states": m["n"],
+        }
+    return out
 
 
 def format_table(result: dict) -> str:

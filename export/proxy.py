@@ -32,8 +32,7 @@ import numpy as np
 from export import hardcases
 from export.baselines import BASELINES
 from export.dataset import inpainted_copy, load_states
-from export.evaluate import score_encoded
-from export.experiments import service_inpaint_scores
+from export.evaluate import score_encoded, service_inpaint_scores
 from export.metrics import ranking_metrics
 from export.synth import SceneGeometry, SynthParams, generate, priorities
 from service.ranker import Ranker

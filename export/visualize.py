@@ -26,7 +26,10 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from export.dataset import read_manifest
+from export.dataset import load_states, read_manifest
+from export.evaluate import score_encoded
+from service.preprocess import crop_all
+from service.ranker import Ranker
 
 TILE = 150
 CAPTION = 20
@@ -124,9 +127,6 @@ def ranking_picture(
 
 def _state_picture(ranker, st) -> tuple[np.ndarray, np.ndarray]:
     """(predicted ranks, ranking picture) of one state, scored as POST /rank scores it."""
-    from export.evaluate import score_encoded
-    from service.preprocess import crop_all
-
     blob = st.image.read_bytes()
     scores, boxes = score_encoded(ranker, blob, st.ids, st.boxes.astype(np.float64))
     pred = np.empty(len(scores), np.int64)
@@ -137,9 +137,6 @@ def _state_picture(ranker, st) -> tuple[np.ndarray, np.ndarray]:
 
 
 def rankings(model: Path, data: Path, out: Path, worst: int = 12) -> dict:
-    from export.dataset import load_states
-    from service.ranker import Ranker
-
     ranker = Ranker.from_files(model)
     out.mkdir(parents=True, exist_ok=True)
     scored = []
@@ -190,9 +187,6 @@ def _write(out: Path, image: np.ndarray) -> Path:
 
 def hard_sheet(model: Path, data: Path, out: Path, per_family: int = 4) -> Path:
     """One row per hard-case family under ``data``: each state with predicted and true ranks."""
-    from export.dataset import load_states
-    from service.ranker import Ranker
-
     ranker = Ranker.from_files(model)
     rows = []
     for family in sorted(p.name for p in data.iterdir() if (p / "dataset.json").is_file()):

@@ -1,0 +1,3 @@
+from export.experiments.cli import main
+
+main()
