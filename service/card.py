@@ -60,7 +60,7 @@ def _dump(obj) -> dict:
     out = {}
     for f in dataclasses.fields(obj):
         value = getattr(obj, f.name)
-        if f.name == "extra" or (value is None and f.metadata.get("omit_none")):
+        if f.name.endswith("extra") or (value is None and f.metadata.get("omit_none")):
             continue
         out[f.name] = _to_json(value)
     out.update(getattr(obj, "extra", {}))
@@ -284,6 +284,7 @@ class ModelCard:
     parity: Parity | None = None
     precision_gates: dict[str, PrecisionGate] = field(default_factory=dict)  # per backend
     extra: dict = field(default_factory=dict)  # keys this code does not know, kept
+    preprocess_extra: dict = field(default_factory=dict)  # those of the preprocess section
 
     @property
     def input_names(self) -> tuple[str, ...]:
@@ -309,7 +310,7 @@ class ModelCard:
 
     def to_dict(self) -> dict:
         out = _dump(self)
-        out["preprocess"] = self.preprocess.to_dict()
+        out["preprocess"] = {**self.preprocess.to_dict(), **self.preprocess_extra}
         return out
 
     @classmethod
@@ -317,10 +318,11 @@ class ModelCard:
         """Raises KeyError, TypeError or ValueError for a malformed card (``load`` says which
         file)."""
         known, extra = _split(cls, d)
+        preprocess, preprocess_extra = _split(PreprocessConfig, known["preprocess"])
         return cls(
             name=str(known["name"]),
             version=str(known["version"]),
-            preprocess=PreprocessConfig.from_dict(known["preprocess"]),
+            preprocess=PreprocessConfig.from_dict(preprocess),
             inputs=tuple(TensorSpec.from_dict(i) for i in known["inputs"]),
             artifacts=Artifacts.from_dict(known["artifacts"]),
             created=known.get("created"),
@@ -340,6 +342,7 @@ class ModelCard:
                 for k, v in (known.get("precision_gates") or {}).items()
             },
             extra=extra,
+            preprocess_extra=preprocess_extra,
         )
 
     @classmethod

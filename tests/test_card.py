@@ -64,6 +64,7 @@ def test_unknown_keys_survive_load_and_save(tmp_path):
     raw["inputs"][0]["layout"] = "NCHW"
     raw["precision_gates"]["onnxruntime-int8"]["seconds"] = 12.5
     raw["training"]["notes"] = "phase 3"
+    raw["preprocess"]["interpolation"] = "area"
     path = _write(tmp_path, raw)
     card = ModelCard.load(path)
     assert card.extra == {"licence": {"name": "CC-BY-4.0"}}
