@@ -45,29 +45,20 @@ def tiny_dataset(tmp_path_factory) -> Path:
 @pytest.fixture(scope="session")
 def tiny_run(tiny_dataset, tmp_path_factory) -> Path:
     """The run folder of a 3-step training on ``tiny_dataset`` (train and validation)."""
-    from export.train import parse_args, train
+    from export.train import TrainConfig, train
 
     out = tmp_path_factory.mktemp("tiny_run")
-    args = parse_args(
-        [
-            "--data",
-            str(tiny_dataset),
-            "--val",
-            str(tiny_dataset),
-            "--out",
-            str(out),
-            "--epochs",
-            "1",
-            "--max-steps",
-            "3",
-            "--batch-size",
-            "4",
-            "--threads",
-            "1",
-            "--quiet",
-        ]
+    config = TrainConfig(
+        data=[tiny_dataset],
+        val=tiny_dataset,
+        out=out,
+        epochs=1,
+        max_steps=3,
+        batch_size=4,
+        threads=1,
+        quiet=True,
     )
-    train(args)
+    train(config)
     return out
 
 
