@@ -11,6 +11,10 @@ Every harvest report carries the session's step, so a report retried after a tim
 dropped connection is applied at most once: the service answers a repeated step with the
 answer it gave the first time. Likewise ``open_session`` sends an ``Idempotency-Key``, so a
 retried opening opens one session.
+
+``fruits_from_ultralytics``, ``fruits_from_supervision`` and ``fruits_from_coco`` turn a
+detector's output into the ``fruits`` list, without importing the detector's package. The
+client needs ``httpx``: ``pip install 'glseqnet[client]'`` (the serving install lacks it).
 """
 
 from __future__ import annotations
@@ -18,9 +22,12 @@ from __future__ import annotations
 import json
 import secrets
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 
-import httpx
+try:
+    import httpx
+except ImportError as exc:  # the serving install has no httpx; say what to install
+    raise ImportError("service.client needs httpx: pip install 'glseqnet[client]'") from exc
 
 RETRYABLE = (httpx.TimeoutException, httpx.NetworkError, httpx.RemoteProtocolError)
 
@@ -171,3 +178,99 @@ def pick_all(
         outcome, image, fruits = pick(session.next, session.state)
         session.report(session.next, outcome, image, fruits)
     return session.state
+
+
+# ------------------------------------------------------------------ detector output -> fruits
+
+
+def _rows(values) -> list | None:
+    """A tensor's, an array's or a list's values as Python lists (no torch or numpy import)."""
+    if values is None:
+        return None
+    return values.tolist() if hasattr(values, "tolist") else list(values)
+
+
+def _wanted(classes: Iterable[int | str] | None, names: Mapping[int, str]) -> set[int] | None:
+    """Class ids to keep: ``classes`` as ids, or as names looked up in ``names``."""
+    if classes is None:
+        return None
+    by_name = {name: cid for cid, name in names.items()}
+    wanted = set()
+    for c in [classes] if isinstance(classes, str | int) else classes:
+        if isinstance(c, str):
+            if c not in by_name:
+                raise ValueError(f"class {c!r} is not among the detector's {sorted(by_name)}")
+            wanted.add(by_name[c])
+        else:
+            wanted.add(int(c))
+    return wanted
+
+
+def _fruits(xyxy, class_ids, track_ids, names, classes) -> list[dict]:
+    """The request's fruits: id = the track id when tracking is on, else the detection's
+    index in the detector's output (so a pick maps back to that detection)."""
+    boxes, cls, tracks = _rows(xyxy) or [], _rows(class_ids), _rows(track_ids)
+    wanted = _wanted(classes, names)
+    if wanted is not None and cls is None:
+        raise ValueError("classes given, but the detections carry no class ids")
+    fruits = []
+    for i, box in enumerate(boxes):
+        if wanted is not None and int(cls[i]) not in wanted:
+            continue
+        track = None if tracks is None else tracks[i]
+        fid = str(i) if track is None else str(int(track))
+        fruits.append({"id": fid, "box": [float(v) for v in box]})
+    return fruits
+
+
+def fruits_from_ultralytics(results, classes: Iterable[int | str] | None = None) -> list[dict]:
+    """Fruits of one image's Ultralytics ``Results`` (or the one-item list ``model(image)``
+    and ``model.track(image, persist=True)`` return); ``classes`` keeps those class ids or
+    names (``results.names``). Boxes are ``boxes.xyxy``; ids are ``boxes.id`` when tracking."""
+    if isinstance(results, list | tuple):
+        if len(results) != 1:
+            raise ValueError(f"one image's results expected, got {len(results)}")
+        results = results[0]
+    boxes = results.boxes
+    if boxes is None:
+        return []
+    names = dict(getattr(results, "names", None) or {})
+    return _fruits(boxes.xyxy, boxes.cls, boxes.id, names, classes)
+
+
+def fruits_from_supervision(
+    detections, classes: Iterable[int | str] | None = None, names: Mapping[int, str] | None = None
+) -> list[dict]:
+    """Fruits of a ``supervision.Detections``: boxes ``xyxy``, ids ``tracker_id`` when a
+    tracker set them. Class names in ``classes`` are looked up in ``names`` or, without it,
+    in ``detections.data["class_name"]`` (``Detections.from_ultralytics`` fills it)."""
+    if names is None:
+        data = getattr(detections, "data", None) or {}
+        cls, labels = _rows(detections.class_id), _rows(data.get("class_name"))
+        names = dict(zip(map(int, cls), labels, strict=True)) if cls and labels else {}
+    return _fruits(detections.xyxy, detections.class_id, detections.tracker_id, names, classes)
+
+
+def fruits_from_coco(
+    annotations: Sequence[Mapping] | Mapping,
+    classes: Iterable[int | str] | None = None,
+    image_id: int | str | None = None,
+    categories: Sequence[Mapping] | None = None,
+) -> list[dict]:
+    """Fruits of COCO annotations or detection results (``bbox`` = [x, y, width, height]):
+    a list of them, or a whole COCO document (its ``categories`` then name the classes).
+    ``image_id`` keeps one image's; ids are the annotations' ``id``, else their index."""
+    if isinstance(annotations, Mapping):
+        categories = categories or annotations.get("categories")
+        annotations = annotations.get("annotations", [])
+    names = {int(c["id"]): c["name"] for c in categories or []}
+    wanted = _wanted(classes, names)
+    fruits = []
+    for i, ann in enumerate(annotations):
+        if image_id is not None and ann.get("image_id") != image_id:
+            continue
+        if wanted is not None and int(ann["category_id"]) not in wanted:
+            continue
+        x, y, w, h = (float(v) for v in ann["bbox"])
+        fruits.append({"id": str(ann.get("id", i)), "box": [x, y, x + w, y + h]})
+    return fruits
