@@ -194,73 +194,24 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
         raise ValueError(f"style must be one of {', '.join(STYLES)}, not {params.style!r}")
     if params.style != "classic":
         return sample_close_up(rng, params)
+    return sample_classic(rng, params)
+
+
+def sample_classic(rng: np.random.Generator, params: SynthParams) -> dict:
+    """A scene of the first generator's ("classic") look. The draws keep their order (image
+    size, fruit, leaves, then the look), so a seed makes the same scene as it always did."""
     w = int(rng.integers(params.size[0], params.size[1] + 1))
     h = int(np.clip(w * _u(rng, 0.75, 1.33), params.size[0], params.size[1]))
     n_m = int(rng.integers(params.mature[0], params.mature[1] + 1))
     n_g = int(rng.integers(params.immature[0], params.immature[1] + 1))
-    n = n_m + n_g
     side = min(w, h)
-    r0 = side * _u(rng, 0.30, 0.38) / np.sqrt(n + 1.5)
+    r0 = side * _u(rng, 0.30, 0.38) / np.sqrt(n_m + n_g + 1.5)
     cx, cy = w * _u(rng, 0.42, 0.58), h * _u(rng, 0.45, 0.6)
-    spread = r0 * np.sqrt(n) * 0.95
+    spread = r0 * np.sqrt(n_m + n_g) * 0.95
     stem = stem_points(rng, w, h, cx, cy - spread * 0.6, spread)
-
-    fruits: list[dict] = []
-    kinds = ["m"] * n_m + ["g"] * n_g
-    rng.shuffle(kinds)
-    # Mature ripeness is stratified so that a cluster's fruit differ visibly in colour.
-    lo, hi = MATURE_RIPENESS
-    strata = iter(lo + (rng.permutation(n_m) + rng.uniform(0.15, 0.85, n_m)) / n_m * (hi - lo))
-    for kind in kinds:
-        depth = _u(rng, 0.0, 1.0)
-        r = (
-            r0
-            * _u(rng, *params.fruit_scale)
-            * (1.12 - 0.24 * depth)
-            * (0.85 if kind == "g" else 1.0)
-        )
-        for _ in range(40):
-            fx = cx + rng.normal(0, spread * 0.55)
-            fy = cy + rng.normal(0, spread * 0.45)
-            if kind == "m" and not (r * 1.1 < fx < w - r * 1.1 and r * 1.1 < fy < h - r * 1.1):
-                continue
-            if all(_pair_ok(fx, fy, r, f) for f in fruits):
-                break
-        else:
-            continue  # no room for this fruit: the cluster is smaller
-        ripeness = next(strata) if kind == "m" else _u(rng, *IMMATURE_RIPENESS)
-        fruits.append(
-            {
-                "kind": kind,
-                "cx": round(float(fx), 2),
-                "cy": round(float(fy), 2),
-                "r": round(float(r), 2),
-                "aspect": round(_u(rng, 0.88, 1.0), 3),  # vertical / horizontal radius
-                "angle": round(_u(rng, -0.4, 0.4), 3),  # radians
-                "depth": round(depth, 4),  # 0 nearest the camera, 1 farthest
-                "ripeness": round(float(ripeness), 4),
-                "calyx": round(_u(rng, -0.5, 0.5), 3),  # calyx offset from the top, radians
-                "shade": round(_u(rng, 0.85, 1.1), 3),
-            }
-        )
-    mature_i = [i for i, f in enumerate(fruits) if f["kind"] == "m"]
+    fruits = _classic_fruits(rng, params, n_m, n_g, r0, (cx, cy, spread), (w, h))
     name_and_hang(fruits, stem)
-
-    leaves = []
-    for _ in range(int(rng.integers(0, 4)) if mature_i else 0):
-        pick = mature_i if rng.random() < 0.8 else range(len(fruits))
-        f = fruits[int(rng.choice(pick))]
-        a = _u(rng, 0, 2 * np.pi)
-        dist = f["r"] * _u(rng, 0.9, 1.6)
-        length = f["r"] * _u(rng, 1.6, 2.8)
-        lx, ly = f["cx"] + np.cos(a) * dist, f["cy"] + np.sin(a) * dist
-        leaves.append(
-            {
-                "poly": _leaf_polygon(rng, lx, ly, length, a + _u(rng, -0.6, 0.6)),
-                "rgb": [round(v, 1) for v in rng.uniform([38, 95, 28], [75, 145, 60]).tolist()],
-            }
-        )
-
+    leaves = _classic_leaves(rng, fruits)
     bg_kind = str(rng.choice(list(params.backgrounds or CLASSIC_BACKGROUNDS)))
     return {
         "width": w,
@@ -279,6 +230,79 @@ def sample_scene(rng: np.random.Generator, params: SynthParams) -> dict:
         "noise": round(_u(rng, 0.0, 7.0), 2),
         "jpeg_quality": int(rng.integers(60, 96)),
     }
+
+
+def _classic_fruits(rng, params: SynthParams, n_m: int, n_g: int, r0: float, cluster, size):
+    """Mature and green fruit in random order around the cluster (cx, cy, spread); a fruit
+    with no room is left out, so the cluster is smaller."""
+    cx, cy, spread = cluster
+    w, h = size
+    fruits: list[dict] = []
+    kinds = ["m"] * n_m + ["g"] * n_g
+    rng.shuffle(kinds)
+    # Mature ripeness is stratified so that a cluster's fruit differ visibly in colour.
+    lo, hi = MATURE_RIPENESS
+    strata = iter(lo + (rng.permutation(n_m) + rng.uniform(0.15, 0.85, n_m)) / n_m * (hi - lo))
+    for kind in kinds:
+        depth = _u(rng, 0.0, 1.0)
+        r = (
+            r0
+            * _u(rng, *params.fruit_scale)
+            * (1.12 - 0.24 * depth)
+            * (0.85 if kind == "g" else 1.0)
+        )
+        spot = _place_classic(rng, fruits, kind, r, cx, cy, spread, w, h)
+        if spot is None:
+            continue
+        ripeness = next(strata) if kind == "m" else _u(rng, *IMMATURE_RIPENESS)
+        fruits.append(
+            {
+                "kind": kind,
+                "cx": round(float(spot[0]), 2),
+                "cy": round(float(spot[1]), 2),
+                "r": round(float(r), 2),
+                "aspect": round(_u(rng, 0.88, 1.0), 3),  # vertical / horizontal radius
+                "angle": round(_u(rng, -0.4, 0.4), 3),  # radians
+                "depth": round(depth, 4),  # 0 nearest the camera, 1 farthest
+                "ripeness": round(float(ripeness), 4),
+                "calyx": round(_u(rng, -0.5, 0.5), 3),  # calyx offset from the top, radians
+                "shade": round(_u(rng, 0.85, 1.1), 3),
+            }
+        )
+    return fruits
+
+
+def _place_classic(rng, fruits, kind, r, cx, cy, spread, w, h):
+    """A centre for a new fruit around the cluster centre, a mature one wholly inside the
+    image; None when 40 tries find no room."""
+    for _ in range(40):
+        fx = cx + rng.normal(0, spread * 0.55)
+        fy = cy + rng.normal(0, spread * 0.45)
+        if kind == "m" and not (r * 1.1 < fx < w - r * 1.1 and r * 1.1 < fy < h - r * 1.1):
+            continue
+        if all(_pair_ok(fx, fy, r, f) for f in fruits):
+            return fx, fy
+    return None
+
+
+def _classic_leaves(rng, fruits: list[dict]) -> list[dict]:
+    """Up to three leaves, most beside a mature fruit (none when no fruit is mature)."""
+    mature_i = [i for i, f in enumerate(fruits) if f["kind"] == "m"]
+    leaves = []
+    for _ in range(int(rng.integers(0, 4)) if mature_i else 0):
+        pick = mature_i if rng.random() < 0.8 else range(len(fruits))
+        f = fruits[int(rng.choice(pick))]
+        a = _u(rng, 0, 2 * np.pi)
+        dist = f["r"] * _u(rng, 0.9, 1.6)
+        length = f["r"] * _u(rng, 1.6, 2.8)
+        lx, ly = f["cx"] + np.cos(a) * dist, f["cy"] + np.sin(a) * dist
+        leaves.append(
+            {
+                "poly": _leaf_polygon(rng, lx, ly, length, a + _u(rng, -0.6, 0.6)),
+                "rgb": [round(v, 1) for v in rng.uniform([38, 95, 28], [75, 145, 60]).tolist()],
+            }
+        )
+    return leaves
 
 
 def name_and_hang(fruits: list[dict], stem: list[list[float]]) -> None:
