@@ -363,6 +363,45 @@ def sample_close_up(rng: np.random.Generator, params: SynthParams) -> dict:
     spread = r0 * np.sqrt(n) * 0.9
     stem = stem_points(rng, w, h, cx, cy - spread * 0.6, spread)
     edge_ok = rng.random() < 0.4
+    fruits = _close_up_fruits(rng, variety, n_m, n_g, r0, (cx, cy, spread), (w, h), edge_ok)
+    name_and_hang(fruits, stem)
+    stem_rgb = rng.uniform([70, 110, 40], [125, 155, 75])
+    leaves = _close_up_leaves(rng, fruits, (cx, cy), r0)
+    leaves += _crossing_stems(rng, (cx, cy, spread), r0, stem_rgb)
+    backgrounds = params.backgrounds or (HELDOUT_BACKGROUNDS if held else GREENHOUSE_BACKGROUNDS)
+    bg_kind = str(rng.choice(list(backgrounds)))
+    return {
+        "style": params.style,
+        "width": w,
+        "height": h,
+        "stem": stem,
+        "stem_width": round(max(2.0, r0 * _u(rng, 0.1, 0.18)), 1),
+        "stem_rgb": [round(v, 1) for v in stem_rgb.tolist()],
+        "fruits": fruits,
+        "leaves": leaves,
+        "background": {"kind": bg_kind, "seed": int(rng.integers(2**31))},
+        "light": [round(v, 3) for v in (_u(rng, -0.7, 0.7), _u(rng, -0.9, -0.1), 0.8)],
+        "exposure": round(_u(rng, 0.6, 1.35), 3),
+        "gradient": [round(_u(rng, -0.25, 0.25), 3), round(_u(rng, -0.25, 0.25), 3)],
+        "cast": [round(_u(rng, 0.8, 1.22), 3) for _ in range(3)],  # white balance
+        "saturation": round(_u(rng, 0.55, 1.3), 3),
+        "hue": round(_u(rng, -0.25, 0.25), 3),
+        "ambient": round(_u(rng, 0.3, 0.65), 3),  # diffuse daylight flattens the shading
+        "specular": [round(_u(rng, 4, 40), 1), round(_u(rng, 40, 170), 1)],  # power, gain
+        "texture": round(_u(rng, 0.0, 0.07), 3),
+        "shadow": round(_u(rng, 0.0, 0.6), 3),  # contact shadow strength (0: none)
+        "matte": held,  # the held-out shading model: no highlight, wrapped diffuse light
+        "blur": round(_u(rng, 0.0, 1.8), 2),
+        "noise": round(_u(rng, 0.0, 10.0), 2),
+        "jpeg_quality": int(rng.integers(45, 96)),
+    }
+
+
+def _close_up_fruits(rng, variety: str, n_m: int, n_g: int, r0: float, cluster, size, edge_ok):
+    """The close-up's fruit around the cluster (cx, cy, spread), often tucked behind one
+    another; a beefsteak cluster's fruit share their number of ribs."""
+    cx, cy, spread = cluster
+    w, h = size
     kinds = ["m"] * n_m + ["g"] * n_g
     rng.shuffle(kinds)
     lo, hi = MATURE_RIPENESS
@@ -395,8 +434,12 @@ def sample_close_up(rng: np.random.Generator, params: SynthParams) -> dict:
                 "tint": round(_u(rng, -0.08, 0.08), 3),  # fruit-to-fruit colour spread
             }
         )
-    name_and_hang(fruits, stem)
-    stem_rgb = rng.uniform([70, 110, 40], [125, 155, 75])
+    return fruits
+
+
+def _close_up_leaves(rng, fruits: list[dict], centre, r0: float) -> list[dict]:
+    """Up to four leaves, each beside a fruit (beside the cluster centre when none)."""
+    cx, cy = centre
     leaves = []
     for _ in range(int(rng.integers(0, 5))):
         f = fruits[int(rng.integers(len(fruits)))] if fruits else {"cx": cx, "cy": cy, "r": r0}
@@ -409,7 +452,13 @@ def sample_close_up(rng: np.random.Generator, params: SynthParams) -> dict:
                 "rgb": [round(v, 1) for v in rng.uniform([38, 95, 28], [80, 150, 65]).tolist()],
             }
         )
-    # Stems and pedicels crossing in front of fruit (they occlude like leaves do).
+    return leaves
+
+
+def _crossing_stems(rng, cluster, r0: float, stem_rgb: np.ndarray) -> list[dict]:
+    """Up to two stems or pedicels crossing in front of fruit (they occlude like leaves do)."""
+    cx, cy, spread = cluster
+    leaves = []
     for _ in range(int(rng.integers(0, 3))):
         a = _u(rng, 0, np.pi)
         length = spread * _u(rng, 1.0, 2.2)
@@ -425,33 +474,7 @@ def sample_close_up(rng: np.random.Generator, params: SynthParams) -> dict:
                 "stem": True,
             }
         )
-    backgrounds = params.backgrounds or (HELDOUT_BACKGROUNDS if held else GREENHOUSE_BACKGROUNDS)
-    bg_kind = str(rng.choice(list(backgrounds)))
-    return {
-        "style": params.style,
-        "width": w,
-        "height": h,
-        "stem": stem,
-        "stem_width": round(max(2.0, r0 * _u(rng, 0.1, 0.18)), 1),
-        "stem_rgb": [round(v, 1) for v in stem_rgb.tolist()],
-        "fruits": fruits,
-        "leaves": leaves,
-        "background": {"kind": bg_kind, "seed": int(rng.integers(2**31))},
-        "light": [round(v, 3) for v in (_u(rng, -0.7, 0.7), _u(rng, -0.9, -0.1), 0.8)],
-        "exposure": round(_u(rng, 0.6, 1.35), 3),
-        "gradient": [round(_u(rng, -0.25, 0.25), 3), round(_u(rng, -0.25, 0.25), 3)],
-        "cast": [round(_u(rng, 0.8, 1.22), 3) for _ in range(3)],  # white balance
-        "saturation": round(_u(rng, 0.55, 1.3), 3),
-        "hue": round(_u(rng, -0.25, 0.25), 3),
-        "ambient": round(_u(rng, 0.3, 0.65), 3),  # diffuse daylight flattens the shading
-        "specular": [round(_u(rng, 4, 40), 1), round(_u(rng, 40, 170), 1)],  # power, gain
-        "texture": round(_u(rng, 0.0, 0.07), 3),
-        "shadow": round(_u(rng, 0.0, 0.6), 3),  # contact shadow strength (0: none)
-        "matte": held,  # the held-out shading model: no highlight, wrapped diffuse light
-        "blur": round(_u(rng, 0.0, 1.8), 2),
-        "noise": round(_u(rng, 0.0, 10.0), 2),
-        "jpeg_quality": int(rng.integers(45, 96)),
-    }
+    return leaves
 
 
 # ---------------------------------------------------------------------------------------------
