@@ -4,7 +4,8 @@ A dataset is a folder with ``dataset.json`` (format, format_version, source, gen
 clusters) and one folder per cluster holding its state images and ``annotations.json``:
 ``{"cluster_id", "states": [{"state", "image", "width", "height", "harvested",
 "fruits": [{"id", "box": [x1, y1, x2, y2], "rank"}]}], "scene": {...}}`` (``scene`` only
-for synthetic clusters). See the README, section "Dataset format".
+for synthetic clusters). State images are JPEG (the generator's, and imported photos) or PNG
+(``states``, lossless on top of the photo). See docs/training.md, section "Dataset format".
 """
 
 from __future__ import annotations
@@ -16,6 +17,12 @@ from pathlib import Path
 import numpy as np
 
 from export.synth import FORMAT_NAME, FORMAT_VERSION
+
+FORMATS = ["coco", "labelme", "cvat", "yolo"]
+UNRANKED_HINT = (
+    "every fruit needs its rank in the picking order: a rank attribute (COCO, CVAT), group_id"
+    " (LabelMe) or --order FILE (COCO, YOLO); see docs/annotating.md"
+)
 
 
 class DatasetError(ValueError):
@@ -203,6 +210,18 @@ def _write_dataset(items, out: Path, source: str, origin: dict) -> list[str]:
     return ids
 
 
+def _replaceable(out: Path) -> None:
+    """Refuses an ``out`` that import must not replace: anything but an earlier import."""
+    if not out.exists() or (out.is_dir() and not any(out.iterdir())):
+        return
+    try:
+        source = read_manifest(out).get("source", "")
+    except (DatasetError, ValueError):
+        raise DatasetError(f"{out}: exists and is not a dataset; not replaced") from None
+    if not str(source).startswith("import:"):
+        raise DatasetError(f"{out}: holds a {source!r} dataset, not an import; not replaced")
+
+
 def import_annotations(
     fmt: str,
     src: Path,
@@ -211,22 +230,35 @@ def import_annotations(
     category: str | None = None,
     order: Path | None = None,
 ) -> list[str]:
-    """Writes the project's format from COCO, LabelMe or CVAT; returns check()'s problems."""
+    """Writes the project's format from COCO, LabelMe, CVAT or YOLO; returns check()'s
+    problems. Only a dataset without problems is written: it replaces an earlier import at
+    ``out`` whole (no state image of it is left); with problems ``out`` is left as it was."""
+    import shutil
+
     from export.formats import READERS
 
     if fmt == "coco":
         items = READERS[fmt](src, images, category, order)
     elif fmt == "cvat":
         items = READERS[fmt](src, images)
+    elif fmt == "yolo":
+        items = READERS[fmt](src, category, order)
     else:
         items = READERS[fmt](src)
-    _write_dataset(
-        items,
-        out,
-        f"import:{fmt}",
-        {"name": f"export.dataset import --from {fmt}", "source": str(src)},
-    )
-    return check(out)
+    out = Path(out)
+    _replaceable(out)
+    staging = out.with_name(f".{out.name}.importing")
+    shutil.rmtree(staging, ignore_errors=True)
+    origin = {"name": f"export.dataset import --from {fmt}", "source": str(src)}
+    try:
+        _write_dataset(items, staging, f"import:{fmt}", origin)
+        problems = [p.replace(str(staging), str(out)) for p in check(staging)]
+        if not problems:
+            shutil.rmtree(out, ignore_errors=True)
+            staging.rename(out)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+    return problems
 
 
 def export_annotations(root: Path, fmt: str, out: Path) -> None:
@@ -236,7 +268,7 @@ def export_annotations(root: Path, fmt: str, out: Path) -> None:
     from export.formats import WRITERS, Annotated, Fruit
 
     items = []
-    img_dir = out if fmt == "labelme" else out.parent
+    img_dir = {"labelme": out, "yolo": out / "images"}.get(fmt, out.parent)
     img_dir.mkdir(parents=True, exist_ok=True)
     for cid in read_manifest(root)["clusters"]:
         ann = json.loads((root / cid / "annotations.json").read_text())
@@ -265,10 +297,16 @@ def build_states(root: str | Path) -> dict:
         path = root / cid / "annotations.json"
         ann = json.loads(path.read_text())
         first = ann["states"][0]
-        ranks = sorted(f["rank"] for f in first["fruits"])
-        if ranks != list(range(1, len(ranks) + 1)):
+        ranks = [f.get("rank") for f in first["fruits"]]
+        full = all(isinstance(r, int) for r in ranks) and sorted(ranks) == list(
+            range(1, len(ranks) + 1)
+        )
+        if not ranks or not full:  # no fruit, or not one full order: nothing to harvest
             skipped += 1
             continue
+        for stale in (root / cid).glob("state_*"):
+            if stale.name != first["image"]:  # an earlier run's states
+                stale.unlink()
         overrides_path = root / cid / "ranks_override.json"
         overrides = json.loads(overrides_path.read_text()) if overrides_path.is_file() else {}
         image = cv2.imread(str(root / cid / first["image"]), cv2.IMREAD_COLOR)
@@ -335,13 +373,22 @@ def main(argv: list[str] | None = None) -> int:
 
     ap = argparse.ArgumentParser(description="Import, check and extend datasets.")
     sub = ap.add_subparsers(dest="cmd", required=True)
-    im = sub.add_parser("import", help="COCO, LabelMe or CVAT -> the project's format")
-    im.add_argument("src", type=Path)
-    im.add_argument("--from", dest="fmt", choices=["coco", "labelme", "cvat"], required=True)
-    im.add_argument("--out", type=Path, required=True)
+    im = sub.add_parser(
+        "import",
+        help="COCO, LabelMe, CVAT or YOLO -> the project's format (written only without problems)",
+    )
+    im.add_argument("src", type=Path, help="annotation file; LabelMe or YOLO: the folder")
+    im.add_argument("--from", dest="fmt", choices=FORMATS, required=True)
+    im.add_argument("--out", type=Path, required=True, help="replaces an earlier import there")
     im.add_argument("--images", type=Path, default=None, help="image folder (COCO, CVAT)")
-    im.add_argument("--category", default=None, help="COCO category of ripe fruit")
-    im.add_argument("--order", type=Path, default=None, help="COCO order file")
+    im.add_argument("--category", default=None, help="class of ripe fruit (COCO, YOLO)")
+    im.add_argument(
+        "--order",
+        type=Path,
+        default=None,
+        help='order file (COCO: {"<file_name>": [annotation ids]}, YOLO: '
+        '{"<image>": [label line numbers]}, first pick first)',
+    )
     ck = sub.add_parser("check", help="list every problem; exit 1 if any")
     ck.add_argument("dir", type=Path)
     st = sub.add_parser("states", help="post-harvest states by inpainting")
@@ -351,7 +398,7 @@ def main(argv: list[str] | None = None) -> int:
     ip.add_argument("--out", type=Path, required=True)
     ex = sub.add_parser("export", help="first states -> an annotation format")
     ex.add_argument("dir", type=Path)
-    ex.add_argument("--to", choices=["coco", "labelme", "cvat"], required=True)
+    ex.add_argument("--to", choices=FORMATS, required=True)
     ex.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
     if args.cmd == "export":
@@ -363,20 +410,27 @@ def main(argv: list[str] | None = None) -> int:
     if args.cmd == "inpaint":
         print(inpainted_copy(args.src, args.out))
         return 0
-    if args.cmd == "import":
-        from export.formats import FormatError
-
-        try:
-            problems = import_annotations(
-                args.fmt, args.src, args.out, args.images, args.category, args.order
-            )
-        except FormatError as exc:
-            print(exc)
-            return 1
-    else:
+    if args.cmd == "check":
         problems = check(args.dir)
+        for p in problems:
+            print(p)
+        print(f"{len(problems)} problem(s)")
+        return 1 if problems else 0
+    from export.formats import FormatError
+
+    try:
+        problems = import_annotations(
+            args.fmt, args.src, args.out, args.images, args.category, args.order
+        )
+    except (FormatError, DatasetError) as exc:
+        print(exc)
+        return 1
     for p in problems:
         print(p)
+    if any("rank: " in p for p in problems):
+        print(UNRANKED_HINT)
+    if problems:
+        print(f"nothing written to {args.out}")
     print(f"{len(problems)} problem(s)")
     return 1 if problems else 0
 

@@ -14,6 +14,16 @@ CVAT for images 1.1 XML: each ``<box>`` or ``<polygon>`` is a fruit with
 ``defusedxml``: entity declarations (a "billion laughs" file) and external references are
 refused.
 
+YOLO (the default export of Ultralytics and Roboflow): a folder with ``data.yaml`` (``names``:
+a list, or a map from class number to name) and images in folders named ``images``, each with
+its label file where ``images`` is replaced by ``labels`` and the suffix by ``.txt``
+(``images/train/a.jpg`` -> ``labels/train/a.txt``; Roboflow's ``train/images`` works alike).
+Each line ``class cx cy w h`` (normalized to the image's size) is a fruit, or ``class x1 y1 x2
+y2 ...`` (a segment), whose box is its polygon's. YOLO labels carry neither ids nor order: a
+fruit's id is its line number (0-based, blank lines not counted) and its rank comes from an
+order file ``{"<image>": [line numbers, first pick first]}``, the image named by its path in the
+folder (``images/train/a.jpg``) or its file name. Images without fruit are left out.
+
 Boxes are in the pixels of the image as displayed, its EXIF orientation applied (what the
 service, training and evaluation decode; LabelMe, and CVAT since 2022, show images that
 way). ``dataset check`` flags a size that matches the image only turned.
@@ -281,5 +291,105 @@ def write_cvat(items: list[Annotated], out: Path) -> None:
     ET.ElementTree(root).write(out, encoding="utf-8", xml_declaration=True)
 
 
-READERS = {"coco": read_coco, "labelme": read_labelme, "cvat": read_cvat}
-WRITERS = {"coco": write_coco, "labelme": write_labelme, "cvat": write_cvat}
+# ------------------------------------------------------------------------------------ YOLO
+
+IMAGE_SUFFIXES = {".jpg", ".jpeg", ".png", ".bmp", ".tif", ".tiff", ".webp"}
+
+
+def _yolo_names(src: Path) -> tuple[Path, dict[int, str]]:
+    """The dataset folder and the class names of ``data.yaml`` (``src`` is it or its folder)."""
+    import yaml
+
+    doc_path = src if src.is_file() else src / "data.yaml"
+    if not doc_path.is_file():
+        return src, {}
+    try:
+        doc = yaml.safe_load(doc_path.read_text()) or {}
+    except yaml.YAMLError as exc:
+        raise FormatError(f"{doc_path.name}: not valid YAML ({exc.__class__.__name__})") from exc
+    names = doc.get("names") or {}
+    if isinstance(names, list):
+        names = dict(enumerate(names))
+    root = doc_path.parent / doc["path"] if doc.get("path") else doc_path.parent
+    return root, {int(k): str(v) for k, v in names.items()}
+
+
+def _yolo_box(values: list[float], width: int, height: int) -> tuple[list, list | None]:
+    """(box, polygon) in pixels of one label line's numbers after the class."""
+    if len(values) == 4:
+        cx, cy, w, h = values
+        box = [(cx - w / 2) * width, (cy - h / 2) * height]
+        return [*box, box[0] + w * width, box[1] + h * height], None
+    poly = [[values[i] * width, values[i + 1] * height] for i in range(0, len(values) - 1, 2)]
+    return _poly_box(poly), poly
+
+
+def read_yolo(
+    src: Path, category: str | None = None, order_file: Path | None = None
+) -> list[Annotated]:
+    import cv2
+
+    root, names = _yolo_names(src)
+    if category is not None and category not in names.values():
+        raise FormatError(f"data.yaml: no class {category!r} among {sorted(names.values())}")
+    orders = json.loads(order_file.read_text()) if order_file else {}
+    out = []
+    for image in sorted(p for p in root.rglob("*") if p.suffix.lower() in IMAGE_SUFFIXES):
+        rel = image.relative_to(root)
+        folders = [i for i, part in enumerate(rel.parts[:-1]) if part == "images"]
+        if not folders:
+            continue
+        k = folders[-1]
+        label = root.joinpath(*rel.parts[:k], "labels", *rel.parts[k + 1 :]).with_suffix(".txt")
+        lines = label.read_text().split("\n") if label.is_file() else []
+        rows = [line.split() for line in lines if line.strip()]
+        if not rows:
+            continue
+        shown = cv2.imread(str(image), cv2.IMREAD_COLOR)  # EXIF orientation applied
+        height, width = shown.shape[:2] if shown is not None else (None, None)
+        order = orders.get(rel.as_posix(), orders.get(image.name, []))
+        item = Annotated(rel.as_posix(), image, width, height, where=str(rel))
+        for n, row in enumerate(rows):
+            where = f"{label.relative_to(root)}: line {n + 1}"
+            try:
+                cls, values = int(row[0]), [float(v) for v in row[1:]]
+            except ValueError as exc:
+                raise FormatError(f"{where}: expected 'class cx cy w h'") from exc
+            if len(values) != 4 and (len(values) < 6 or len(values) % 2):
+                raise FormatError(f"{where}: expected 'class cx cy w h' or a polygon")
+            if category is not None and names.get(cls) != category:
+                continue
+            box, poly = _yolo_box(values, width, height) if width else (None, None)
+            rank = order.index(n) + 1 if n in order else None
+            item.fruits.append(Fruit(str(n), box, rank, poly, where=where))
+        out.append(item)
+    return out
+
+
+def write_yolo(items: list[Annotated], out: Path, category: str = "ripe_tomato") -> None:
+    """Labels beside ``out/images`` (where the images must be), ``data.yaml`` and the order
+    file ``order.json``; a fruit's id becomes its line number."""
+    import yaml
+
+    (out / "labels").mkdir(parents=True, exist_ok=True)
+    orders = {}
+    for item in items:
+        lines, ranked = [], []
+        for n, f in enumerate(item.fruits):
+            x1, y1, x2, y2 = f.box
+            w, h = item.width, item.height
+            cx, cy, bw, bh = (x1 + x2) / 2 / w, (y1 + y2) / 2 / h, (x2 - x1) / w, (y2 - y1) / h
+            lines.append(f"0 {cx:.8g} {cy:.8g} {bw:.8g} {bh:.8g}")
+            if f.rank is not None:
+                ranked.append((f.rank, n))
+        (out / "labels" / Path(item.name).with_suffix(".txt").name).write_text(
+            "\n".join(lines) + "\n"
+        )
+        orders[f"images/{Path(item.name).name}"] = [n for _, n in sorted(ranked)]
+    doc = {"path": ".", "train": "images", "val": "images", "names": {0: category}}
+    (out / "data.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
+    (out / "order.json").write_text(json.dumps(orders, indent=1))
+
+
+READERS = {"coco": read_coco, "labelme": read_labelme, "cvat": read_cvat, "yolo": read_yolo}
+WRITERS = {"coco": write_coco, "labelme": write_labelme, "cvat": write_cvat, "yolo": write_yolo}

@@ -102,3 +102,143 @@ def test_states_remove_each_pick_by_inpainting(tiny_dataset, tmp_path):
     outside = np.abs(a[: max(1, y1 - 40)] - b[: max(1, y1 - 40)]).mean()
     assert inside > 5 * max(outside, 0.5)
     assert check(tmp_path / "real") == []
+
+
+def test_yolo_export_import_round_trips_boxes_and_ranks(tiny_dataset, tmp_path):
+    export_annotations(tiny_dataset, "yolo", tmp_path / "yolo")
+    back = tmp_path / "back"
+    assert (
+        import_annotations("yolo", tmp_path / "yolo", back, order=tmp_path / "yolo/order.json")
+        == []
+    )
+    # YOLO labels carry no ids: a fruit comes back named by its label line.
+    want = {
+        cid: [(str(n), box, rank) for n, (_, box, rank) in enumerate(fruits)]
+        for cid, fruits in first_states(tiny_dataset).items()
+    }
+    assert first_states(back) == want
+
+
+def write_label(path, lines):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_yolo_import_reads_splits_classes_segments_and_the_order_file(tmp_path):
+    root = tmp_path / "yolo"
+    for split in ("train", "val", "test"):
+        (root / "images" / split).mkdir(parents=True)
+        cv2.imwrite(
+            str(root / "images" / split / f"{split}.jpg"), np.zeros((100, 200, 3), np.uint8)
+        )
+    (root / "data.yaml").write_text(
+        "path: .\ntrain: images/train\nval: images/val\nnames: [leaf, ripe]\n"
+    )
+    write_label(
+        root / "labels/train/train.txt",
+        ["1 0.25 0.5 0.1 0.2", "0 0.5 0.5 0.2 0.2", "1 0.75 0.5 0.1 0.4"],
+    )
+    write_label(root / "labels/val/val.txt", ["1 0.1 0.1 0.3 0.1 0.3 0.3 0.1 0.3"])  # a segment
+    # test.jpg has no label file: a background image, left out
+    order = tmp_path / "order.json"
+    order.write_text(json.dumps({"images/train/train.jpg": [2, 0], "val.jpg": [0]}))
+    out = tmp_path / "out"
+    assert import_annotations("yolo", root, out, category="ripe", order=order) == []
+    assert first_states(out) == {
+        "c00000": [("0", [40.0, 40.0, 60.0, 60.0], 2), ("2", [140.0, 30.0, 160.0, 70.0], 1)],
+        "c00001": [("0", [20.0, 10.0, 60.0, 30.0], 1)],
+    }
+    ann = json.loads((out / "c00001" / "annotations.json").read_text())
+    assert ann["source_image"] == "images/val/val.jpg"
+    assert ann["states"][0]["fruits"][0]["polygon"] == [
+        [20.0, 10.0],
+        [60.0, 10.0],
+        [60.0, 30.0],
+        [20.0, 30.0],
+    ]
+
+
+def unranked_coco(tiny_dataset, tmp_path):
+    """A COCO export with no rank, as annotation tools write it."""
+    coco = tmp_path / "coco" / "ann.json"
+    export_annotations(tiny_dataset, "coco", coco)
+    doc = json.loads(coco.read_text())
+    for ann in doc["annotations"]:
+        ann["attributes"].pop("rank")
+    coco.write_text(json.dumps(doc))
+    return coco
+
+
+def test_import_without_ranks_writes_nothing_and_says_how_to_give_them(
+    tiny_dataset, tmp_path, capsys
+):
+    from export.dataset import main
+
+    coco = unranked_coco(tiny_dataset, tmp_path)
+    out = tmp_path / "mine"
+    assert main(["import", str(coco), "--from", "coco", "--out", str(out)]) == 1
+    text = capsys.readouterr().out
+    assert f"{out / 'c00000' / 'annotations.json'}: states[0]: fruits[0].rank: missing" in text
+    assert "--order FILE (COCO, YOLO); see docs/annotating.md" in text
+    last = text.strip().splitlines()[-2:]
+    assert last[0] == f"nothing written to {out}" and last[1].endswith(" problem(s)")
+    assert not out.exists()
+    assert not list(tmp_path.glob(".*importing"))
+
+
+def test_import_with_an_order_file_gives_the_ranks(tiny_dataset, tmp_path):
+    coco = unranked_coco(tiny_dataset, tmp_path)
+    doc = json.loads(coco.read_text())
+    names = {img["id"]: img["file_name"] for img in doc["images"]}
+    order = {}
+    for ann in doc["annotations"]:
+        order.setdefault(names[ann["image_id"]], []).append(ann["id"])
+    (tmp_path / "order.json").write_text(json.dumps(order))
+    out = tmp_path / "mine"
+    assert import_annotations("coco", coco, out, order=tmp_path / "order.json") == []
+    for fruits in first_states(out).values():
+        assert [rank for _, _, rank in fruits] == list(range(1, len(fruits) + 1))
+
+
+def test_reimport_replaces_the_earlier_import_with_its_states(tiny_dataset, tmp_path):
+    src = tmp_path / "cvat" / "ann.xml"
+    export_annotations(tiny_dataset, "cvat", src)
+    out = tmp_path / "real"
+    assert import_annotations("cvat", src, out) == []
+    build_states(out)
+    assert list(out.glob("c00000/state_01.*"))
+    assert import_annotations("cvat", src, out) == []
+    assert sorted(p.name for p in (out / "c00000").iterdir()) == [
+        "annotations.json",
+        "state_00.jpg",
+    ]
+    assert check(out) == []
+
+
+def test_import_does_not_replace_a_dataset_it_did_not_make(tiny_dataset, tmp_path):
+    from export.dataset import DatasetError
+
+    src = tmp_path / "cvat" / "ann.xml"
+    export_annotations(tiny_dataset, "cvat", src)
+    synthetic = tmp_path / "synthetic"
+    shutil.copytree(tiny_dataset, synthetic)
+    with pytest.raises(DatasetError, match="holds a 'synthetic' dataset, not an import"):
+        import_annotations("cvat", src, synthetic)
+    (tmp_path / "notes").mkdir()
+    (tmp_path / "notes" / "todo.txt").write_text("mine")
+    with pytest.raises(DatasetError, match="exists and is not a dataset"):
+        import_annotations("cvat", src, tmp_path / "notes")
+    assert first_states(synthetic) == first_states(tiny_dataset)
+
+
+def test_states_skips_clusters_without_a_full_order(tiny_dataset, tmp_path):
+    src = tmp_path / "cvat" / "ann.xml"
+    export_annotations(tiny_dataset, "cvat", src)
+    out = tmp_path / "real"
+    assert import_annotations("cvat", src, out) == []
+    path = out / "c00001" / "annotations.json"
+    ann = json.loads(path.read_text())
+    ann["states"][0]["fruits"][0]["rank"] = None  # as an unranked import would leave it
+    path.write_text(json.dumps(ann))
+    assert build_states(out) == {"clusters_built": 5, "clusters_skipped": 1}
+    assert len(json.loads(path.read_text())["states"]) == 1
