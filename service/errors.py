@@ -1,4 +1,4 @@
-"""Domain errors, turned into HTTP answers only at the edge (service.app)."""
+"""Domain errors, turned into HTTP answers only at the edge (service.middleware)."""
 
 from __future__ import annotations
 

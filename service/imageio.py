@@ -293,15 +293,24 @@ def _cut_short(data: bytes, lay: Layout, img: np.ndarray, reduce: int) -> bool:
     return whole is None or probe is None or not np.array_equal(whole, probe)
 
 
+def full_view_scale(
+    boxes: np.ndarray, view_side: float, global_size: int, local_size: int, margin: float
+) -> float:
+    """The smallest scale of an image at which the global view (``view_side`` pixels) and
+    every fruit's crop still reach the model's input sizes: scaled down to it, nothing the
+    model sees is lost. The one rule for a reduced decode and a session's working image."""
+    crops = np.maximum(boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1]) * (1 + 2 * margin)
+    return max(global_size / max(view_side, 1.0), local_size / max(float(crops.min()), 1.0))
+
+
 def reduction(
     boxes: np.ndarray, region_side: float, global_size: int, local_size: int, margin: float
 ) -> int:
-    """The largest JPEG decode reduction (1, 2, 4, 8) that keeps every fruit crop and the
-    global view at or above the model's input size, so reduced decoding loses nothing."""
-    crop = float(np.min(np.maximum(boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1])))
-    crop *= 1 + 2 * margin
+    """The largest JPEG decode reduction (1, 2, 4, 8) at or above ``full_view_scale``, so
+    reduced decoding loses nothing."""
+    need = full_view_scale(boxes, region_side, global_size, local_size, margin)
     for factor in (8, 4, 2):
-        if crop / factor >= local_size and region_side / factor >= global_size:
+        if need * factor <= 1.0:
             return factor
     return 1
 

@@ -3,41 +3,27 @@
 ``multipart/form-data``: an ``image`` file, a ``fruits`` JSON field, optional ``cluster_box``
 JSON field (and, for harvest reports, ``fruit_id``, ``step``, ``outcome``).
 ``application/json``: the same fields, ``image`` as base64.
+
+This is where a request becomes the domain's types (``service.domain``), once; a box is
+validated here only (``service.schemas`` documents the same rules for OpenAPI).
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
 
 import numpy as np
 from starlette.datastructures import UploadFile
 from starlette.requests import Request
 
+from service.domain import MAX_ID_LENGTH, Cluster, Fruit, Limits, Report
 from service.errors import BadInput, TooLarge, UnsupportedMedia
 from service.imageio import decode_base64
 
-MAX_ID_LENGTH = 64
 MAX_STEP = 2**31 - 1  # far past any session's step limit; keeps messages and SQLite small
 
 
-@dataclass
-class Fruit:
-    id: str
-    box: np.ndarray  # [4] float64, clipped to the image once it is known
-    clipped: bool = False
-    named: bool = True  # False: the client sent no id, so it is the fruit's index
-
-
-@dataclass
-class ClusterInput:
-    image: bytes | None
-    fruits: list[Fruit] | None
-    cluster_box: np.ndarray | None
-    fields: dict  # the other fields, as sent
-
-
-def _box(value, field: str) -> np.ndarray:
+def parse_box(value, field: str) -> np.ndarray:
     if not isinstance(value, list | tuple) or len(value) != 4:
         raise BadInput(f"{field}: expected 4 numbers [x1, y1, x2, y2]")
     if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in value):
@@ -71,32 +57,12 @@ def parse_fruits(value, max_fruits: int, min_fruits: int = 1) -> list[Fruit]:
         if fid in seen:
             raise BadInput(f"fruits: duplicate id {fid!r}")
         seen.add(fid)
-        fruits.append(Fruit(fid, _box(item["box"], f"fruits[{i}].box"), named=named))
+        fruits.append(Fruit(fid, parse_box(item["box"], f"fruits[{i}].box"), named=named))
     return fruits
 
 
 def parse_cluster_box(value) -> np.ndarray | None:
-    return None if value is None else _box(value, "cluster_box")
-
-
-def _clip(box: np.ndarray, limit: np.ndarray, field: str) -> np.ndarray:
-    """The box clipped to the image; it must be at least a pixel wide and high, inside it."""
-    if box[2] - box[0] < 1 or box[3] - box[1] < 1:
-        raise BadInput(f"{field}: must be at least 1 pixel wide and high")
-    clipped = np.clip(box, 0, limit)
-    if clipped[2] - clipped[0] < 1 or clipped[3] - clipped[1] < 1:
-        raise BadInput(f"{field}: entirely outside the image")
-    return clipped
-
-
-def clip_to_image(fruits: list[Fruit], cluster_box, width: int, height: int):
-    """Clips boxes to the image in place; a box under a pixel, or outside, is an error."""
-    limit = np.array([width, height, width, height], np.float64)
-    for i, f in enumerate(fruits):
-        clipped = _clip(f.box, limit, f"fruits[{i}].box")
-        f.clipped = bool(np.any(clipped != f.box))
-        f.box = clipped
-    return None if cluster_box is None else _clip(cluster_box, limit, "cluster_box")
+    return None if value is None else parse_box(value, "cluster_box")
 
 
 # json.loads holds the GIL from start to end, in a worker thread too: a 23 MB list of 480,000
@@ -128,12 +94,13 @@ def _json_field(raw, field: str, max_fruits: int):
 
 async def read_cluster(
     request: Request,
-    max_fruits: int,
-    max_image_bytes: int,
+    limits: Limits,
+    max_json_bytes: int,
     fruits_required: bool = True,
     image_required: bool = True,
-    max_json_bytes: int = 1 << 62,
-) -> ClusterInput:
+) -> tuple[Cluster, dict]:
+    """The cluster a request sends, and its other fields as sent."""
+    max_fruits, max_image_bytes = limits.max_fruits, limits.max_image_bytes
     ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
     if ctype == "application/json":
         raw = await request.body()
@@ -176,11 +143,12 @@ async def read_cluster(
     # Optional fruits may be an empty list: a harvest's last photo shows none left.
     min_fruits = 1 if fruits_required else 0
     fruits = None if fruits_raw is None else parse_fruits(fruits_raw, max_fruits, min_fruits)
-    return ClusterInput(image_bytes, fruits, parse_cluster_box(box_raw), fields)
+    return Cluster(image_bytes, fruits, parse_cluster_box(box_raw)), fields
 
 
-def harvest_fields(fields: dict) -> tuple[str, int, str]:
-    """(fruit_id, step, outcome) of a harvest report."""
+def harvest_report(fields: dict, cluster: Cluster) -> Report:
+    """The harvest report of a request's fields; ``cluster`` is its photo if it has an
+    image (boxes only mean something with a new image)."""
     fid = fields.get("fruit_id")
     if not isinstance(fid, str) or not 1 <= len(fid) <= MAX_ID_LENGTH:
         raise BadInput(f"fruit_id: expected a string of 1 to {MAX_ID_LENGTH} characters")
@@ -196,4 +164,4 @@ def harvest_fields(fields: dict) -> tuple[str, int, str]:
     outcome = fields.get("outcome", "picked")
     if outcome not in ("picked", "failed"):
         raise BadInput("outcome: expected 'picked' or 'failed'")
-    return fid, step, outcome
+    return Report(fid, step, outcome, None if cluster.image is None else cluster)

@@ -1,11 +1,14 @@
 """Request and response models. Requests are validated by service.requests (two content
-types share one set of rules); these models document them and shape every answer."""
+types share one set of rules): the request models document those rules for OpenAPI. Every
+answer is built through a response model (service.api.answers)."""
 
 from __future__ import annotations
 
 from typing import Annotated, Literal
 
 from pydantic import BaseModel, Field
+
+from service.domain import MAX_ID_LENGTH
 
 Box = list[float]
 ImageFrame = Annotated[
@@ -20,7 +23,9 @@ ImageFrame = Annotated[
 
 
 class FruitIn(BaseModel):
-    id: str | None = Field(None, max_length=64, description="client's id; default: its index")
+    id: str | None = Field(
+        None, max_length=MAX_ID_LENGTH, description="client's id; default: its index"
+    )
     box: Box = Field(
         ...,
         min_length=4,
@@ -56,7 +61,7 @@ class RankJSON(BaseModel):
 class HarvestJSON(BaseModel):
     """JSON body of POST /sessions/{id}/harvest."""
 
-    fruit_id: str = Field(..., max_length=64)
+    fruit_id: str = Field(..., max_length=MAX_ID_LENGTH)
     step: int = Field(..., ge=0, description="the session step the robot acted on")
     outcome: Literal["picked", "failed"] = "picked"
     image: str | None = Field(None, description="new JPEG/PNG (base64) taken after the pick")

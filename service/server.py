@@ -8,7 +8,7 @@ keep-alive connections), nor the sockets it holds open. Per worker process, here
 - a request line and headers over ``max_header_bytes`` are answered 431, and closed;
 - a request not whole ``request_timeout_s`` after its first byte (after the connection's
   opening, for its first request) is answered 408 and closed: here while its headers come,
-  by ``service.app.BodyGuard`` (the deadline is stamped into the scope) while the
+  by ``service.middleware.BodyGuard`` (the deadline is stamped into the scope) while the
   application reads its body; one answered without reading its body is closed.
 """
 

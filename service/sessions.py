@@ -1,14 +1,10 @@
-"""Picking sessions: a SQLite store and the harvest-step logic.
+"""Picking sessions in SQLite: the store, and the one place a session is written as JSON and
+read back.
 
-A session holds one cluster: its fruit (boxes in the client's image), the working image
-(the part of the client's image the model looks at, scaled down to what the model needs,
-as PNG), the current order and the flat log of applied steps. Each harvest report names the
-``step`` it acted on:
-
-- ``step`` == the session's step: applied; the session moves to ``step + 1``.
-- ``step`` < the session's step: a retry. The same fruit and outcome get the answer first
-  given; anything else is 409.
-- ``step`` > the session's step: 409.
+A row holds one session: its step, its expiry, its state as a JSON document (the fruit with
+boxes in the client's image, the current order, the flat log of applied steps) and the
+working image (the part of the client's image the model looks at, scaled down to what the
+model needs, as PNG). The harvest logic is ``service.harvest``.
 
 Writes are optimistic: the row is updated only if its step is still the one read, so two
 workers (or a retry racing its original) can never apply a step twice.
@@ -16,9 +12,6 @@ workers (or a retry racing its original) can never apply a step twice.
 The answer of each step is written once, beside the session (table ``answers``), without the
 history it shows: a retry rebuilds it from the session's flat history, byte for byte, so a
 step costs the same to write at step 400 as at step 1.
-
-Failed picks: a fruit whose pick failed stays on the truss and moves behind every fruit that
-has failed fewer times; fruit with equal failure counts keep the model's order.
 """
 
 from __future__ import annotations
@@ -32,14 +25,13 @@ import struct
 import threading
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
 import numpy as np
 
+from service.domain import FruitState, HarvestState, RankedFruit, Session, Step, StepAnswer
 from service.errors import Conflict, NotFound, StoreFull, TooManySessions
-from service.imageio import IMAGE_FRAME
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS sessions (
@@ -68,15 +60,6 @@ CREATE INDEX IF NOT EXISTS sessions_idem ON sessions (client, idem_key);
 """
 
 IDEMPOTENCY_REUSED = "Idempotency-Key was already used with another body"
-
-
-@dataclass
-class Session:
-    id: str
-    step: int
-    expires: float
-    doc: dict  # fruits, remaining, harvested, history, scale, origin, size, cluster_box, model
-    image: bytes  # the working image (encode_image); empty once nothing remains
 
 
 class SessionStore:
@@ -175,9 +158,9 @@ class SessionStore:
 
     def insert(
         self,
-        doc: dict,
+        state: HarvestState,
         image: bytes,
-        answer_of: Callable[[Session], dict],
+        answer_of: Callable[[Session], StepAnswer],
         client: str,
         key: str | None = None,
         fingerprint: str | None = None,
@@ -200,13 +183,13 @@ class SessionStore:
                 earlier = None if key is None else self._find_key(client, key, fingerprint, now)
                 if earlier is None:
                     self._room(client, now)
-                    s = Session(sid, 0, now + self.ttl_s, doc, image)
+                    s = Session(sid, 0, now + self.ttl_s, state, image)
                     db.execute(
                         "INSERT INTO sessions VALUES (?, 0, ?, ?, ?, ?, ?, ?)",
-                        (sid, s.expires, json.dumps(doc), image, client, key, fingerprint),
+                        (sid, s.expires, dump_state(state), image, client, key, fingerprint),
                     )
                     db.execute(
-                        "INSERT INTO answers VALUES (?, 0, ?)", (sid, json.dumps(answer_of(s)))
+                        "INSERT INTO answers VALUES (?, 0, ?)", (sid, dump_answer(answer_of(s)))
                     )
                 db.execute("COMMIT")
             except BaseException:
@@ -225,18 +208,23 @@ class SessionStore:
             raise NotFound(f"session {sid} not found")
         if row[1] < time.time():
             raise NotFound(f"session {sid} expired")
-        return Session(sid, row[0], row[1], json.loads(row[2]), row[3])
+        return Session(sid, row[0], row[1], load_state(row[2]), row[3])
 
-    def answer(self, sid: str, step: int) -> dict | None:
+    def answer(self, sid: str, step: int) -> StepAnswer | None:
         """The answer given when the session reached ``step`` (0: its opening)."""
         with self._lock:
             row = self._db.execute(
                 "SELECT answer FROM answers WHERE id = ? AND step = ?", (sid, step)
             ).fetchone()
-        return None if row is None else json.loads(row[0])
+        return None if row is None else load_answer(row[0])
 
     def advance(
-        self, s: Session, doc: dict, image: bytes | None, expires: float, answer: dict
+        self,
+        s: Session,
+        state: HarvestState,
+        image: bytes | None,
+        expires: float,
+        answer: StepAnswer,
     ) -> bool:
         """Writes step ``s.step + 1`` and its answer if the row is still at ``s.step``;
         False if another request moved it first. ``image`` None keeps the stored one."""
@@ -247,12 +235,12 @@ class SessionStore:
                 cur = db.execute(
                     "UPDATE sessions SET step = ?, expires = ?, doc = ?, "
                     "image = COALESCE(?, image) WHERE id = ? AND step = ?",
-                    (s.step + 1, expires, json.dumps(doc), image, s.id, s.step),
+                    (s.step + 1, expires, dump_state(state), image, s.id, s.step),
                 )
                 if cur.rowcount == 1:
                     db.execute(
                         "INSERT INTO answers VALUES (?, ?, ?)",
-                        (s.id, s.step + 1, json.dumps(answer)),
+                        (s.id, s.step + 1, dump_answer(answer)),
                     )
                 db.execute("COMMIT")
             except BaseException:
@@ -261,7 +249,7 @@ class SessionStore:
         return cur.rowcount == 1
 
     def footprint(self, sid: str) -> dict[str, int]:
-        """Bytes the session's rows hold: its doc, its working image, its stored answers."""
+        """Bytes the session's rows hold: its state, its working image, its stored answers."""
         with self._lock:
             doc, image = self._db.execute(
                 "SELECT length(doc), length(image) FROM sessions WHERE id = ?", (sid,)
@@ -303,51 +291,11 @@ def fingerprint(image: bytes, fruits: list, cluster_box) -> str:
 # ------------------------------------------------------------------------- working image
 
 
-def crop_square(box, margin: float) -> tuple[float, float, float, float]:
-    """The square preprocess crops around ``box``: side ``max(w, h) * (1 + 2 * margin)``."""
-    x1, y1, x2, y2 = (float(v) for v in box)
-    half = max(x2 - x1, y2 - y1) * (1 + 2 * margin) / 2
-    cx, cy = (x1 + x2) / 2, (y1 + y2) / 2
-    return cx - half, cy - half, cx + half, cy + half
-
-
-def working_region(
-    boxes: np.ndarray, cluster_box, width: int, height: int, margin: float
-) -> tuple[int, int, int, int]:
-    """The pixels the model reads, (x0, y0, x1, y1): the whole image for a global view of
-    it; with a cluster box, its square and every fruit's crop square, in the image."""
-    if cluster_box is None:
-        return 0, 0, width, height
-    squares = np.array([crop_square(cluster_box, 0.0), *(crop_square(b, margin) for b in boxes)])
-    (x0, y0), (x1, y1) = squares[:, :2].min(0), squares[:, 2:].max(0)
-    # A pixel of slack for preprocess's rounding of crop corners, and an even origin: round()
-    # takes half pixels to even, so only an even shift leaves every crop where it was.
-    x0, y0 = (max(0, math.floor(v) - 1) for v in (x0, y0))
-    x1, y1 = min(width, math.ceil(x1) + 1), min(height, math.ceil(y1) + 1)
-    return x0 - x0 % 2, y0 - y0 % 2, x1, y1
-
-
-def working_scale(
-    global_side: float,
-    boxes: np.ndarray,
-    global_size: int,
-    local_size: int,
-    margin: float,
-    region_side: float,
-    max_side: int,
-) -> float:
-    """The downscale that still gives the model full-resolution global and local views
-    (1 at most), and keeps the working region's longest side within ``max_side``."""
-    crop_sides = np.maximum(boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1]) * (1 + 2 * margin)
-    need = max(global_size / max(global_side, 1.0), local_size / max(float(crop_sides.min()), 1.0))
-    return min(1.0, need, max_side / max(region_side, 1.0))
-
-
 _RAW = struct.Struct(">4sII")  # tag, height, width
 PNG_LEVEL = 1  # a 174x138 working image: 27 KB in 1.1 ms (level 6: 23 KB in 3.6 ms)
 
 
-def encode_image(image: np.ndarray) -> bytes:
+def encode_working_image(image: np.ndarray) -> bytes:
     """The working image as PNG: lossless, so each re-rank reads the very pixels of the last
     step on any worker, and a third of the raw size (README, Picking sessions)."""
     ok, data = cv2.imencode(".png", image, [cv2.IMWRITE_PNG_COMPRESSION, PNG_LEVEL])
@@ -356,7 +304,7 @@ def encode_image(image: np.ndarray) -> bytes:
     return data.tobytes()
 
 
-def decode_image(data: bytes) -> np.ndarray:
+def decode_working_image(data: bytes) -> np.ndarray:
     """A stored working image: PNG, or the raw BGR of a store written before PNG."""
     if data[:4] == b"BGR1":
         _, h, w = _RAW.unpack_from(data)
@@ -368,60 +316,75 @@ def decode_image(data: bytes) -> np.ndarray:
     return image
 
 
-# -------------------------------------------------------------------------------- answers
+# ------------------------------------------------------------------- the stored documents
+# The JSON a row holds, written and read only here. Key names and nesting are those of every
+# store so far: a store written by an earlier version opens and its sessions continue.
 
 
-def order_with_failures(scores: dict[str, float], failed: dict[str, int]) -> list[str]:
-    """Fruit ids first to last: fewer failed picks first, then higher score, then id."""
-    return sorted(scores, key=lambda k: (failed.get(k, 0), -scores[k], k))
-
-
-def answer_record(doc: dict, expires: float, timing: dict | None) -> dict:
-    """What an answer holds beyond the history: the fruit left, best first, and its times."""
-    fruits = []
-    for k, fid in enumerate(doc["remaining"]):
-        f = doc["fruits"][fid]
-        fruits.append(
-            {
-                "id": fid,
-                "box": [round(v, 2) for v in f["box"]],
-                "score": f["score"],
-                "rank": k + 1,
-                "clipped": f["clipped"],
-                "failed_picks": f["failed"],
-            }
-        )
-    return {"fruits": fruits, "expires_at": round(expires, 3), "timing_ms": timing}
-
-
-def answer(sid: str, step: int, record: dict, doc: dict) -> dict:
-    """The state answer at ``step``: ``record`` and the first ``step`` entries of the
-    session's history (which only grows, so any later doc rebuilds the same answer)."""
-    past = doc["history"][:step]
-    order = [f["id"] for f in record["fruits"]]
-    return {
-        "session_id": sid,
-        "step": step,
-        "order": order,
-        "next": order[0] if order else None,
-        "fruits": record["fruits"],
-        "remaining": len(order),
-        "harvested": [h["fruit_id"] for h in past if h["outcome"] == "picked"],
-        "history": [{k: h[k] for k in ("step", "fruit_id", "outcome")} for h in past],
-        "done": not order,
-        "expires_at": record["expires_at"],
-        "model": doc["model"],
-        "image_frame": IMAGE_FRAME,
-        "timing_ms": record["timing_ms"],
+def dump_state(state: HarvestState) -> str:
+    fruits = {
+        fid: {"box": f.box, "clipped": f.clipped, "failed": f.failed, "score": f.score}
+        for fid, f in state.fruits.items()
     }
+    history = []
+    for h in state.history:
+        entry = {"step": h.step, "fruit_id": h.fruit_id, "outcome": h.outcome}
+        if h.response is not None:
+            entry["response"] = h.response
+        history.append(entry)
+    doc = {
+        "scale": state.scale,
+        "origin": state.origin,
+        "size": state.size,
+        "cluster_box": state.cluster_box,
+        "fruits": fruits,
+        "remaining": state.remaining,
+        "harvested": state.harvested,
+        "history": history,
+        "model": state.model,
+    }
+    return json.dumps(doc)
 
 
-def check_retry(history: list[dict], step: int, fruit_id: str, outcome: str) -> dict | None:
-    """Conflict if a retried step names another fruit or outcome; the answer a store written
-    before the ``answers`` table kept in the history entry, if any."""
-    entry = history[step]
-    if entry["fruit_id"] != fruit_id or entry["outcome"] != outcome:
-        raise Conflict(
-            f"step {step} was already applied to fruit {entry['fruit_id']!r} ({entry['outcome']})"
-        )
-    return entry.get("response")
+def load_state(text: str) -> HarvestState:
+    doc = json.loads(text)
+    return HarvestState(
+        fruits={
+            fid: FruitState(f["box"], f["clipped"], f["failed"], f["score"])
+            for fid, f in doc["fruits"].items()
+        },
+        remaining=doc["remaining"],
+        harvested=doc["harvested"],
+        history=[
+            Step(h["step"], h["fruit_id"], h["outcome"], h.get("response")) for h in doc["history"]
+        ],
+        scale=doc["scale"],
+        origin=doc.get("origin", [0.0, 0.0]),  # none in older stores: the whole image
+        size=doc["size"],
+        cluster_box=doc["cluster_box"],
+        model=doc["model"],
+    )
+
+
+def dump_answer(a: StepAnswer) -> str:
+    fruits = [
+        {
+            "id": f.id,
+            "box": f.box,
+            "score": f.score,
+            "rank": f.rank,
+            "clipped": f.clipped,
+            "failed_picks": f.failed_picks,
+        }
+        for f in a.fruits
+    ]
+    return json.dumps({"fruits": fruits, "expires_at": a.expires_at, "timing_ms": a.timing})
+
+
+def load_answer(text: str) -> StepAnswer:
+    doc = json.loads(text)
+    fruits = [
+        RankedFruit(f["id"], f["box"], f["score"], f["rank"], f["clipped"], f["failed_picks"])
+        for f in doc["fruits"]
+    ]
+    return StepAnswer(fruits, doc["expires_at"], doc["timing_ms"])

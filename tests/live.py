@@ -1,6 +1,7 @@
-"""Helpers for tests against the real server: `python -m service` on a free loopback port, its
-memory as Linux reports it, raw HTTP over a socket, and a /healthz poller in a process of its
-own (so the test's own work cannot delay what it measures)."""
+"""The tests' one helper module: settings for an app in the test process, and for tests
+against the real server `python -m service` on a free loopback port, its memory as Linux
+reports it, raw HTTP over a socket, and a /healthz poller in a process of its own (so the
+test's own work cannot delay what it measures)."""
 
 from __future__ import annotations
 
@@ -15,7 +16,17 @@ from pathlib import Path
 
 import httpx
 
+from service.config import Settings
+
 ROOT = Path(__file__).resolve().parent.parent
+WEIGHTS = ROOT / "weights"
+
+
+def make_settings(**kw) -> Settings:
+    """Settings of the shipped weights, sessions in memory; ``kw`` overrides any."""
+    kw.setdefault("backend", "onnxruntime")  # the fp32 reference the scores are checked against
+    kw.setdefault("session_db", ":memory:")
+    return Settings(model_path=WEIGHTS / "glseqnet.onnx", **kw)
 
 
 def free_port() -> int:

@@ -16,8 +16,8 @@ from fastapi.testclient import TestClient
 from export.evaluate import score_encoded
 from export.synth import SynthParams, generate
 from service.app import create_app
-from service.config import Settings
 from service.ranker import Ranker
+from tests.live import make_settings
 
 WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
 
@@ -38,11 +38,6 @@ def clusters(tmp_path_factory):
             }
         )
     return out
-
-
-def make_settings(**kw) -> Settings:
-    kw.setdefault("backend", "onnxruntime")  # the fp32 reference the scores are checked against
-    return Settings(model_path=WEIGHTS / "glseqnet.onnx", session_db=":memory:", **kw)
 
 
 @pytest.fixture(scope="module")

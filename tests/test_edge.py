@@ -12,7 +12,8 @@ from fastapi.testclient import TestClient
 
 from service.__main__ import main
 from service.app import create_app
-from service.config import Settings, get_settings
+from service.config import get_settings
+from tests.live import make_settings
 
 WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
 KEY = "k" * 32
@@ -22,12 +23,6 @@ START = {  # the first bytes of a body, after which a space is still valid
     JSON: b'{"fruits": ',
     MULTIPART: b'--x\r\nContent-Disposition: form-data; name="fruits"\r\n\r\n',
 }
-
-
-def make_settings(**kw) -> Settings:
-    return Settings(
-        model_path=WEIGHTS / "glseqnet.onnx", session_db=":memory:", backend="onnxruntime", **kw
-    )
 
 
 @pytest.fixture(scope="module")

@@ -20,19 +20,14 @@ from fastapi.testclient import TestClient
 
 from export.synth import SynthParams, generate
 from service.app import create_app
-from service.config import Settings
 from service.imageio import decode_image
 from service.preprocess import crop_global
+from tests.live import make_settings
 
 ROOT = Path(__file__).resolve().parent.parent
 WEIGHTS = ROOT / "weights"
 CORRUPT = "image is corrupt or truncated"
 TALL_RSS_CEILING_MB = 300  # one request with the 512 x 32768 black PNG (3.1 GB before)
-
-
-def make_settings(**kw) -> Settings:
-    kw.setdefault("backend", "onnxruntime")
-    return Settings(model_path=WEIGHTS / "glseqnet.onnx", session_db=":memory:", **kw)
 
 
 @pytest.fixture(scope="module")

@@ -20,11 +20,13 @@ import pytest
 from fastapi.testclient import TestClient
 
 from export.synth import SynthParams, generate
+from service.api.answers import session_response
 from service.app import create_app
 from service.client import Client
-from service.config import Settings
+from service.domain import Report
 from service.imageio import PNG_MAGIC
-from service.sessions import decode_image
+from service.sessions import decode_working_image
+from tests.live import make_settings
 
 WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
 
@@ -40,12 +42,6 @@ def clusters(tmp_path_factory):
         fruits = [{"id": f["id"], "box": f["box"]} for f in st["fruits"]]
         out.append({"jpeg": jpeg, "fruits": fruits})
     return out
-
-
-def make_settings(**kw) -> Settings:
-    kw.setdefault("backend", "onnxruntime")
-    kw.setdefault("session_db", ":memory:")
-    return Settings(model_path=WEIGHTS / "glseqnet.onnx", **kw)
 
 
 @pytest.fixture(scope="module")
@@ -94,11 +90,11 @@ def test_huge_image_with_tiny_box_stores_a_small_png(client):
     sid, first = r.json()["session_id"], r.json()["next"]
     s = store_of(client).get(sid)
     assert s.image.startswith(PNG_MAGIC)
-    assert decode_image(s.image).shape == (1024, 1024, 3)  # GLSEQ_SESSION_IMAGE_MAX_SIDE
+    assert decode_working_image(s.image).shape == (1024, 1024, 3)  # GLSEQ_SESSION_IMAGE_MAX_SIDE
     assert store_of(client).footprint(sid)["image"] < 100_000
     r = harvest(client, sid, first, 0)  # painted out of the capped image and re-ranked
     assert r.status_code == 200 and r.json()["remaining"] == 1
-    assert decode_image(store_of(client).get(sid).image).shape == (1024, 1024, 3)
+    assert decode_working_image(store_of(client).get(sid).image).shape == (1024, 1024, 3)
 
 
 def framed(image: np.ndarray, fruits: list[dict]):
@@ -115,11 +111,12 @@ def framed(image: np.ndarray, fruits: list[dict]):
 def stored_scores(c, sid: str) -> dict[str, float]:
     """The model's scores on a session's stored working image, for its stored boxes."""
     s = store_of(c).get(sid)
-    shift = np.array(s.doc["origin"] * 2)
-    boxes = np.array([s.doc["fruits"][k]["box"] for k in s.doc["remaining"]]) - shift
-    cb = (np.array(s.doc["cluster_box"]) - shift) * s.doc["scale"]
-    scores = c.app.state.picker.ranker.score(decode_image(s.image), boxes * s.doc["scale"], cb)
-    return dict(zip(s.doc["remaining"], scores.tolist(), strict=True))
+    st = s.state
+    shift = np.array(st.origin * 2)
+    boxes = np.array([st.fruits[k].box for k in st.remaining]) - shift
+    cb = (np.array(st.cluster_box) - shift) * st.scale
+    scores = c.app.state.picker.ranker.score(decode_working_image(s.image), boxes * st.scale, cb)
+    return dict(zip(st.remaining, scores.tolist(), strict=True))
 
 
 def test_working_image_of_a_camera_frame_is_its_cluster_region(client, clusters):
@@ -132,8 +129,8 @@ def test_working_image_of_a_camera_frame_is_its_cluster_region(client, clusters)
     frame, moved, cb = framed(small, fruits)
     st = open_json(client, png(frame), moved, cluster_box=cb).json()
     s = store_of(client).get(st["session_id"])
-    assert s.doc["scale"] == 1.0  # crops under 56 px: nothing to scale down
-    work = decode_image(s.image)
+    assert s.state.scale == 1.0  # crops under 56 px: nothing to scale down
+    work = decode_working_image(s.image)
     assert work.shape[0] * work.shape[1] < frame.shape[0] * frame.shape[1] / 4
     # The same pixels; the boxes, shifted to the region's origin, round differently in float32
     # when the model reads them as fractions of its view.
@@ -143,8 +140,8 @@ def test_working_image_of_a_camera_frame_is_its_cluster_region(client, clusters)
     frame, moved, cb = framed(image, c["fruits"])  # fruit of 100 px and more: scaled down
     st = open_json(client, png(frame), moved, cluster_box=cb).json()
     s = store_of(client).get(st["session_id"])
-    side = max(image.shape[:2]) * s.doc["scale"]
-    assert s.doc["scale"] < 1 and max(decode_image(s.image).shape[:2]) <= side + 4
+    side = max(image.shape[:2]) * s.state.scale
+    assert s.state.scale < 1 and max(decode_working_image(s.image).shape[:2]) <= side + 4
 
 
 # --------------------------------------------------------------- item 3: history, step cap
@@ -428,9 +425,8 @@ def test_racing_reports_of_one_step_apply_it_once_with_one_answer(client, cluste
 
     def report():
         try:
-            answers.append(
-                json.dumps(picker.harvest(sid, nxt, 0, "picked", None, time.perf_counter()))
-            )
+            view = picker.harvest(sid, Report(nxt, 0, "picked"), time.perf_counter())
+            answers.append(session_response(view).body.decode())
         except Exception as exc:  # collected and asserted below
             errors.append(repr(exc))
 

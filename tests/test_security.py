@@ -5,7 +5,7 @@ from __future__ import annotations
 from fastapi.testclient import TestClient
 
 from service.app import create_app
-from tests.test_api import make_settings
+from tests.live import make_settings
 
 KEY = "k" * 32
 

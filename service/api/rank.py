@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import json
 import time
 from typing import Annotated, Literal
 
 from fastapi import APIRouter, Query, Request, Response
 from starlette.concurrency import run_in_threadpool
 
+from service.api.answers import json_answer, rank_answer, server_timing
 from service.api.openapi import RANK_BODY
 from service.deps import MetricsDep, PickerDep, SettingsDep
 from service.render import ranking_png
@@ -29,19 +29,6 @@ ERRORS = {
 }
 
 
-def server_timing(timing: dict) -> str:
-    return ", ".join(f"{k};dur={v:.3f}" for k, v in timing.items())
-
-
-def json_answer(payload: dict, status: int = 200, timing: dict | None = None) -> Response:
-    """The answer, serialized once. ``payload`` is built to the route's response model (the
-    OpenAPI schema, which the schemathesis test holds every answer to); re-validating it
-    through FastAPI cost about 0.3 ms a request."""
-    headers = {"Server-Timing": server_timing(timing)} if timing else None
-    body = json.dumps(payload, separators=(",", ":"), allow_nan=False).encode()
-    return Response(body, status_code=status, media_type="application/json", headers=headers)
-
-
 @router.post(
     "/rank",
     response_model=RankResponse,
@@ -60,18 +47,12 @@ async def rank(
 ):
     """Rank the fruit of one cluster: the first in `order` is the one to pick now."""
     t0 = time.perf_counter()
-    cluster = await read_cluster(
-        request,
-        settings.max_fruits,
-        settings.max_image_bytes,
-        max_json_bytes=settings.max_json_bytes,
-    )
+    cluster, _ = await read_cluster(request, picker.limits, settings.max_json_bytes)
     ranked = await run_in_threadpool(picker.rank, cluster, t0)
-    out = picker.rank_response(ranked, picker.ranker.info)
-    metrics.observe_timing(out["timing_ms"])
-    metrics.fruits.observe(len(out["fruits"]))
-    timing = server_timing(out["timing_ms"])
+    metrics.observe_timing(ranked.timing)
+    metrics.fruits.observe(len(ranked.fruits))
     if render == "png":
-        png = await run_in_threadpool(ranking_png, ranked.image, out["fruits"], ranked.scale)
-        return Response(png, media_type="image/png", headers={"Server-Timing": timing})
-    return json_answer(out, timing=out["timing_ms"])
+        png = await run_in_threadpool(ranking_png, ranked.image, ranked.ranked(), ranked.scale)
+        headers = {"Server-Timing": server_timing(ranked.timing)}
+        return Response(png, media_type="image/png", headers=headers)
+    return json_answer(rank_answer(ranked, picker.ranker.info), timing=ranked.timing)

@@ -6,14 +6,14 @@ import time
 from typing import Annotated
 
 from fastapi import APIRouter, Header, Request, Response
-from fastapi.responses import JSONResponse
 from starlette.concurrency import run_in_threadpool
 
+from service.api.answers import session_response
 from service.api.openapi import HARVEST_BODY, RANK_BODY
-from service.api.rank import json_answer
 from service.deps import MetricsDep, PickerDep, SettingsDep
-from service.errors import BadInput, StoreFull
-from service.requests import harvest_fields, read_cluster
+from service.domain import SessionView
+from service.errors import BadInput
+from service.requests import harvest_report, read_cluster
 from service.schemas import Problem, SessionState
 
 router = APIRouter(prefix="/sessions", tags=["sessions"])
@@ -29,10 +29,9 @@ NOT_FOUND = {404: {"model": Problem}}
 INPUT_ERRORS = {413: {"model": Problem}, 415: {"model": Problem}, 422: {"model": Problem}}
 
 
-def _timed(state: dict, metrics, status: int = 200) -> Response:
-    if state.get("timing_ms"):
-        metrics.observe_timing(state["timing_ms"])
-    return json_answer(state, status, state.get("timing_ms"))
+def _timed(view: SessionView, metrics, status: int = 200) -> Response:
+    metrics.observe_timing(view.timing)
+    return session_response(view, status)
 
 
 def client_of(request: Request) -> str:
@@ -72,19 +71,11 @@ async def open_session(
     """Open a picking session for one cluster (same input as /rank), at step 0."""
     t0 = time.perf_counter()
     key = idempotency_key(key)
-    cluster = await read_cluster(
-        request,
-        settings.max_fruits,
-        settings.max_image_bytes,
-        max_json_bytes=settings.max_json_bytes,
-    )
-    try:
-        state, created = await run_in_threadpool(picker.open, cluster, t0, client_of(request), key)
-    except StoreFull as exc:  # 503 or 429, with the seconds until a session expires
-        headers = {"Retry-After": str(exc.retry_after)}
-        return JSONResponse({"detail": exc.detail}, exc.status, headers=headers)
+    cluster, _ = await read_cluster(request, picker.limits, settings.max_json_bytes)
+    # A full store is 503 or 429, with the seconds until a session expires (service.middleware).
+    view, created = await run_in_threadpool(picker.open, cluster, t0, client_of(request), key)
     metrics.sessions.set(picker.store.count_live())
-    response = _timed(state, metrics, 201)
+    response = _timed(view, metrics, 201)
     if not created:
         response.headers["Idempotent-Replayed"] = "true"
     return response
@@ -96,9 +87,9 @@ async def open_session(
     response_model_exclude_unset=True,
     responses=NOT_FOUND,
 )
-async def get_session(session_id: str, picker: PickerDep) -> dict:
+async def get_session(session_id: str, picker: PickerDep) -> Response:
     """The session's current state."""
-    return await run_in_threadpool(picker.get, session_id)
+    return session_response(await run_in_threadpool(picker.get, session_id))
 
 
 @router.delete("/{session_id}", status_code=204, responses=NOT_FOUND)
@@ -125,18 +116,13 @@ async def harvest(
 ) -> Response:
     """Report a pick (or a failed pick) for `step`, optionally with a new image; re-rank."""
     t0 = time.perf_counter()
-    cluster = await read_cluster(
+    cluster, fields = await read_cluster(
         request,
-        settings.max_fruits,
-        settings.max_image_bytes,
+        picker.limits,
+        settings.max_json_bytes,
         fruits_required=False,
         image_required=False,
-        max_json_bytes=settings.max_json_bytes,
     )
-    fruit_id, step, outcome = harvest_fields(cluster.fields)
-    if cluster.image is None and cluster.fruits is not None:
-        cluster.fruits = None  # boxes only mean something with a new image
-    state = await run_in_threadpool(
-        picker.harvest, session_id, fruit_id, step, outcome, cluster, t0
-    )
-    return _timed(state, metrics)
+    report = harvest_report(fields, cluster)
+    view = await run_in_threadpool(picker.harvest, session_id, report, t0)
+    return _timed(view, metrics)

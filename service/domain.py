@@ -1,0 +1,214 @@
+"""What the service reasons about, as plain types: a cluster a client sent, a ranking of its
+fruit, a picking session and one harvest report. No HTTP and no storage format here: the
+routes (service.api, service.requests) turn requests into these types and answers out of
+them; the store (service.sessions) reads and writes them."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from service.errors import BadInput
+
+MAX_ID_LENGTH = 64  # characters of a fruit id
+Timing = dict[str, float]  # milliseconds per stage, in the order Server-Timing lists them
+
+
+@dataclass(frozen=True)
+class Limits:
+    """What one request may hold, and how far a session may go."""
+
+    max_fruits: int  # fruit boxes per request
+    max_image_bytes: int
+    max_image_pixels: int
+    steps_per_fruit: int  # harvest reports a session takes, per fruit it opened with
+    image_max_side: int  # longest side of a session's working image, pixels
+    max_image_aspect: float = 8.0  # longest image side over its shortest
+
+
+# ------------------------------------------------------------------------------ a request
+
+
+@dataclass
+class Fruit:
+    """A fruit as the client sent it."""
+
+    id: str
+    box: np.ndarray  # [4] float64, client pixels; clipped to the image once it is known
+    clipped: bool = False
+    named: bool = True  # False: the client sent no id, so it is the fruit's index
+
+
+@dataclass
+class Cluster:
+    """One photo of a cluster and its fruit; a harvest report may carry one without fruit."""
+
+    image: bytes | None
+    fruits: list[Fruit] | None
+    cluster_box: np.ndarray | None  # the cluster's region of a camera frame, client pixels
+
+
+@dataclass(frozen=True)
+class Report:
+    """A harvest report: what the robot did at ``step``, and maybe a photo taken after it."""
+
+    fruit_id: str
+    step: int
+    outcome: str  # "picked" or "failed"
+    photo: Cluster | None = None  # with an image; its fruits, if any, are the new boxes
+
+
+def _clip(box: np.ndarray, limit: np.ndarray, field: str) -> np.ndarray:
+    """The box clipped to the image; it must be at least a pixel wide and high, inside it."""
+    if box[2] - box[0] < 1 or box[3] - box[1] < 1:
+        raise BadInput(f"{field}: must be at least 1 pixel wide and high")
+    clipped = np.clip(box, 0, limit)
+    if clipped[2] - clipped[0] < 1 or clipped[3] - clipped[1] < 1:
+        raise BadInput(f"{field}: entirely outside the image")
+    return clipped
+
+
+def clip_to_image(fruits: list[Fruit], cluster_box, width: int, height: int):
+    """Clips boxes to the image in place; a box under a pixel, or outside, is an error."""
+    limit = np.array([width, height, width, height], np.float64)
+    for i, f in enumerate(fruits):
+        clipped = _clip(f.box, limit, f"fruits[{i}].box")
+        f.clipped = bool(np.any(clipped != f.box))
+        f.box = clipped
+    return None if cluster_box is None else _clip(cluster_box, limit, "cluster_box")
+
+
+# -------------------------------------------------------------------------------- ranking
+
+
+def order_with_failures(scores: dict[str, float], failed: dict[str, int]) -> list[str]:
+    """Fruit ids first to last: fewer failed picks first, then higher score, then id."""
+    return sorted(scores, key=lambda k: (failed.get(k, 0), -scores[k], k))
+
+
+@dataclass(frozen=True)
+class RankedFruit:
+    """A fruit as an answer shows it."""
+
+    id: str
+    box: list[float]  # client pixels, rounded to 0.01
+    score: float
+    rank: int  # 1: pick it first
+    clipped: bool
+    failed_picks: int | None = None  # sessions only: picks of it that failed
+
+
+@dataclass
+class Ranking:
+    """The model's scores for the fruit of one image."""
+
+    fruits: list[Fruit]  # boxes in the client's pixels
+    scores: dict[str, float]
+    timing: Timing
+    image: np.ndarray  # as decoded, maybe at reduced scale
+    scale: float  # decoded pixels per client pixel
+    cluster_box: np.ndarray | None  # client pixels
+
+    def ranked(self) -> list[RankedFruit]:
+        """Every fruit, best first."""
+        by_id = {f.id: f for f in self.fruits}
+        out = []
+        for k, fid in enumerate(order_with_failures(self.scores, {})):
+            f = by_id[fid]
+            box = [round(float(v), 2) for v in f.box]
+            out.append(RankedFruit(fid, box, self.scores[fid], k + 1, f.clipped))
+        return out
+
+
+# ------------------------------------------------------------------------------- sessions
+
+
+@dataclass
+class FruitState:
+    """A fruit of a session: where it is, how often its pick failed, its latest score."""
+
+    box: list[float]  # client pixels
+    clipped: bool
+    failed: int
+    score: float
+
+
+@dataclass(frozen=True)
+class Step:
+    """An applied harvest report."""
+
+    step: int
+    fruit_id: str
+    outcome: str
+    response: dict | None = None  # the whole answer, kept by stores older than answers
+
+
+@dataclass
+class HarvestState:
+    """Where the harvest of one cluster stands, and how the working image maps to the
+    client's pixels (working pixel = (client - origin) * scale)."""
+
+    fruits: dict[str, FruitState]  # every fruit the session opened with
+    remaining: list[str]  # fruit still on the truss, best first
+    harvested: list[str]  # fruit picked, in order
+    history: list[Step]
+    scale: float
+    origin: list[float]  # the working image's top-left, client pixels
+    size: list[int]  # (width, height) of the client's latest image
+    cluster_box: list[float] | None  # client pixels
+    model: dict  # name, version, backend that ranked it
+
+    def ranked(self) -> list[RankedFruit]:
+        """The fruit still on the truss, best first."""
+        out = []
+        for k, fid in enumerate(self.remaining):
+            f = self.fruits[fid]
+            out.append(
+                RankedFruit(fid, [round(v, 2) for v in f.box], f.score, k + 1, f.clipped, f.failed)
+            )
+        return out
+
+
+@dataclass
+class Session:
+    id: str
+    step: int  # harvest reports applied
+    expires: float  # unix time
+    state: HarvestState
+    image: bytes  # the working image (sessions.encode_working_image); empty once none remain
+
+
+@dataclass(frozen=True)
+class StepAnswer:
+    """What the answer of a step holds beyond the history: written once, when the step is
+    applied, so a retry gets the same answer."""
+
+    fruits: list[RankedFruit]  # still on the truss, best first
+    expires_at: float
+    timing: Timing | None
+
+
+@dataclass(frozen=True)
+class SessionView:
+    """A session as answered at ``step``: the answer of that step and the history up to it
+    (the history only grows, so any later state rebuilds the same view)."""
+
+    session_id: str
+    step: int
+    answer: StepAnswer | None  # None only with ``kept``
+    history: list[Step]  # the first ``step`` entries
+    model: dict
+    kept: dict | None = None  # the whole answer, as a store older than answers kept it
+
+    @property
+    def order(self) -> list[str]:
+        return [] if self.answer is None else [f.id for f in self.answer.fruits]
+
+    @property
+    def timing(self) -> Timing | None:
+        return self.kept.get("timing_ms") if self.answer is None else self.answer.timing
+
+    @property
+    def harvested(self) -> list[str]:
+        return [h.fruit_id for h in self.history if h.outcome == "picked"]

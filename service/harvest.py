@@ -1,0 +1,231 @@
+"""The harvest state machine: a session's first state, and ``apply_step``, where one harvest
+report moves a session to its next state.
+
+A report names the ``step`` it acted on; ``apply_step`` takes the one at the session's step
+(a retry, at an earlier step, is answered by ``service.picking`` from the stored answer):
+
+- ``picked``: the fruit leaves the truss; without a new photo it is painted out of the
+  working image and the rest are scored again on it.
+- ``failed``: the fruit stays and moves behind every fruit that failed fewer times; fruit
+  with equal failure counts keep the model's order.
+- a new photo: its fruit (by id, every one still on the truss) are scored on it, and it
+  becomes the working image.
+
+Nothing here writes: the caller stores the state it returns."""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import replace
+from typing import NamedTuple
+
+import cv2
+import numpy as np
+
+from service.domain import (
+    Cluster,
+    Fruit,
+    FruitState,
+    HarvestState,
+    Limits,
+    Ranking,
+    Report,
+    Session,
+    Step,
+    Timing,
+    order_with_failures,
+)
+from service.errors import BadInput, Conflict
+from service.imageio import check_image, full_view_scale
+from service.inpaint import remove_fruit
+from service.ranking import decode, ms_since, score
+from service.sessions import decode_working_image, encode_working_image
+
+NO_TIMING = {"decode": 0.0, "preprocess": 0.0, "inference": 0.0, "total": 0.0}
+
+
+class StepResult(NamedTuple):
+    state: HarvestState
+    image: bytes | None  # the new working image; None keeps the stored one
+    timing: Timing
+
+
+# ------------------------------------------------------------------------- working image
+
+
+def crop_square(box, margin: float) -> tuple[float, float, float, float]:
+    """The square preprocess crops around ``box``: side ``max(w, h) * (1 + 2 * margin)``."""
+    x1, y1, x2, y2 = (float(v) for v in box)
+    half = max(x2 - x1, y2 - y1) * (1 + 2 * margin) / 2
+    cx, cy = (x1 + x2) / 2, (y1 + y2) / 2
+    return cx - half, cy - half, cx + half, cy + half
+
+
+def working_region(
+    boxes: np.ndarray, cluster_box, width: int, height: int, margin: float
+) -> tuple[int, int, int, int]:
+    """The pixels the model reads, (x0, y0, x1, y1): the whole image for a global view of
+    it; with a cluster box, its square and every fruit's crop square, in the image."""
+    if cluster_box is None:
+        return 0, 0, width, height
+    squares = np.array([crop_square(cluster_box, 0.0), *(crop_square(b, margin) for b in boxes)])
+    (x0, y0), (x1, y1) = squares[:, :2].min(0), squares[:, 2:].max(0)
+    # A pixel of slack for preprocess's rounding of crop corners, and an even origin: round()
+    # takes half pixels to even, so only an even shift leaves every crop where it was.
+    x0, y0 = (max(0, math.floor(v) - 1) for v in (x0, y0))
+    x1, y1 = min(width, math.ceil(x1) + 1), min(height, math.ceil(y1) + 1)
+    return x0 - x0 % 2, y0 - y0 % 2, x1, y1
+
+
+def working_image(cfg, r: Ranking, max_side: int) -> tuple[np.ndarray, float, list[float]]:
+    """(working image, its pixels per client pixel, its top-left in client pixels): the
+    part of the decoded image the model reads, scaled down to what the model needs and to
+    ``max_side`` at most. ``cfg``: the model's preprocessing."""
+    h, w = r.image.shape[:2]
+    boxes = np.stack([f.box for f in r.fruits]) * r.scale
+    cb = None if r.cluster_box is None else np.asarray(r.cluster_box) * r.scale
+    x0, y0, x1, y1 = working_region(boxes, cb, w, h, cfg.box_margin)
+    side = max(w, h) if cb is None else float(max(cb[2] - cb[0], cb[3] - cb[1]))
+    need = full_view_scale(boxes, side, cfg.global_size, cfg.local_size, cfg.box_margin)
+    s = min(1.0, need, max_side / max(x1 - x0, y1 - y0, 1))
+    work = r.image[y0:y1, x0:x1]
+    if s < 1.0:
+        size = (max(1, round((x1 - x0) * s)), max(1, round((y1 - y0) * s)))
+        work = cv2.resize(work, size, interpolation=cv2.INTER_AREA)
+    return np.ascontiguousarray(work), r.scale * s, [x0 / r.scale, y0 / r.scale]
+
+
+# ----------------------------------------------------------------------------- the states
+
+
+def first_state(ranker, r: Ranking, limits: Limits) -> tuple[HarvestState, bytes]:
+    """A new session's state and working image, from the ranking of its first photo."""
+    work, scale, origin = working_image(ranker.cfg, r, limits.image_max_side)
+    state = HarvestState(
+        fruits={f.id: FruitState(f.box.tolist(), f.clipped, 0, r.scores[f.id]) for f in r.fruits},
+        remaining=order_with_failures(r.scores, {}),
+        harvested=[],
+        history=[],
+        scale=scale,
+        origin=origin,
+        size=[round(r.image.shape[1] / r.scale), round(r.image.shape[0] / r.scale)],
+        cluster_box=None if r.cluster_box is None else r.cluster_box.tolist(),
+        model=ranker.info,
+    )
+    return state, encode_working_image(work)
+
+
+def check_report(s: Session, report: Report, limits: Limits) -> None:
+    """Conflict or BadInput unless ``report`` can be applied to ``s`` now."""
+    if report.step > s.step:
+        raise Conflict(f"step {report.step} is ahead of the session, which is at step {s.step}")
+    if not s.state.remaining:
+        raise Conflict("nothing left to harvest")
+    limit = limits.steps_per_fruit * len(s.state.fruits)
+    if s.step >= limit:
+        raise Conflict(f"session reached its limit of {limit} steps")
+    if report.fruit_id not in s.state.remaining:
+        raise BadInput(f"fruit_id: {report.fruit_id!r} is not on the cluster")
+
+
+def check_retry(s: Session, report: Report) -> Step:
+    """The applied step a retry names; Conflict if it names another fruit or outcome."""
+    entry = s.state.history[report.step]
+    if (entry.fruit_id, entry.outcome) != (report.fruit_id, report.outcome):
+        raise Conflict(
+            f"step {report.step} was already applied to fruit {entry.fruit_id!r} ({entry.outcome})"
+        )
+    return entry
+
+
+def apply_step(ranker, limits: Limits, s: Session, report: Report, t_start: float) -> StepResult:
+    """Session ``s`` after ``report`` (at ``s.step``): the new state, working image, timing."""
+    check_report(s, report, limits)
+    old = s.state
+    fruits = {k: replace(v) for k, v in old.fruits.items()}
+    state = replace(old, fruits=fruits)
+    fid, picked = report.fruit_id, report.outcome == "picked"
+    remaining = [f for f in old.remaining if not picked or f != fid]
+    if not picked:
+        fruits[fid].failed += 1
+    timing, image = dict(NO_TIMING), None  # a failed pick leaves the stored image as it is
+    photo = report.photo
+    if photo is not None and photo.fruits is not None:
+        check_frame(old, report, remaining, photo.fruits)
+    if not remaining:
+        image = b""  # nothing is ranked again; a last photo is checked, not kept
+        if photo is not None:
+            check_image(photo.image, limits.max_image_bytes, limits.max_image_pixels)
+    elif photo is not None:
+        remaining, image, timing = rerank_new_image(
+            ranker, limits, state, remaining, photo, t_start
+        )
+    elif picked:
+        image, timing = _paint_out(ranker, state, s.image, fid, remaining, t_start)
+    failed = {k: fruits[k].failed for k in remaining}
+    state.remaining = order_with_failures({k: fruits[k].score for k in remaining}, failed)
+    if picked:
+        state.harvested = [*old.harvested, fid]
+    state.history = [*old.history, Step(s.step, fid, report.outcome)]
+    timing["total"] = ms_since(t_start)
+    return StepResult(state, image, timing)
+
+
+def _paint_out(
+    ranker, state: HarvestState, stored: bytes, fid: str, remaining: list[str], t_start: float
+) -> tuple[bytes, Timing]:
+    """The picked fruit painted out of the working image, and the rest scored on it."""
+    t0 = time.perf_counter()
+    scale, origin, fruits = state.scale, state.origin, state.fruits
+    box = (np.array(fruits[fid].box) - [*origin, *origin]) * scale
+    work = remove_fruit(decode_working_image(stored), box)
+    image = encode_working_image(work)
+    inpaint_ms = ms_since(t0)
+    live = [Fruit(k, np.array(fruits[k].box)) for k in remaining]
+    cb = None if state.cluster_box is None else np.array(state.cluster_box)
+    r = score(ranker, work, scale, live, cb, 0.0, t_start, origin)
+    for k, sc in r.scores.items():
+        fruits[k].score = sc
+    return image, {"inpaint": inpaint_ms, **r.timing}
+
+
+def check_frame(old: HarvestState, report: Report, remaining: list[str], frame: list[Fruit]):
+    """A new image's fruits name, by id, exactly the fruit still on the truss."""
+    for i, f in enumerate(frame):
+        if not f.named:
+            raise BadInput(f"fruits[{i}].id: required with a new image")
+        if f.id not in old.fruits or f.id in old.harvested:
+            raise BadInput(f"fruits[{i}].id: {f.id!r} is not on the cluster")
+        if f.id == report.fruit_id and report.outcome == "picked":
+            raise BadInput(f"fruits[{i}].id: {f.id!r} was just picked")
+    seen = {f.id for f in frame}
+    missing = [fid for fid in remaining if fid not in seen]
+    if missing:
+        raise BadInput(f"fruits: missing from the new image: {', '.join(map(repr, missing))}")
+
+
+def rerank_new_image(
+    ranker, limits: Limits, state: HarvestState, remaining: list[str], photo: Cluster, t_start
+) -> tuple[list[str], bytes, Timing]:
+    """Scores the fruit on a new photo, which becomes the working image (``state`` is
+    updated in place): (fruit on it, working image, timing)."""
+    fruits = state.fruits
+    if photo.fruits is not None:
+        live = photo.fruits
+    else:
+        live = [Fruit(k, np.array(fruits[k].box)) for k in remaining]
+    cb = photo.cluster_box
+    if cb is None and state.cluster_box is not None:
+        cb = np.array(state.cluster_box)
+    d = decode(ranker, limits, photo.image, live, cb)
+    if photo.fruits is None and list(d.size) != state.size:
+        raise BadInput("fruits: required when the new image has another size")
+    r = score(ranker, d.image, d.scale, live, d.cluster_box, d.ms, t_start)
+    for f in live:
+        fs = fruits[f.id]
+        fs.box, fs.clipped, fs.score = f.box.tolist(), f.clipped, r.scores[f.id]
+    state.size = list(d.size)
+    state.cluster_box = None if d.cluster_box is None else [float(v) for v in d.cluster_box]
+    work, state.scale, state.origin = working_image(ranker.cfg, r, limits.image_max_side)
+    return [f.id for f in live], encode_working_image(work), r.timing

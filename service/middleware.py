@@ -1,0 +1,237 @@
+"""The edge of the application, as ASGI middleware: metrics and the last word on errors
+(Observe), the API key (ApiKey), and bounded, timely request bodies (BodyGuard); and the
+exception handlers that turn domain errors into answers."""
+
+from __future__ import annotations
+
+import asyncio
+import hmac
+import logging
+import re
+import time
+from dataclasses import dataclass
+from typing import ClassVar
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+
+from service.errors import ServiceError, SlowBody, TooLarge
+from service.metrics import Metrics
+from service.server import request_start
+
+log = logging.getLogger("service")
+
+
+def _route_paths(app: FastAPI) -> list[str | None]:
+    try:  # FastAPI 0.16x keeps an included router as one lazy entry of app.routes
+        from fastapi.routing import iter_route_contexts
+    except ImportError:
+        return [getattr(r, "path", None) for r in app.routes]
+    return [rc.path for rc in iter_route_contexts(app.routes)]
+
+
+class RouteLabels:
+    """Metric label of a request path: the template of the route it names (``/sessions/{id}``
+    rather than a session id), or ``other``, so a scanner cannot grow the label set. The
+    routes are read from the app once, when it is built."""
+
+    OTHER = "other"
+
+    def __init__(self, app: FastAPI):
+        self.fixed: set[str] = set()
+        self.templates: dict[str, re.Pattern] = {}  # label: the paths it stands for
+        for path in _route_paths(app):
+            if path is None:
+                continue
+            parts = re.split(r"\{[^}]*\}", path)
+            if len(parts) == 1:
+                self.fixed.add(path)
+                continue
+            # Any path parameter shows as {id}, as the labels always have.
+            pattern = re.compile("^" + "[^/]+".join(map(re.escape, parts)) + "$")
+            self.templates["{id}".join(parts)] = pattern
+
+    def __call__(self, path: str) -> str:
+        if path in self.fixed:
+            return path
+        for label, pattern in self.templates.items():
+            if pattern.match(path):
+                return label
+        return self.OTHER
+
+
+class Observe:
+    """Counts and times every answer by route and status, and tags it with the worker.
+
+    The edge of the application: an unexpected error is logged once and answered 500 with
+    ``Connection: close`` (what the connection holds after it is unknown); a client that went
+    away before its answer counts as status 499, never as an error of ours."""
+
+    def __init__(self, app, metrics: Metrics, worker: str, label_of: RouteLabels):
+        self.app = app
+        self.metrics = metrics
+        self.label_of = label_of
+        self.worker = worker.encode()  # tells the worker processes apart, reveals nothing
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        t0 = time.perf_counter()
+        status, gone = None, False
+
+        async def watched_receive():
+            nonlocal gone
+            message = await receive()
+            if message["type"] == "http.disconnect" and status is None:
+                gone = True
+            return message
+
+        async def tagged_send(message):
+            nonlocal status
+            if message["type"] == "http.response.start":
+                status = message["status"]
+                message["headers"] = [*message.get("headers", []), (b"x-worker", self.worker)]
+            await send(message)
+
+        try:
+            await self.app(scope, watched_receive, tagged_send)
+        except Exception:
+            if status is not None:
+                raise  # the answer has begun: uvicorn closes the connection
+            if not gone:
+                log.exception("unexpected error on %s", scope["path"])
+                answer = JSONResponse(
+                    {"detail": "internal error"}, 500, headers={"Connection": "close"}
+                )
+                await answer(scope, receive, tagged_send)
+        finally:
+            label = self.label_of(scope["path"])
+            code = "499" if gone else str(status or 500)
+            self.metrics.requests.labels(label, scope["method"], code).inc()
+            self.metrics.latency.labels(label).observe(time.perf_counter() - t0)
+            if not gone and (status or 500) >= 400:
+                self.metrics.errors.labels(label, code).inc()
+
+
+class ApiKey:
+    """With a key configured, every route but /healthz and /readyz needs it (compared in
+    constant time). Both reveal nothing, and probes (a Docker HEALTHCHECK, a load balancer)
+    seldom carry secrets."""
+
+    OPEN: ClassVar[set[str]] = {"/healthz", "/readyz"}
+
+    def __init__(self, app, key_of):
+        self.app = app
+        self.key_of = key_of
+
+    async def __call__(self, scope, receive, send):
+        key = self.key_of() if scope["type"] == "http" else None
+        if key is None or scope["path"] in self.OPEN:
+            return await self.app(scope, receive, send)
+        headers = dict(scope.get("headers") or [])
+        given = headers.get(b"x-api-key", b"")
+        auth = headers.get(b"authorization", b"")
+        if auth[:7].lower() == b"bearer ":
+            given = auth[7:].strip()
+        if not hmac.compare_digest(given, key.encode()):
+            response = JSONResponse(
+                {"detail": "missing or invalid API key"},
+                401,
+                headers={"WWW-Authenticate": "Bearer"},
+            )
+            return await response(scope, receive, send)
+        return await self.app(scope, receive, send)
+
+
+@dataclass(frozen=True)
+class BodyLimits:
+    max_bytes: int  # the whole body
+    chunk_timeout_s: float  # the longest wait for its next chunk
+    request_timeout_s: float  # the whole request, from its first byte
+
+
+class BodyGuard:
+    """Refuses a body over the byte limit before it is read whole (413), one whose next chunk
+    is slow to come, and one not complete by the request's deadline (408; see
+    service.server): a slow client cannot hold a worker, nor a socket for long.
+
+    Its refusal is the answer whatever the route made of it (a multipart parser that reports
+    any failure as an invalid form, say), and closes the connection: the rest of the body
+    is not read."""
+
+    def __init__(self, app, limits_of):
+        self.app = app
+        self.limits_of = limits_of  # () -> BodyLimits
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        limits = self.limits_of()
+        too_big = TooLarge(f"request body exceeds {limits.max_bytes} bytes")
+        declared = dict(scope.get("headers") or []).get(b"content-length")
+        if declared is not None and declared.isdigit() and int(declared) > limits.max_bytes:
+            return await refusal(too_big)(scope, receive, send)
+        deadline = (request_start(scope) or time.monotonic()) + limits.request_timeout_s
+        seen, done = 0, False
+        refused: ServiceError | None = None
+        answered = False
+
+        async def guarded_receive():
+            nonlocal seen, done, refused
+            if done:
+                return await receive()
+            if refused is not None:
+                raise refused
+            left = deadline - time.monotonic()
+            wait = min(limits.chunk_timeout_s, left)
+            try:
+                message = await asyncio.wait_for(receive(), max(wait, 0))
+            except TimeoutError:
+                late = f"request not received within {limits.request_timeout_s:g} s"
+                slow = f"request body not received within {limits.chunk_timeout_s:g} s"
+                refused = SlowBody(late if wait == left else slow)
+                raise refused from None
+            if message["type"] == "http.request":
+                seen += len(message.get("body", b""))
+                done = not message.get("more_body", False)
+                if seen > limits.max_bytes:
+                    refused = too_big
+                    raise refused
+            return message
+
+        async def guarded_send(message):
+            nonlocal answered
+            if refused is None:
+                return await send(message)
+            if message["type"] == "http.response.start" and not answered:
+                answered = True
+                await refusal(refused)(scope, receive, send)
+
+        try:
+            await self.app(scope, guarded_receive, guarded_send)
+        except Exception:
+            if refused is None or answered:
+                raise
+            answered = True
+            await refusal(refused)(scope, receive, send)
+
+
+def refusal(exc: ServiceError) -> JSONResponse:
+    return JSONResponse({"detail": exc.detail}, exc.status, headers={"Connection": "close"})
+
+
+def install_error_handlers(app: FastAPI) -> None:
+    """Domain errors and request-validation errors as ``{"detail": ...}`` answers."""
+
+    @app.exception_handler(ServiceError)
+    async def service_error(request: Request, exc: ServiceError):
+        retry = getattr(exc, "retry_after", None)  # a full store says when to come back
+        headers = None if retry is None else {"Retry-After": str(retry)}
+        return JSONResponse({"detail": exc.detail}, exc.status, headers=headers)
+
+    @app.exception_handler(RequestValidationError)
+    async def validation_error(request: Request, exc: RequestValidationError):
+        err = exc.errors()[0] if exc.errors() else {"loc": ["body"], "msg": "invalid"}
+        field = ".".join(str(p) for p in err.get("loc", ()) if p not in ("body", "path"))
+        return JSONResponse({"detail": f"{field or 'body'}: {err.get('msg', 'invalid')}"}, 422)

@@ -1,0 +1,67 @@
+"""Ranking one cluster image: decode it (checked, maybe reduced) and score its fruit.
+
+``ranker`` is a ``service.ranker.Ranker`` or anything with its ``load_cluster``,
+``timed_score`` and ``cfg``: the core's tests pass a small fake."""
+
+from __future__ import annotations
+
+import time
+from typing import NamedTuple
+
+import numpy as np
+
+from service.domain import Cluster, Fruit, Limits, Ranking
+from service.imageio import check_aspect
+
+
+def ms_since(t0: float) -> float:
+    return round((time.perf_counter() - t0) * 1e3, 3)
+
+
+class Decoded(NamedTuple):
+    image: np.ndarray  # BGR, maybe at reduced scale
+    scale: float  # decoded pixels per client pixel
+    cluster_box: np.ndarray | None  # clipped to the image, client pixels
+    size: tuple[int, int]  # (width, height) of the image as sent
+    ms: float
+
+
+def decode(ranker, limits: Limits, data: bytes, fruits: list[Fruit], cluster_box) -> Decoded:
+    """The image, checked against ``limits``; fruit boxes are clipped to it in place."""
+    t0 = time.perf_counter()
+    check_aspect(data, limits.max_image_aspect)
+    image, scale, cb, size = ranker.load_cluster(
+        data, fruits, cluster_box, limits.max_image_bytes, limits.max_image_pixels
+    )
+    return Decoded(image, scale, cb, size, ms_since(t0))
+
+
+def score(
+    ranker,
+    image: np.ndarray,
+    scale: float,
+    fruits: list[Fruit],
+    cluster_box,
+    decode_ms: float,
+    t_start: float,
+    origin=(0.0, 0.0),
+) -> Ranking:
+    """Scores for boxes in client pixels; ``image`` pixel = (client - origin) * scale."""
+    shift = np.array([*origin, *origin], np.float64)
+    boxes = (np.stack([f.box for f in fruits]) - shift) * scale
+    cb = None if cluster_box is None else (np.asarray(cluster_box) - shift) * scale
+    scores, pre_ms, inf_ms = ranker.timed_score(image, boxes, cb)
+    timing = {
+        "decode": decode_ms,
+        "preprocess": round(pre_ms, 3),
+        "inference": round(inf_ms, 3),
+        "total": ms_since(t_start),
+    }
+    by_id = {f.id: float(s) for f, s in zip(fruits, scores, strict=True)}
+    return Ranking(fruits, by_id, timing, image, scale, cluster_box)
+
+
+def rank(ranker, limits: Limits, cluster: Cluster, t_start: float) -> Ranking:
+    """What POST /rank answers: the cluster's fruit scored, on the image as decoded."""
+    d = decode(ranker, limits, cluster.image, cluster.fruits, cluster.cluster_box)
+    return score(ranker, d.image, d.scale, cluster.fruits, d.cluster_box, d.ms, t_start)
