@@ -242,3 +242,24 @@ def test_states_skips_clusters_without_a_full_order(tiny_dataset, tmp_path):
     path.write_text(json.dumps(ann))
     assert build_states(out) == {"clusters_built": 5, "clusters_skipped": 1}
     assert len(json.loads(path.read_text())["states"]) == 1
+
+
+def test_yolo_import_reads_what_supervision_writes(tmp_path):
+    sv = pytest.importorskip("supervision")
+    image = str(tmp_path / "row3.jpg")
+    cv2.imwrite(image, np.zeros((100, 200, 3), np.uint8))
+    det = sv.Detections(
+        xyxy=np.array([[10, 20, 40, 60.5], [50, 10, 90, 45]]), class_id=np.array([1, 0])
+    )
+    yolo = tmp_path / "yolo"
+    sv.DetectionDataset(["leaf", "ripe"], [image], {image: det}).as_yolo(
+        images_directory_path=str(yolo / "train/images"),  # Roboflow's layout
+        annotations_directory_path=str(yolo / "train/labels"),
+        data_yaml_path=str(yolo / "data.yaml"),
+    )
+    (tmp_path / "order.json").write_text(json.dumps({"row3.jpg": [0]}))
+    out = tmp_path / "out"
+    assert (
+        import_annotations("yolo", yolo, out, category="ripe", order=tmp_path / "order.json") == []
+    )
+    assert first_states(out) == {"c00000": [("0", [10.0, 20.0, 40.0, 60.5], 1)]}
