@@ -198,6 +198,8 @@ def _wanted(classes: Iterable[int | str] | None, names: Mapping[int, str]) -> se
     wanted = set()
     for c in [classes] if isinstance(classes, str | int) else classes:
         if isinstance(c, str):
+            if not by_name:
+                raise ValueError(f"class {c!r} given by name, but no class names are known")
             if c not in by_name:
                 raise ValueError(f"class {c!r} is not among the detector's {sorted(by_name)}")
             wanted.add(by_name[c])
@@ -210,6 +212,8 @@ def _fruits(xyxy, class_ids, track_ids, names, classes) -> list[dict]:
     """The request's fruits: id = the track id when tracking is on, else the detection's
     index in the detector's output (so a pick maps back to that detection)."""
     boxes, cls, tracks = _rows(xyxy) or [], _rows(class_ids), _rows(track_ids)
+    if not boxes:  # an empty frame: supervision then knows no class names to check against
+        return []
     wanted = _wanted(classes, names)
     if wanted is not None and cls is None:
         raise ValueError("classes given, but the detections carry no class ids")

@@ -57,7 +57,11 @@ def test_supervision_detections_without_a_tracker_give_their_indices():
     )
     fruits = fruits_from_supervision(det, classes="ripe")
     assert [f["id"] for f in fruits] == ["0", "2", "3", "4"]
-    assert fruits_from_supervision(det[np.array([], int)]) == []
+    assert fruits_from_supervision(det[np.array([], int)], classes="ripe") == []
+    unnamed = sv.Detections(xyxy=BOXES, class_id=CLASSES)
+    with pytest.raises(ValueError, match="'ripe' given by name, but no class names are known"):
+        fruits_from_supervision(unnamed, classes="ripe")
+    assert len(fruits_from_supervision(unnamed, classes="ripe", names=NAMES)) == 4
     with pytest.raises(ValueError, match="'stem' is not among"):
         fruits_from_supervision(det, classes=["stem"])
 
