@@ -13,6 +13,7 @@ from fastapi.testclient import TestClient
 from service.__main__ import main
 from service.app import create_app
 from service.config import get_settings
+from service.middleware import RouteLabels
 from tests.live import make_settings
 
 WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
@@ -95,6 +96,35 @@ def test_unexpected_error_is_500_and_closes_the_connection(client):
     assert (r.status_code, r.json()) == (500, {"detail": "internal error"})
     assert r.headers["connection"] == "close"
     assert counted(client, "other") == {"500": 1.0}
+
+
+def test_metric_routes_are_the_apps_and_unknown_paths_fold_into_one(client):
+    """A scanner's paths and random session ids add no label values."""
+    before = counted(client, "other").get("404", 0), counted(client, "/sessions/{id}").get("404", 0)
+    for k in range(20):
+        assert client.get(f"/scan/{k}/wp-login.php").status_code == 404
+        assert client.get(f"/sessions/no-{k}").status_code == 404
+    assert counted(client, "other")["404"] - before[0] == 20
+    assert counted(client, "/sessions/{id}")["404"] - before[1] == 20
+    labels = {
+        line.split('route="')[1].split('"')[0]
+        for line in client.get("/metrics").text.splitlines()
+        if line.startswith("glseq_requests_total{")
+    }
+    routes = {"/rank", "/sessions", "/sessions/{id}", "/sessions/{id}/harvest", "/healthz"}
+    routes |= {"/readyz", "/metrics", "/model", "/docs", "/docs/oauth2-redirect", "/redoc"}
+    assert labels <= routes | {"/openapi.json", "other"}
+
+
+def test_route_labels_are_read_from_the_routes():
+    label = RouteLabels(create_app(make_settings()))
+    assert [label(p) for p in ("/rank", "/sessions", "/sessions/x", "/sessions/x/harvest")] == [
+        "/rank",
+        "/sessions",
+        "/sessions/{id}",
+        "/sessions/{id}/harvest",
+    ]
+    assert {label(p) for p in ("/sessions/x/y", "/rank/", "/", "/metrics.php")} == {"other"}
 
 
 def test_client_gone_mid_body_counts_as_499_not_500(client):

@@ -1,0 +1,169 @@
+"""The core without a server: ranking and the harvest state machine (service.ranking,
+service.harvest, service.picking) over a fake ranker that scores the leftmost fruit best."""
+
+from __future__ import annotations
+
+import time
+from types import SimpleNamespace
+
+import cv2
+import numpy as np
+import pytest
+
+from service.domain import Cluster, Fruit, Limits, Report, clip_to_image
+from service.errors import BadInput, Conflict
+from service.imageio import check_image, decode_checked
+from service.picking import Picker
+from service.ranking import rank
+from service.sessions import SessionStore
+
+
+def refused(error, call) -> str:
+    """The detail of the ``error`` that ``call()`` raises."""
+    with pytest.raises(error) as err:
+        call()
+    return err.value.detail
+
+
+class FakeRanker:
+    """What the core needs of service.ranker.Ranker: no model, the leftmost box scores best."""
+
+    cfg = SimpleNamespace(global_size=112, local_size=56, box_margin=0.1)
+
+    def __init__(self):
+        self.info = {"name": "fake", "version": "0", "backend": "none"}
+
+    def load_cluster(self, data, fruits, cluster_box, max_bytes, max_pixels):
+        kind, w, h = check_image(data, max_bytes, max_pixels)
+        cb = clip_to_image(fruits, cluster_box, w, h)
+        return decode_checked(data, kind, w, h), 1.0, cb, (w, h)
+
+    def timed_score(self, image, boxes, cluster_box=None):
+        return 1.0 - np.asarray(boxes)[:, 0] / 1000.0, 0.1, 0.2
+
+
+LIMITS = Limits(
+    max_fruits=8,
+    max_image_bytes=1 << 20,
+    max_image_pixels=1 << 20,
+    steps_per_fruit=2,
+    image_max_side=256,
+)
+BOXES = {"a": [10, 10, 40, 40], "b": [60, 10, 90, 40], "c": [110, 10, 140, 40]}
+
+
+def photo(fruits=BOXES) -> Cluster:
+    image = cv2.imencode(".png", np.full((120, 160, 3), 90, np.uint8))[1].tobytes()
+    boxes = None if fruits is None else [Fruit(k, np.array(b, float)) for k, b in fruits.items()]
+    return Cluster(image, boxes, None)
+
+
+@pytest.fixture
+def picker():
+    store = SessionStore(":memory:", ttl_s=60, max_sessions=10)
+    yield Picker(FakeRanker(), store, LIMITS)
+    store.close()
+
+
+def opened(picker) -> str:
+    view, created = picker.open(photo(), time.perf_counter(), "client")
+    assert created and view.step == 0
+    return view.session_id
+
+
+def test_rank_orders_by_score_with_timing():
+    r = rank(FakeRanker(), LIMITS, photo(), time.perf_counter())
+    ranked = r.ranked()
+    assert [(f.id, f.rank) for f in ranked] == [("a", 1), ("b", 2), ("c", 3)]
+    assert ranked[0].box == [10.0, 10.0, 40.0, 40.0] and not ranked[0].clipped
+    assert set(r.timing) == {"decode", "preprocess", "inference", "total"}
+
+
+def test_rank_clips_boxes_to_the_image():
+    r = rank(FakeRanker(), LIMITS, photo({"a": [150, 100, 200, 150]}), time.perf_counter())
+    assert r.ranked()[0].box == [150.0, 100.0, 160.0, 120.0] and r.ranked()[0].clipped
+
+
+def test_pick_removes_the_fruit_and_reranks(picker):
+    sid = opened(picker)
+    view = picker.harvest(sid, Report("a", 0, "picked"), time.perf_counter())
+    assert (view.step, view.order, view.harvested) == (1, ["b", "c"], ["a"])
+    assert "inpaint" in view.timing
+    assert picker.get(sid).order == ["b", "c"]
+
+
+def test_failed_pick_moves_the_fruit_behind(picker):
+    sid = opened(picker)
+    view = picker.harvest(sid, Report("a", 0, "failed"), time.perf_counter())
+    assert view.order == ["b", "c", "a"] and view.harvested == []
+    assert [f.failed_picks for f in view.answer.fruits] == [0, 0, 1]
+
+
+def test_retry_of_a_step_gets_the_same_answer(picker):
+    sid = opened(picker)
+    first = picker.harvest(sid, Report("a", 0, "picked"), time.perf_counter())
+    picker.harvest(sid, Report("b", 1, "picked"), time.perf_counter())
+    again = picker.harvest(sid, Report("a", 0, "picked"), time.perf_counter())
+    assert again == first
+
+
+def test_conflicting_retry_and_a_step_ahead_are_conflicts(picker):
+    sid = opened(picker)
+    picker.harvest(sid, Report("a", 0, "picked"), time.perf_counter())
+    assert (
+        refused(
+            Conflict, lambda: picker.harvest(sid, Report("b", 0, "picked"), time.perf_counter())
+        )
+        == "step 0 was already applied to fruit 'a' (picked)"
+    )
+    assert (
+        refused(
+            Conflict, lambda: picker.harvest(sid, Report("b", 5, "picked"), time.perf_counter())
+        )
+        == "step 5 is ahead of the session, which is at step 1"
+    )
+    assert (
+        refused(
+            BadInput, lambda: picker.harvest(sid, Report("a", 1, "picked"), time.perf_counter())
+        )
+        == "fruit_id: 'a' is not on the cluster"
+    )
+
+
+def test_steps_past_the_cap_are_409(picker):
+    sid = opened(picker)
+    for step in range(6):  # 2 steps per fruit, 3 fruit
+        picker.harvest(sid, Report("a", step, "failed"), time.perf_counter())
+    with pytest.raises(Conflict) as err:
+        picker.harvest(sid, Report("a", 6, "failed"), time.perf_counter())
+    assert (err.value.status, err.value.detail) == (409, "session reached its limit of 6 steps")
+    assert picker.get(sid).step == 6
+
+
+def test_last_pick_ends_the_session(picker):
+    sid = opened(picker)
+    for step, fid in enumerate(["a", "b", "c"]):
+        view = picker.harvest(sid, Report(fid, step, "picked"), time.perf_counter())
+    assert (view.order, view.harvested) == ([], ["a", "b", "c"])
+    assert picker.store.footprint(sid)["image"] == 0  # nothing is ranked again
+    assert (
+        refused(
+            Conflict, lambda: picker.harvest(sid, Report("a", 3, "picked"), time.perf_counter())
+        )
+        == "nothing left to harvest"
+    )
+
+
+def test_new_photo_must_name_every_fruit_left(picker):
+    sid = opened(picker)
+    frame = photo({"c": BOXES["c"]})
+    assert (
+        refused(
+            BadInput,
+            lambda: picker.harvest(sid, Report("a", 0, "picked", frame), time.perf_counter()),
+        )
+        == "fruits: missing from the new image: 'b'"
+    )
+    moved = {"b": [120, 60, 150, 90], "c": [20, 60, 50, 90]}  # c now leftmost
+    view = picker.harvest(sid, Report("a", 0, "picked", photo(moved)), time.perf_counter())
+    assert view.order == ["c", "b"] and view.answer.fruits[0].box == [20.0, 60.0, 50.0, 90.0]

@@ -1,0 +1,132 @@
+"""The session store without a server: a typed session written and read back as the same
+documents every store so far holds, idempotency keys, optimistic steps, capacity."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from service.domain import FruitState, HarvestState, RankedFruit, Session, Step, StepAnswer
+from service.errors import Conflict, NotFound, StoreFull, TooManySessions
+from service.sessions import (
+    IDEMPOTENCY_REUSED,
+    SessionStore,
+    dump_answer,
+    dump_state,
+    load_answer,
+    load_state,
+)
+
+
+def state(**kw) -> HarvestState:
+    base = dict(
+        fruits={
+            "a": FruitState([1.0, 2.0, 30.0, 40.0], False, 1, 0.75),
+            "b": FruitState([50.0, 2.0, 80.0, 40.0], True, 0, 0.5),
+        },
+        remaining=["b", "a"],
+        harvested=[],
+        history=[Step(0, "a", "failed")],
+        scale=0.5,
+        origin=[0.0, 2.0],
+        size=[100, 60],
+        cluster_box=None,
+        model={"name": "glseqnet", "version": "1", "backend": "onnxruntime"},
+    )
+    return HarvestState(**{**base, **kw})
+
+
+def answer(s: HarvestState, expires: float = 123.456) -> StepAnswer:
+    return StepAnswer(s.ranked(), expires, {"decode": 0.0, "total": 1.5})
+
+
+def first_answer(s: Session) -> StepAnswer:
+    """What the store asks for as it writes a new session."""
+    return answer(s.state, round(s.expires, 3))
+
+
+@pytest.fixture
+def store():
+    s = SessionStore(":memory:", ttl_s=60, max_sessions=3, max_per_client=2)
+    yield s
+    s.close()
+
+
+def test_state_round_trips_through_its_document():
+    st = state(history=[Step(0, "a", "failed", {"kept": "as answered then"})])
+    assert load_state(dump_state(st)) == st
+    doc = json.loads(dump_state(st))
+    assert list(doc) == [
+        *("scale", "origin", "size", "cluster_box", "fruits", "remaining", "harvested"),
+        *("history", "model"),
+    ]
+    assert doc["fruits"]["a"] == {
+        "box": [1.0, 2.0, 30.0, 40.0],
+        "clipped": False,
+        "failed": 1,
+        "score": 0.75,
+    }
+    assert doc["history"] == [
+        {"step": 0, "fruit_id": "a", "outcome": "failed", "response": {"kept": "as answered then"}}
+    ]
+
+
+def test_document_without_origin_reads_as_a_whole_image():
+    doc = json.loads(dump_state(state()))
+    del doc["origin"]
+    assert load_state(json.dumps(doc)).origin == [0.0, 0.0]
+
+
+def test_answer_round_trips():
+    a = answer(state())
+    assert load_answer(dump_answer(a)) == a
+    assert a.fruits[0] == RankedFruit("b", [50.0, 2.0, 80.0, 40.0], 0.5, 1, True, 0)
+
+
+def test_insert_get_advance(store):
+    st = state()
+    s, created = store.insert(st, b"png", first_answer, "c1")
+    assert created and store.get(s.id).state == st and store.get(s.id).image == b"png"
+    assert store.answer(s.id, 0) == first_answer(s)
+    after = state(remaining=["b"], harvested=["a"], history=[*st.history, Step(1, "a", "picked")])
+    assert store.advance(store.get(s.id), after, None, 9e12, answer(after))
+    got = store.get(s.id)
+    assert (got.step, got.state, got.image) == (1, after, b"png")  # None keeps the image
+
+
+def test_a_step_is_written_once(store):
+    s, _ = store.insert(state(), b"", first_answer, "c1")
+    read = store.get(s.id)
+    assert store.advance(read, state(), b"x", 9e12, answer(state()))
+    assert not store.advance(read, state(), b"y", 9e12, answer(state()))  # moved on: refused
+    assert store.get(s.id).image == b"x"
+
+
+def test_idempotency_key_finds_its_session_or_refuses_another_body(store):
+    s, created = store.insert(state(), b"", first_answer, "c1", "key-1", "fp-1")
+    again, created_again = store.insert(state(), b"", first_answer, "c1", "key-1", "fp-1")
+    assert created and not created_again and again.id == s.id
+    assert store.find_key("c1", "key-1", "fp-1") == s.id
+    assert store.find_key("c2", "key-1", "fp-1") is None  # keys are per client
+    with pytest.raises(Conflict, match=f"^{IDEMPOTENCY_REUSED}$"):
+        store.find_key("c1", "key-1", "fp-2")
+
+
+def test_capacity_per_client_and_in_all(store):
+    for _ in range(2):
+        store.insert(state(), b"", first_answer, "c1")
+    with pytest.raises(TooManySessions) as err:
+        store.insert(state(), b"", first_answer, "c1")
+    assert err.value.status == 429 and 1 <= err.value.retry_after <= 60
+    store.insert(state(), b"", first_answer, "c2")
+    with pytest.raises(StoreFull) as err:
+        store.check_room("c3")
+    assert err.value.status == 503 and store.count_live() == 3
+
+
+def test_deleted_session_is_not_found(store):
+    s, _ = store.insert(state(), b"", first_answer, "c1")
+    store.delete(s.id)
+    with pytest.raises(NotFound, match=f"^session {s.id} not found$"):
+        store.get(s.id)
