@@ -39,7 +39,8 @@ from service.domain import (
 from service.errors import BadInput, Conflict
 from service.imageio import check_image, full_view_scale
 from service.inpaint import remove_fruit
-from service.ranking import decode, ms_since, score
+from service.preprocess import PreprocessConfig
+from service.ranking import Scorer, decode, ms_since, score
 from service.sessions import decode_working_image, encode_working_image
 
 NO_TIMING = {"decode": 0.0, "preprocess": 0.0, "inference": 0.0, "total": 0.0}
@@ -78,10 +79,12 @@ def working_region(
     return x0 - x0 % 2, y0 - y0 % 2, x1, y1
 
 
-def working_image(cfg, r: Ranking, max_side: int) -> tuple[np.ndarray, float, list[float]]:
+def working_image(
+    cfg: PreprocessConfig, r: Ranking, max_side: int
+) -> tuple[np.ndarray, float, list[float]]:
     """(working image, its pixels per client pixel, its top-left in client pixels): the
     part of the decoded image the model reads, scaled down to what the model needs and to
-    ``max_side`` at most. ``cfg``: the model's preprocessing."""
+    ``max_side`` at most."""
     h, w = r.image.shape[:2]
     boxes = np.stack([f.box for f in r.fruits]) * r.scale
     cb = None if r.cluster_box is None else np.asarray(r.cluster_box) * r.scale
@@ -99,7 +102,7 @@ def working_image(cfg, r: Ranking, max_side: int) -> tuple[np.ndarray, float, li
 # ----------------------------------------------------------------------------- the states
 
 
-def first_state(ranker, r: Ranking, limits: Limits) -> tuple[HarvestState, bytes]:
+def first_state(ranker: Scorer, r: Ranking, limits: Limits) -> tuple[HarvestState, bytes]:
     """A new session's state and working image, from the ranking of its first photo."""
     work, scale, origin = working_image(ranker.cfg, r, limits.image_max_side)
     state = HarvestState(
@@ -139,7 +142,9 @@ def check_retry(s: Session, report: Report) -> Step:
     return entry
 
 
-def apply_step(ranker, limits: Limits, s: Session, report: Report, t_start: float) -> StepResult:
+def apply_step(
+    ranker: Scorer, limits: Limits, s: Session, report: Report, t_start: float
+) -> StepResult:
     """Session ``s`` after ``report`` (at ``s.step``): the new state, working image, timing."""
     check_report(s, report, limits)
     old = s.state
@@ -173,7 +178,12 @@ def apply_step(ranker, limits: Limits, s: Session, report: Report, t_start: floa
 
 
 def _paint_out(
-    ranker, state: HarvestState, stored: bytes, fid: str, remaining: list[str], t_start: float
+    ranker: Scorer,
+    state: HarvestState,
+    stored: bytes,
+    fid: str,
+    remaining: list[str],
+    t_start: float,
 ) -> tuple[bytes, Timing]:
     """The picked fruit painted out of the working image, and the rest scored on it."""
     t0 = time.perf_counter()
@@ -206,7 +216,12 @@ def check_frame(old: HarvestState, report: Report, remaining: list[str], frame: 
 
 
 def rerank_new_image(
-    ranker, limits: Limits, state: HarvestState, remaining: list[str], photo: Cluster, t_start
+    ranker: Scorer,
+    limits: Limits,
+    state: HarvestState,
+    remaining: list[str],
+    photo: Cluster,
+    t_start,
 ) -> tuple[list[str], bytes, Timing]:
     """Scores the fruit on a new photo, which becomes the working image (``state`` is
     updated in place): (fruit on it, working image, timing)."""

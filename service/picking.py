@@ -5,18 +5,22 @@ harvest (with its retries), close it. The routes call these; the harvest step it
 from __future__ import annotations
 
 import time
+from typing import TYPE_CHECKING
 
 from service.domain import Cluster, Limits, Ranking, Report, Session, SessionView, StepAnswer
 from service.harvest import apply_step, check_retry, first_state
 from service.ranking import ms_since, rank
 from service.sessions import SessionStore, fingerprint
 
+if TYPE_CHECKING:
+    from service.ranker import Ranker
+
 
 class Picker:
     """The ranker, the session store and the limits they run under."""
 
-    def __init__(self, ranker, store: SessionStore, limits: Limits):
-        self.ranker = ranker  # service.ranker.Ranker
+    def __init__(self, ranker: Ranker, store: SessionStore, limits: Limits):
+        self.ranker = ranker  # the core's tests pass a fake with what ranking.Scorer lists
         self.store = store
         self.limits = limits
 

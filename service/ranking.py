@@ -1,17 +1,28 @@
-"""Ranking one cluster image: decode it (checked, maybe reduced) and score its fruit.
-
-``ranker`` is a ``service.ranker.Ranker`` or anything with its ``load_cluster``,
-``timed_score`` and ``cfg``: the core's tests pass a small fake."""
+"""Ranking one cluster image: decode it (checked, maybe reduced) and score its fruit."""
 
 from __future__ import annotations
 
 import time
-from typing import NamedTuple
+from typing import NamedTuple, Protocol
 
 import numpy as np
 
 from service.domain import Cluster, Fruit, Limits, Ranking
 from service.imageio import check_aspect
+from service.preprocess import PreprocessConfig
+
+
+class Scorer(Protocol):
+    """What the core needs of ``service.ranker.Ranker`` (the core's tests pass a fake)."""
+
+    cfg: PreprocessConfig  # the model's input sizes and crop margin
+    info: dict  # name, version, backend
+
+    def load_cluster(
+        self, data: bytes, fruits: list[Fruit], cluster_box, max_bytes: int, max_pixels: int
+    ) -> tuple[np.ndarray, float, np.ndarray | None, tuple[int, int]]: ...
+
+    def timed_score(self, image: np.ndarray, boxes, cluster_box=None): ...
 
 
 def ms_since(t0: float) -> float:
@@ -26,7 +37,9 @@ class Decoded(NamedTuple):
     ms: float
 
 
-def decode(ranker, limits: Limits, data: bytes, fruits: list[Fruit], cluster_box) -> Decoded:
+def decode(
+    ranker: Scorer, limits: Limits, data: bytes, fruits: list[Fruit], cluster_box
+) -> Decoded:
     """The image, checked against ``limits``; fruit boxes are clipped to it in place."""
     t0 = time.perf_counter()
     check_aspect(data, limits.max_image_aspect)
@@ -37,7 +50,7 @@ def decode(ranker, limits: Limits, data: bytes, fruits: list[Fruit], cluster_box
 
 
 def score(
-    ranker,
+    ranker: Scorer,
     image: np.ndarray,
     scale: float,
     fruits: list[Fruit],
@@ -61,7 +74,7 @@ def score(
     return Ranking(fruits, by_id, timing, image, scale, cluster_box)
 
 
-def rank(ranker, limits: Limits, cluster: Cluster, t_start: float) -> Ranking:
+def rank(ranker: Scorer, limits: Limits, cluster: Cluster, t_start: float) -> Ranking:
     """What POST /rank answers: the cluster's fruit scored, on the image as decoded."""
     d = decode(ranker, limits, cluster.image, cluster.fruits, cluster.cluster_box)
     return score(ranker, d.image, d.scale, cluster.fruits, d.cluster_box, d.ms, t_start)
