@@ -11,9 +11,9 @@ from typing import NamedTuple
 
 import numpy as np
 
+from service.domain import Fruit, clip_to_image
 from service.imageio import check_image, decode_checked, reduction
 from service.preprocess import PreprocessConfig
-from service.domain import Fruit, clip_to_image
 
 
 class DecodedCluster(NamedTuple):

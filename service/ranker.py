@@ -16,9 +16,9 @@ import numpy as np
 from service.backends import Backend
 from service.card import ModelCard, ModelCardError
 from service.decode import DecodedCluster, decode_cluster
+from service.domain import Fruit
 from service.lanes import LaneScheduler
 from service.preprocess import model_inputs
-from service.domain import Fruit
 from service.selection import open_backend
 
 
