@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 export evaluate proxy variants bench lint install-serve install-all
+.PHONY: serve test data train train2 export evaluate proxy variants bench lint install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -38,6 +38,13 @@ serve: $(VENV)/.serve
 
 test: $(VENV)/.all
 	$(BIN)/python -m pytest
+
+# The Redis store's tests start a real redis-server (7.0 or later); Debian's package has it.
+# As root, or through sudo where there is one.
+SUDO := $(shell [ "$$(id -u)" = 0 ] || command -v sudo)
+redis-server:
+	command -v redis-server >/dev/null || \
+		($(SUDO) apt-get update -qq && $(SUDO) apt-get install -y -qq redis-server)
 
 data: $(VENV)/.all
 	$(BIN)/python -m export.synth --out data/gh-train --clusters $(GH_CLUSTERS) --seed 21

@@ -22,7 +22,7 @@ from service.middleware import (
 )
 from service.picking import Picker
 from service.ranker import Ranker
-from service.sessions import SessionStore
+from service.sessions import open_store
 
 log = logging.getLogger("service")
 
@@ -33,8 +33,8 @@ def build_picker(s: Settings) -> Picker:
         s.model_path, s.card_path, s.backend, s.intra_threads, s.lanes, s.spin
     )
     ranker.warm_up(s.warmup_runs)
-    store = SessionStore(
-        s.session_db, s.session_ttl_s, s.max_sessions, s.session_sync, s.max_sessions_per_client
+    store = open_store(
+        s.store_url, s.session_ttl_s, s.max_sessions, s.max_sessions_per_client, s.session_sync
     )
     limits = Limits(
         s.max_fruits,

@@ -75,6 +75,12 @@ class Settings(BaseSettings):
     keep_alive_s: float = Field(5.0, gt=0, description="idle keep-alive connections close after")
 
     session_db: str = Field("var/sessions.db", description="SQLite file, or ':memory:'")
+    # Replicas on several machines share sessions through Redis (docs/deployment.md).
+    session_store: str | None = Field(
+        None,
+        pattern=r"^(sqlite:///|rediss?://|unix://)",
+        description="sqlite:///path or redis://host:6379/0; unset: SQLite at GLSEQ_SESSION_DB",
+    )
     session_ttl_s: float = Field(15 * 60, gt=0, description="idle time before a session expires")
     max_sessions: int = Field(1000, ge=1, description="live sessions the store holds at most")
     max_sessions_per_client: int = Field(
@@ -97,6 +103,10 @@ class Settings(BaseSettings):
         "(Authorization: Bearer or X-API-Key)",
     )
     cors_origins: list[str] = Field([], description="origins allowed by CORS; none: CORS off")
+
+    @property
+    def store_url(self) -> str:
+        return self.session_store or f"sqlite:///{self.session_db}"
 
     @property
     def card_path(self) -> Path:

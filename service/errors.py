@@ -47,5 +47,12 @@ class TooManySessions(StoreFull):
     status = 429
 
 
+class StoreUnavailable(ServiceError):
+    """The session store is out of reach (Redis down or restarting); nothing was written."""
+
+    status = 503
+    retry_after = 1
+
+
 class SlowBody(ServiceError):
     status = 408

@@ -1,4 +1,6 @@
-"""A lean keep-alive HTTP/1.1 client for the benchmark's load generator.
+"""A lean keep-alive HTTP/1.1 client for the benchmark's load generator, and the local
+server it is aimed at (``start_server``: `python -m service` on a free loopback port; the
+tests start theirs with it too).
 
 On a 2-core machine the load generator shares the cores with the server it measures. httpx
 spends about a millisecond of CPU per request (measured with ``--client httpx``), which the
@@ -11,8 +13,16 @@ from __future__ import annotations
 
 import http.client
 import json as jsonlib
+import os
+import socket
+import subprocess
+import sys
+import time
 import urllib.parse
 import uuid
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 class LoadError(Exception):
@@ -101,3 +111,49 @@ class Client:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+# ---------------------------------------------------------------------- a local server
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def start_server(
+    port: int,
+    db: Path | str,
+    env: dict[str, str] | None = None,
+    workers: int = 1,
+    timeout_s: float = 120,
+) -> subprocess.Popen:
+    """`python -m service` on ``port`` with ``workers`` processes and its SQLite sessions in
+    ``db`` (``env`` may name another store), once /readyz answers 200."""
+    env = {**os.environ, "GLSEQ_SESSION_DB": str(db), "PYTHONPATH": str(ROOT), **(env or {})}
+    cmd = [sys.executable, "-m", "service", "--port", str(port), "--log-level", "warning"]
+    proc = subprocess.Popen([*cmd, "--workers", str(workers)], cwd=ROOT, env=env)
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        try:
+            with Client(f"http://127.0.0.1:{port}", timeout=1) as client:
+                if client.get("/readyz").status_code == 200:
+                    return proc
+        except LoadError:
+            pass
+        if proc.poll() is not None:
+            raise RuntimeError(f"server exited with {proc.returncode}")
+        time.sleep(0.05)
+    proc.kill()
+    raise RuntimeError(f"server did not become ready in {timeout_s:.0f} s")
+
+
+def stop_server(proc: subprocess.Popen) -> None:
+    """SIGTERM (the supervisor of several workers stops them), then SIGKILL after 10 s."""
+    proc.terminate()
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait(timeout=10)

@@ -1,5 +1,6 @@
-"""Picking sessions in SQLite: the store, and the one place a session is written as JSON and
-read back.
+"""Picking sessions: the store interface (``SessionStore``), the SQLite store, ``open_store``
+that picks one by its URL, and the one place a session is written as JSON and read back.
+The Redis store, for replicas that share sessions, is ``service.store_redis``.
 
 A row holds one session: its step, its expiry, its state as a JSON document (the fruit with
 boxes in the client's image, the current order, the flat log of applied steps) and the
@@ -26,6 +27,7 @@ import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import Protocol
 
 import cv2
 import numpy as np
@@ -62,7 +64,74 @@ CREATE INDEX IF NOT EXISTS sessions_idem ON sessions (client, idem_key);
 IDEMPOTENCY_REUSED = "Idempotency-Key was already used with another body"
 
 
-class SessionStore:
+class SessionStore(Protocol):
+    """What the use cases (``service.picking``) need of a store. Each store keeps one
+    session's step, expiry, state and working image, and the answer of each of its steps;
+    a step is written only if the session is still at the step it was read at."""
+
+    ttl_s: float
+
+    def close(self) -> None: ...
+
+    def count_live(self, now: float | None = None) -> int: ...
+
+    def check_room(self, client: str) -> None: ...
+
+    def find_key(self, client: str, key: str, fingerprint: str) -> str | None: ...
+
+    def insert(
+        self,
+        state: HarvestState,
+        image: bytes,
+        answer_of: Callable[[Session], StepAnswer],
+        client: str,
+        key: str | None = None,
+        fingerprint: str | None = None,
+    ) -> tuple[Session, bool]: ...
+
+    def get(self, sid: str) -> Session: ...
+
+    def answer(self, sid: str, step: int) -> StepAnswer | None: ...
+
+    def advance(
+        self,
+        s: Session,
+        state: HarvestState,
+        image: bytes | None,
+        expires: float,
+        answer: StepAnswer,
+    ) -> bool: ...
+
+    def footprint(self, sid: str) -> dict[str, int]: ...
+
+    def delete(self, sid: str) -> None: ...
+
+
+def open_store(
+    url: str,
+    ttl_s: float,
+    max_sessions: int,
+    max_per_client: int | None = None,
+    sqlite_sync: str = "FULL",
+) -> SessionStore:
+    """The store at ``url``: ``sqlite:///relative/path``, ``sqlite:////absolute/path``,
+    ``sqlite:///:memory:``, or ``redis://host:6379/0`` (``rediss://`` with TLS)."""
+    if url.startswith("sqlite:///"):
+        return SqliteStore(
+            url.removeprefix("sqlite:///"), ttl_s, max_sessions, sqlite_sync, max_per_client
+        )
+    if url.startswith(("redis://", "rediss://", "unix://")):
+        try:
+            from service.store_redis import RedisStore
+        except ImportError as exc:
+            raise ImportError(
+                "a redis:// session store needs the redis client: pip install 'glseqnet[redis]'"
+            ) from exc
+        return RedisStore(url, ttl_s, max_sessions, max_per_client)
+    raise ValueError(f"session store {url!r}: expected sqlite:///path or redis://host:port/db")
+
+
+class SqliteStore:
     """Sessions in SQLite (a file, WAL journal) or in memory (``path=':memory:'``).
 
     At most ``max_sessions`` live sessions, and ``max_per_client`` of them opened by one
@@ -122,7 +191,7 @@ class SessionStore:
         ).fetchone()
         if live >= self.max_sessions:
             raise StoreFull(
-                f"session store is full ({self.max_sessions} sessions)", _seconds(first - now)
+                f"session store is full ({self.max_sessions} sessions)", seconds_until(first - now)
             )
         mine, first = db.execute(
             "SELECT COUNT(*), MIN(expires) FROM sessions WHERE client = ? AND expires >= ?",
@@ -131,7 +200,7 @@ class SessionStore:
         if mine >= self.max_per_client:
             raise TooManySessions(
                 f"this client has {self.max_per_client} open sessions, as many as a client may",
-                _seconds(first - now),
+                seconds_until(first - now),
             )
 
     def check_room(self, client: str) -> None:
@@ -274,7 +343,8 @@ class SessionStore:
                 raise
 
 
-def _seconds(dt: float) -> int:
+def seconds_until(dt: float) -> int:
+    """Retry-After of a full store: whole seconds until its first session expires."""
     return max(1, math.ceil(dt))
 
 

@@ -7,7 +7,9 @@ machine whose cores are already busy, more threads only make every forward pass 
 
 from __future__ import annotations
 
+import importlib.util
 import os
+import shutil
 import sys
 from pathlib import Path
 
@@ -70,3 +72,49 @@ def exported_weights(tiny_run, tiny_dataset, tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("weights")
     export_all(tiny_run / "best.pt", out, data=tiny_dataset)
     return out
+
+
+def _redis_server_exe() -> str:
+    """redis-server and the redis client, or a failure naming what to install; a skip only
+    when the user asked for one (GLSEQ_SKIP_REDIS=1)."""
+    if os.environ.get("GLSEQ_SKIP_REDIS") == "1":
+        pytest.skip("GLSEQ_SKIP_REDIS=1: Redis tests skipped on request")
+    exe = shutil.which("redis-server")
+    if exe is None:
+        pytest.fail(
+            "redis-server not found: install it (Debian: apt-get install -y redis-server; "
+            "`make redis` does it), or set GLSEQ_SKIP_REDIS=1 to skip the Redis tests"
+        )
+    if importlib.util.find_spec("redis") is None:
+        pytest.fail("the redis client is missing: pip install -e '.[redis]' (dev has it)")
+    return exe
+
+
+@pytest.fixture(scope="session")
+def redis_server(tmp_path_factory):
+    """One redis-server for the session's store tests (each empties it: ``redis_url``)."""
+    from tests.live import RedisServer
+
+    server = RedisServer(tmp_path_factory.mktemp("redis"), _redis_server_exe()).start()
+    yield server
+    server.stop()
+
+
+@pytest.fixture
+def redis_url(redis_server) -> str:
+    """The URL of an empty Redis."""
+    import redis
+
+    with redis.Redis.from_url(redis_server.url) as r:
+        r.flushdb()
+    return redis_server.url
+
+
+@pytest.fixture
+def own_redis(tmp_path):
+    """A redis-server of the test's own, which it may kill and start again."""
+    from tests.live import RedisServer
+
+    server = RedisServer(tmp_path / "redis", _redis_server_exe()).start()
+    yield server
+    server.stop()

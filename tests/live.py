@@ -1,22 +1,20 @@
 """The tests' one helper module: settings for an app in the test process, and for tests
 against the real server `python -m service` on a free loopback port, its memory as Linux
-reports it, raw HTTP over a socket, and a /healthz poller in a process of its own (so the
-test's own work cannot delay what it measures)."""
+reports it, raw HTTP over a socket, a /healthz poller in a process of its own (so the
+test's own work cannot delay what it measures), and a real redis-server."""
 
 from __future__ import annotations
 
+import contextlib
 import http.client
 import multiprocessing
-import os
 import socket
 import subprocess
-import sys
 import time
 from pathlib import Path
 
-import httpx
-
 from service.config import Settings
+from service.loadgen import free_port, start_server, stop_server  # noqa: F401 (tests use them)
 
 ROOT = Path(__file__).resolve().parent.parent
 WEIGHTS = ROOT / "weights"
@@ -29,41 +27,56 @@ def make_settings(**kw) -> Settings:
     return Settings(model_path=WEIGHTS / "glseqnet.onnx", **kw)
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+class RedisServer:
+    """A real redis-server on a free loopback port with its own data folder: AOF on and
+    fsynced at every write, as docs/deployment.md runs it, and no snapshots. ``kill()``
+    then ``start()`` is a crash and restart of Redis on the same port and data."""
 
+    def __init__(self, folder: Path, exe: str):
+        self.folder, self.exe, self.port = folder, exe, free_port()
+        self.proc: subprocess.Popen | None = None
 
-def start_server(
-    port: int, db: Path, env: dict[str, str] | None = None, workers: int = 1
-) -> subprocess.Popen:
-    """`python -m service` on ``port`` with ``workers`` processes, once /readyz answers 200."""
-    env = {**os.environ, "GLSEQ_SESSION_DB": str(db), "PYTHONPATH": str(ROOT), **(env or {})}
-    cmd = [sys.executable, "-m", "service", "--port", str(port), "--log-level", "warning"]
-    cmd += ["--workers", str(workers)]
-    proc = subprocess.Popen(cmd, cwd=ROOT, env=env)
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        try:
-            if httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=1).status_code == 200:
-                return proc
-        except httpx.HTTPError:
-            pass
-        if proc.poll() is not None:
-            raise RuntimeError(f"server exited with {proc.returncode}")
-        time.sleep(0.1)
-    proc.kill()
-    raise RuntimeError("server did not become ready")
+    @property
+    def url(self) -> str:
+        return f"redis://127.0.0.1:{self.port}/0"
 
+    def start(self) -> RedisServer:
+        self.folder.mkdir(parents=True, exist_ok=True)
+        cmd = [self.exe, "--port", str(self.port), "--bind", "127.0.0.1", "--dir"]
+        cmd += [str(self.folder), "--save", "", "--appendonly", "yes", "--appendfsync", "always"]
+        cmd += ["--logfile", str(self.folder / "redis.log")]
+        self.proc = subprocess.Popen(cmd)
+        deadline = time.monotonic() + 20
+        while time.monotonic() < deadline:
+            with (
+                contextlib.suppress(OSError),
+                socket.create_connection(("127.0.0.1", self.port), timeout=1) as sock,
+            ):
+                sock.sendall(b"PING\r\n")
+                if sock.recv(64).startswith(b"+PONG"):
+                    return self
+            if self.proc.poll() is not None:
+                break
+            time.sleep(0.05)
+        log = (self.folder / "redis.log").read_text(errors="replace")[-2000:]
+        self.stop()
+        raise RuntimeError(f"redis-server did not start on port {self.port}:\n{log}")
 
-def stop_server(proc: subprocess.Popen) -> None:
-    proc.terminate()
-    try:
-        proc.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait(timeout=10)
+    def kill(self) -> None:
+        """SIGKILL: what an acknowledged write must survive."""
+        if self.proc is not None:
+            self.proc.kill()
+            self.proc.wait(timeout=10)
+            self.proc = None
+
+    def stop(self) -> None:
+        if self.proc is not None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.kill()
+            self.proc = None
 
 
 def _tree(pid: int) -> list[int]:

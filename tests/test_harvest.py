@@ -15,7 +15,7 @@ from service.errors import BadInput, Conflict
 from service.imageio import check_image, decode_checked
 from service.picking import Picker
 from service.ranking import rank
-from service.sessions import SessionStore
+from service.sessions import SqliteStore
 
 
 def refused(error, call) -> str:
@@ -60,7 +60,7 @@ def photo(fruits=BOXES) -> Cluster:
 
 @pytest.fixture
 def picker():
-    store = SessionStore(":memory:", ttl_s=60, max_sessions=10)
+    store = SqliteStore(":memory:", ttl_s=60, max_sessions=10)
     yield Picker(FakeRanker(), store, LIMITS)
     store.close()
 

@@ -1,9 +1,13 @@
-"""The session store without a server: a typed session written and read back as the same
-documents every store so far holds, idempotency keys, optimistic steps, capacity."""
+"""The session stores without a server: a typed session written and read back as the same
+documents every store so far holds, and the same semantics in SQLite and in a real Redis
+(each store test runs against both): idempotency keys, one writer per step, TTL expiry,
+capacity, delete."""
 
 from __future__ import annotations
 
 import json
+import threading
+import time
 
 import pytest
 
@@ -11,11 +15,11 @@ from service.domain import FruitState, HarvestState, RankedFruit, Session, Step,
 from service.errors import Conflict, NotFound, StoreFull, TooManySessions
 from service.sessions import (
     IDEMPOTENCY_REUSED,
-    SessionStore,
     dump_answer,
     dump_state,
     load_answer,
     load_state,
+    open_store,
 )
 
 
@@ -46,11 +50,28 @@ def first_answer(s: Session) -> StepAnswer:
     return answer(s.state, round(s.expires, 3))
 
 
+@pytest.fixture(params=["sqlite", "redis"])
+def make_store(request, tmp_path):
+    """Stores over one backend, as replicas (or workers) open it: an SQLite file, or an
+    empty real Redis."""
+    if request.param == "sqlite":
+        url = f"sqlite:///{tmp_path / 'sessions.db'}"
+    else:
+        url = request.getfixturevalue("redis_url")
+    opened = []
+
+    def make(ttl_s=60.0, max_sessions=3, max_per_client=2):
+        opened.append(open_store(url, ttl_s, max_sessions, max_per_client))
+        return opened[-1]
+
+    yield make
+    for s in opened:
+        s.close()
+
+
 @pytest.fixture
-def store():
-    s = SessionStore(":memory:", ttl_s=60, max_sessions=3, max_per_client=2)
-    yield s
-    s.close()
+def store(make_store):
+    return make_store()
 
 
 def test_state_round_trips_through_its_document():
@@ -130,3 +151,88 @@ def test_deleted_session_is_not_found(store):
     store.delete(s.id)
     with pytest.raises(NotFound, match=f"^session {s.id} not found$"):
         store.get(s.id)
+
+
+def test_a_step_has_one_writer_among_replicas(make_store):
+    """Eight writers on four store objects (four replicas) race for one step: one wins."""
+    stores = [make_store() for _ in range(4)]
+    s, _ = stores[0].insert(state(), b"", first_answer, "c1")
+    read = stores[0].get(s.id)
+    barrier, won = threading.Barrier(8), []
+
+    def write(k: int):
+        barrier.wait()
+        st = state(harvested=[f"w{k}"])
+        won.append(stores[k % 4].advance(read, st, f"img{k}".encode(), 9e12, answer(st)))
+
+    threads = [threading.Thread(target=write, args=(k,)) for k in range(8)]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    assert sorted(won) == [False] * 7 + [True]
+    got = stores[1].get(s.id)
+    winner = got.state.harvested[0]
+    assert got.step == 1 and got.image == f"img{winner[1:]}".encode()
+
+
+def test_stored_answer_reads_back_byte_for_byte(store):
+    s, _ = store.insert(state(), b"", first_answer, "c1")
+    after = state(remaining=["b"], harvested=["a"])
+    given = StepAnswer(after.ranked(), 1234.567, {"inpaint": 1.0625, "total": 3.14159})
+    assert store.advance(store.get(s.id), after, None, 9e12, given)
+    assert dump_answer(store.answer(s.id, 1)) == dump_answer(given)
+    assert dump_answer(store.answer(s.id, 0)) == dump_answer(first_answer(s))
+    assert store.answer(s.id, 2) is None
+
+
+def test_working_image_is_stored_as_its_bytes(store):
+    image = bytes(range(256)) * 40  # any bytes, NULs included, kept as they are
+    s, _ = store.insert(state(), image, first_answer, "c1")
+    assert store.get(s.id).image == image
+    assert store.footprint(s.id) == {
+        "doc": len(dump_state(state())),
+        "image": len(image),
+        "answers": len(dump_answer(first_answer(s))),
+        "answer_rows": 1,
+    }
+
+
+def test_session_expires_after_its_ttl_and_frees_its_place(make_store):
+    store = make_store(ttl_s=0.4, max_sessions=1)
+    s, _ = store.insert(state(), b"", first_answer, "c1")
+    with pytest.raises(StoreFull) as err:
+        store.insert(state(), b"", first_answer, "c2")
+    assert err.value.retry_after == 1
+    time.sleep(0.5)
+    with pytest.raises(NotFound, match=f"^session {s.id} expired$"):
+        store.get(s.id)
+    assert store.count_live() == 0
+    store.insert(state(), b"", first_answer, "c2")  # the expired one holds no place
+
+
+def test_a_step_keeps_the_session_alive(make_store):
+    store = make_store(ttl_s=0.6)
+    s, _ = store.insert(state(), b"", first_answer, "c1")
+    time.sleep(0.4)
+    assert store.advance(store.get(s.id), state(), None, time.time() + 0.6, answer(state()))
+    time.sleep(0.4)  # past the first expiry, not past the step's
+    assert store.get(s.id).step == 1 and store.count_live() == 1
+
+
+def test_idempotency_key_of_a_deleted_session_opens_a_new_one(store):
+    s, _ = store.insert(state(), b"", first_answer, "c1", "key-1", "fp-1")
+    store.delete(s.id)
+    assert store.find_key("c1", "key-1", "fp-1") is None
+    again, created = store.insert(state(), b"", first_answer, "c1", "key-1", "fp-2")
+    assert created and again.id != s.id
+
+
+def test_deleted_session_frees_its_place(store):
+    a, _ = store.insert(state(), b"", first_answer, "c1")
+    store.insert(state(), b"", first_answer, "c1")
+    store.delete(a.id)
+    store.insert(state(), b"", first_answer, "c1")  # per-client cap 2: room again
+    assert store.count_live() == 2
+    with pytest.raises(NotFound, match=f"^session {a.id} not found$"):
+        store.delete(a.id)
