@@ -1,6 +1,7 @@
 """The latency benchmark: model only, end to end over HTTP, and cold start.
 
-    python -m service.bench --json bench.json [--quick] [--url http://127.0.0.1:8000]
+    python -m service.bench --json bench.json [--quick] [--url http://127.0.0.1:8000] \
+        [--store sqlite --store redis://127.0.0.1:6379/0]
 
 Model only: every installed backend at the paper's configuration (one 112x112 global and five
 56x56 local images, batch 1), warm-up excluded, then timed runs; beside it the compute floor,
@@ -9,6 +10,10 @@ server on a free loopback port (or ``--url``), real JPEG clusters from the synth
 generator, closed loops at concurrency 1, 2, 4, 8 and one open loop at a fixed rate, for
 ``/rank`` and for a session harvest step with and without a new image. Every row is marked
 PASS or FAIL against the paper's 22.6 ms. ``--quick`` runs the same shape with fewer runs.
+
+Session stores: the first ``--store`` (default ``sqlite``) serves every row; each further
+one gets a server of its own for the harvest rows again, so the report (``stores``) holds
+the harvest step's p50 and p99 with each store from one run. ``/rank`` touches no store.
 """
 
 from __future__ import annotations
@@ -19,7 +24,6 @@ import importlib.util
 import json
 import os
 import platform
-import socket
 import statistics
 import subprocess
 import sys
@@ -38,6 +42,8 @@ from service.card import ModelCard
 from service.config import REPO_WEIGHTS
 from service.selection import int8_path, load_backend
 from service.timing import time_backend
+
+HARVEST_KINDS = ("harvest", "harvest_image")
 
 TARGET_MS = 22.6  # the paper's time per inference on a desktop GPU
 ROOT = Path(__file__).resolve().parent.parent
@@ -143,32 +149,6 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
 
 
 # ----------------------------------------------------------------------------------- http
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def start_server(port: int, env: dict) -> tuple[subprocess.Popen, float]:
-    t0 = time.perf_counter()
-    url = f"http://127.0.0.1:{port}"
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "service", "--port", str(port), "--log-level", "warning"],
-        cwd=ROOT,
-        env={**os.environ, **env},
-    )
-    while True:
-        if proc.poll() is not None:
-            raise RuntimeError(f"server exited with {proc.returncode}")
-        with contextlib.suppress(loadgen.LoadError), loadgen.Client(url, timeout=1) as client:
-            if client.get("/readyz").status_code == 200:
-                return proc, time.perf_counter() - t0
-        if time.perf_counter() - t0 > 120:
-            proc.kill()
-            raise RuntimeError("server did not become ready in 120 s")
-        time.sleep(0.02)
 
 
 def load_clusters(data: Path) -> list[dict]:
@@ -431,10 +411,15 @@ def with_cpu(run, server_pid: int | None) -> dict:
 
 
 def bench_http(
-    url: str, clusters: list[dict], plan: Plan, client: str = "light", server_pid=None
+    url: str,
+    clusters: list[dict],
+    plan: Plan,
+    client: str = "light",
+    server_pid=None,
+    kinds: tuple[str, ...] = ("rank", *HARVEST_KINDS),
 ) -> dict:
     out = {}
-    for kind in ("rank", "harvest", "harvest_image"):
+    for kind in kinds:
         load = Load(url, clusters, kind, client)
         run_closed(load, 1, max(4, plan.http_requests // 8))  # warm-up, not reported
         rows = {
@@ -527,6 +512,13 @@ def format_report(rep: dict) -> str:
                     else ""
                 )
             )
+    for store, kinds in rep.get("stores", {}).items():
+        for kind, rows in kinds.items():
+            cells = "  ".join(
+                f"{level} {s.get('p50_ms', float('nan')):.2f}/{s.get('p99_ms', float('nan')):.2f}"
+                for level, s in rows.items()
+            )
+            lines.append(f"store {store:<14}{kind:<14}p50/p99 ms: {cells}")
     lines.append(
         f"cold start {rep['cold_start_s']:.2f} s to /readyz, first /rank "
         f"{rep['first_request_ms']:.1f} ms; the server ran on {rep.get('served_backend')} "
@@ -541,6 +533,12 @@ def pop_samples(rep: dict) -> dict[str, list[float]]:
     for kind, rows in rep["http"].items():
         for level, row in rows.items():
             out[f"http {kind} {level}"] = row.pop("_samples")
+    for store, kinds in rep.get("stores", {}).items():
+        for kind, rows in kinds.items():
+            for level, row in rows.items():
+                samples = row.pop("_samples", None)  # the first store's rows are http's
+                if samples is not None:
+                    out[f"store {store} {kind} {level}"] = samples
     return out
 
 
@@ -565,6 +563,44 @@ def plot_cdf(samples: dict, path: Path) -> None:
     plt.close(fig)
 
 
+def store_label(store: str) -> str:
+    return "redis" if store.startswith(("redis://", "rediss://", "unix://")) else store
+
+
+@contextlib.contextmanager
+def local_server(weights: Path, store: str, folder: Path):
+    """(URL, server process, seconds to /readyz) of a server on a free loopback port with
+    its sessions in ``store``: ``sqlite`` (a file in ``folder``) or a Redis URL."""
+    port, db = loadgen.free_port(), folder / "sessions.db"
+    env = {"GLSEQ_MODEL_PATH": str(weights / "glseqnet.onnx")}
+    if store != "sqlite":
+        env["GLSEQ_SESSION_STORE"] = store
+    t0 = time.perf_counter()
+    proc = loadgen.start_server(port, db, env)
+    try:
+        yield f"http://127.0.0.1:{port}", proc, time.perf_counter() - t0
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
+
+
+def write_plot(samples: dict, plot: Path) -> str:
+    """The CDF plot when matplotlib is installed (the serving install has none); says what
+    was written."""
+    try:
+        plot_cdf(
+            {
+                k: v
+                for k, v in samples.items()
+                if k.startswith("model") or " c1" in k or " c4" in k or "open" in k
+            },
+            plot,
+        )
+    except ImportError:
+        return "no plot: matplotlib is not installed (the train extra has it)"
+    return f"wrote {plot}"
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--json", type=Path, default=Path("bench.json"))
@@ -580,33 +616,38 @@ def main(argv: list[str] | None = None) -> int:
         default="light",
         help="load generator's HTTP client (light: service.loadgen, less CPU per request)",
     )
+    ap.add_argument(
+        "--store",
+        action="append",
+        default=None,
+        help="session store of a server: sqlite or redis://host:port/db; again for another "
+        "store, whose harvest rows are run on a server of its own (default: sqlite)",
+    )
     args = ap.parse_args(argv)
+    stores = args.store or ["sqlite"]
+    if args.url is not None and len(stores) > 1:
+        ap.error("--url serves one store: give --store once, or no --url")
     plan = QUICK if args.quick else FULL
     model, floor = bench_model(args.weights, plan, args.threads)
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as tmp, contextlib.ExitStack() as servers:
         data = args.data or make_clusters(Path(tmp) / "clusters", 12 if args.quick else 40)
         clusters = load_clusters(data)
-        proc = None
         if args.url is None:
-            port = free_port()
-            env = {
-                "GLSEQ_MODEL_PATH": str(args.weights / "glseqnet.onnx"),
-                "GLSEQ_SESSION_DB": str(Path(tmp) / "sessions.db"),
-            }
-            proc, cold = start_server(port, env)
-            url = f"http://127.0.0.1:{port}"
+            server = local_server(args.weights, stores[0], Path(tmp))
+            url, proc, cold = servers.enter_context(server)
         else:
-            url, cold = args.url, float("nan")
-        try:
-            first = first_request_ms(url, clusters, args.client)
-            with loadgen.Client(url) as c:
-                card = c.get("/model").json()
-                served, lanes = card.get("backend"), card.get("lanes")
-            http = bench_http(url, clusters, plan, args.client, proc.pid if proc else None)
-        finally:
-            if proc is not None:
-                proc.terminate()
-                proc.wait(timeout=30)
+            url, proc, cold = args.url, None, float("nan")
+        first = first_request_ms(url, clusters, args.client)
+        with loadgen.Client(url) as c:
+            card = c.get("/model").json()
+            served, lanes = card.get("backend"), card.get("lanes")
+        http = bench_http(url, clusters, plan, args.client, proc.pid if proc else None)
+        by_store = {store_label(stores[0]): {k: http[k] for k in HARVEST_KINDS}}
+        for k, store in enumerate(stores[1:]):
+            folder = Path(tmp) / f"store{k}"
+            with local_server(args.weights, store, folder) as (other, other_proc, _):
+                rows = bench_http(other, clusters, plan, args.client, other_proc.pid, HARVEST_KINDS)
+            by_store[store_label(store)] = rows
     rep = {
         "target_ms": TARGET_MS,
         "quick": args.quick,
@@ -614,24 +655,17 @@ def main(argv: list[str] | None = None) -> int:
         "floor": floor,
         "model": model,
         "http": http,
+        "stores": by_store,
+        "store_urls": {store_label(s): s for s in stores},
         "cold_start_s": cold,
         "first_request_ms": first,
         "served_backend": served,
         "served_lanes": lanes,
     }
     samples = pop_samples(rep)
-    plot = args.plot or args.json.with_suffix(".png")
-    plot_cdf(
-        {
-            k: v
-            for k, v in samples.items()
-            if k.startswith("model") or " c1" in k or " c4" in k or "open" in k
-        },
-        plot,
-    )
-    args.json.write_text(json.dumps(rep, indent=1))
+    args.json.write_text(json.dumps(rep, indent=1))  # the report first, whatever the plot does
     print(format_report(rep))
-    print(f"wrote {args.json} and {plot}")
+    print(f"wrote {args.json}; " + write_plot(samples, args.plot or args.json.with_suffix(".png")))
     return 0
 
 

@@ -144,7 +144,7 @@ def start_server(
             pass
         if proc.poll() is not None:
             raise RuntimeError(f"server exited with {proc.returncode}")
-        time.sleep(0.05)
+        time.sleep(0.02)  # the benchmark's cold start is timed by this loop
     proc.kill()
     raise RuntimeError(f"server did not become ready in {timeout_s:.0f} s")
 

@@ -7,18 +7,21 @@ import subprocess
 import sys
 from pathlib import Path
 
+from service.bench import write_plot
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def test_bench_quick_reports_full_schema(tmp_path, repo_env):
+def test_bench_quick_reports_full_schema(tmp_path, repo_env, redis_url):
     out = tmp_path / "bench.json"
+    cmd = [sys.executable, "-m", "service.bench", "--quick", "--json", str(out)]
     p = subprocess.run(
-        [sys.executable, "-m", "service.bench", "--quick", "--json", str(out)],
+        [*cmd, "--store", "sqlite", "--store", redis_url],
         cwd=ROOT,
         env=repo_env,
         capture_output=True,
         text=True,
-        timeout=180,
+        timeout=300,
     )
     assert p.returncode == 0, p.stderr[-2000:]
     rep = json.loads(out.read_text())
@@ -40,3 +43,17 @@ def test_bench_quick_reports_full_schema(tmp_path, repo_env):
     assert rep["environment"]["cores"] >= 1 and "onnxruntime" in rep["environment"]["versions"]
     assert out.with_suffix(".png").stat().st_size > 1000
     assert "PASS" in p.stdout or "FAIL" in p.stdout
+    # The harvest step with each store, from the one run; /rank has no store.
+    assert list(rep["stores"]) == ["sqlite", "redis"] and rep["store_urls"]["redis"] == redis_url
+    for store in ("sqlite", "redis"):
+        for kind in ("harvest", "harvest_image"):
+            row = rep["stores"][store][kind]["c1"]
+            assert row["errors"] == 0 and row["p99_ms"] >= row["p50_ms"] > 0
+    assert "store redis" in p.stdout
+
+
+def test_bench_without_matplotlib_skips_the_plot_with_a_note(tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # the serving install has none
+    note = write_plot({"model onnxruntime": [1.0, 2.0]}, tmp_path / "cdf.png")
+    assert note == "no plot: matplotlib is not installed (the train extra has it)"
+    assert not (tmp_path / "cdf.png").exists()
