@@ -4,10 +4,21 @@ from __future__ import annotations
 
 import argparse
 import logging
+import logging.config
+import os
 import re
+import shutil
 import sys
+import tempfile
+from pathlib import Path
 
 from pydantic import ValidationError
+
+from service.logs import log_config
+
+# Workers are started afresh (spawned): importing prometheus_client here, before the
+# variable is set, leaves theirs to read it.
+from service.metrics import MULTIPROC_ENV
 
 
 def config_error(exc: Exception) -> str:
@@ -22,16 +33,42 @@ def config_error(exc: Exception) -> str:
     return "; ".join(msgs)
 
 
+def card_error(settings) -> str | None:
+    """The model card's complaint, naming its variable; None when it loads."""
+    from service.card import ModelCard, ModelCardError
+
+    try:
+        ModelCard.load(settings.card_path)
+    except ModelCardError as exc:
+        return f"GLSEQ_MODEL_CARD: {exc}"
+    return None
+
+
+def metrics_dir(workers: int) -> tuple[str | None, bool]:
+    """(PROMETHEUS_MULTIPROC_DIR for the workers, whether it is ours to remove): with several
+    workers each writes its metrics there and a scrape sums them (service.metrics). Set
+    before any worker imports prometheus_client, which reads it on import."""
+    given = os.environ.get(MULTIPROC_ENV)
+    if given:
+        for stale in Path(given).glob("*.db"):  # a previous run's values would add up too
+            stale.unlink()
+        return given, False
+    if workers == 1:
+        return None, False
+    path = tempfile.mkdtemp(prefix="glseq-metrics-")
+    os.environ[MULTIPROC_ENV] = path
+    return path, True
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--host", default="127.0.0.1")
     ap.add_argument("--port", type=int, default=8000)
     ap.add_argument(
-        "--workers", type=int, default=1, help="worker processes sharing the SQLite session store"
+        "--workers", type=int, default=1, help="worker processes sharing the session store"
     )
     ap.add_argument("--log-level", default="info")
     args = ap.parse_args(argv)
-    logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(name)s %(message)s")
 
     from pydantic_settings import SettingsError
 
@@ -42,24 +79,36 @@ def main(argv: list[str] | None = None) -> int:
     except (ValidationError, SettingsError) as exc:
         print(f"glseqnet: configuration error: {config_error(exc)}", file=sys.stderr)
         return 2
-
-    import uvicorn
-
+    problem = card_error(settings)
+    if problem is not None:
+        print(f"glseqnet: configuration error: {problem}", file=sys.stderr)
+        return 2
     if args.workers < 1:
         print("glseqnet: --workers must be at least 1", file=sys.stderr)
         return 2
-    uvicorn.run(
-        "service.app:create_app",
-        factory=True,
-        host=args.host,
-        port=args.port,
-        workers=args.workers,
-        log_level=args.log_level,
-        access_log=False,
-        # Header size, request deadline and connection limit (service/server.py).
-        http="service.server:LimitedHttpToolsProtocol",
-        timeout_keep_alive=settings.keep_alive_s,
-    )
+    logs = log_config(args.log_level, settings.log_format)
+    logging.config.dictConfig(logs)
+
+    import uvicorn
+
+    path, ours = metrics_dir(args.workers)
+    try:
+        uvicorn.run(
+            "service.app:create_app",
+            factory=True,
+            host=args.host,
+            port=args.port,
+            workers=args.workers,
+            log_level=args.log_level,
+            log_config=logs,  # applied in every worker process too
+            access_log=False,  # GLSEQ_ACCESS_LOG logs each request, with its request id
+            # Header size, request deadline and connection limit (service/server.py).
+            http="service.server:LimitedHttpToolsProtocol",
+            timeout_keep_alive=settings.keep_alive_s,
+        )
+    finally:
+        if ours:
+            shutil.rmtree(path, ignore_errors=True)
     return 0
 
 

@@ -8,7 +8,9 @@ from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
 
-from service.api import health, rank, sessions
+from service.api import docs, health, rank, sessions
+from service.api.openapi import install_openapi
+from service.backends import BackendError
 from service.config import Settings, get_settings
 from service.domain import Limits
 from service.metrics import Metrics
@@ -43,6 +45,7 @@ def build_picker(s: Settings) -> Picker:
         s.session_steps_per_fruit,
         s.session_image_max_side,
         s.max_image_aspect,
+        s.max_failures_per_fruit,
     )
     return Picker(ranker, store, limits)
 
@@ -51,13 +54,21 @@ def build_picker(s: Settings) -> Picker:
 async def lifespan(app: FastAPI):
     s = app.dependency_overrides.get(get_settings, get_settings)()
     app.state.settings = s
-    app.state.picker = picker = build_picker(s)
-    app.state.ready = True
+    try:
+        app.state.picker = picker = build_picker(s)
+    except BackendError as exc:  # the file or the backend the settings name
+        log.error("configuration error: GLSEQ_MODEL_PATH or GLSEQ_BACKEND: %s", exc)
+        raise
+    metrics: Metrics = app.state.metrics
     ranker = picker.ranker
+    metrics.describe_model(ranker.info, s.replica)
+    ranker.scheduler.on_wait = metrics.lane_wait.observe
+    app.state.ready = True
     log.info("ready: %s %s on %s", ranker.card.name, ranker.card.version, ranker.backend.name)
     yield
     app.state.ready = False
     picker.store.close()
+    metrics.close()
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -67,13 +78,16 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         description="Which tomato of a cluster to pick first, then next, re-ranked after each "
         "harvest.",
         lifespan=lifespan,
+        docs_url=None,  # served from local files by service.api.docs
+        redoc_url=None,
     )
     if settings is not None:
         app.dependency_overrides[get_settings] = lambda: settings
     app.state.metrics = Metrics()
     app.state.ready = False
-    for router in (rank.router, sessions.router, health.router):
+    for router in (rank.router, sessions.router, health.router, docs.router):
         app.include_router(router)
+    install_openapi(app)
     install_error_handlers(app)
 
     def current() -> Settings:
@@ -88,7 +102,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(ApiKey, key_of=lambda: current().api_key)
     labels = RouteLabels(app)  # the routes above; one added later counts as "other"
     app.add_middleware(
-        Observe, metrics=app.state.metrics, worker=secrets.token_hex(4), label_of=labels
+        Observe,
+        metrics=app.state.metrics,
+        worker=secrets.token_hex(4),
+        label_of=labels,
+        access_log_of=lambda: current().access_log,
     )
     origins = (settings or get_settings()).cors_origins
     if origins:

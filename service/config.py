@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import socket
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
@@ -89,6 +90,13 @@ class Settings(BaseSettings):
     session_steps_per_fruit: int = Field(
         4, ge=1, le=1000, description="harvest reports a session takes per fruit; more get 409"
     )
+    max_failures_per_fruit: int = Field(
+        3,
+        ge=1,
+        le=1000,
+        description="failed picks of one fruit, after which it leaves the order and the "
+        "session reports it as skipped (so a fruit the robot cannot pick ends the loop)",
+    )
     session_image_max_side: int = Field(
         1024, ge=128, le=16384, description="longest side of a session's stored image, pixels"
     )
@@ -104,6 +112,19 @@ class Settings(BaseSettings):
     )
     cors_origins: list[str] = Field([], description="origins allowed by CORS; none: CORS off")
 
+    log_format: Literal["text", "json"] = Field(
+        "text", description="json: one JSON object a line, with the request id (X-Request-ID)"
+    )
+    access_log: bool = Field(False, description="log a line for every request answered")
+    replica: str = Field(
+        default_factory=socket.gethostname,
+        min_length=1,
+        max_length=64,
+        pattern=r"^[A-Za-z0-9._:-]+$",
+        description="this replica's name in glseq_model_info (default: the host name, a "
+        "pod's name on Kubernetes)",
+    )
+
     @property
     def store_url(self) -> str:
         return self.session_store or f"sqlite:///{self.session_db}"
@@ -114,9 +135,12 @@ class Settings(BaseSettings):
 
     @model_validator(mode="after")
     def _files_exist(self) -> Settings:
-        for label, path in (("model", self.model_path), ("model card", self.card_path)):
+        for var, label, path in (
+            ("GLSEQ_MODEL_PATH", "model", self.model_path),
+            ("GLSEQ_MODEL_CARD", "model card", self.card_path),
+        ):
             if not path.is_file():
-                raise ValueError(f"{label} file {path} does not exist")
+                raise ValueError(f"{var}: {label} file {path} does not exist")
         return self
 
 

@@ -12,6 +12,12 @@ import numpy as np
 from service.errors import BadInput
 
 MAX_ID_LENGTH = 64  # characters of a fruit id
+# How a request's box arrays are written (service.requests): corners, corner and size (COCO),
+# centre and size; with "n", in fractions of the image's width and height.
+BOX_FORMATS = ("xyxy", "xywh", "cxcywh", "xyxyn", "xywhn", "cxcywhn")
+# What a robot reports of a fruit: picked (it leaves the truss), failed (it stays, behind the
+# others), skipped (it stays on the truss but leaves the order: the robot gives up on it).
+OUTCOMES = ("picked", "failed", "skipped")
 Timing = dict[str, float]  # milliseconds per stage, in the order Server-Timing lists them
 
 
@@ -25,6 +31,7 @@ class Limits:
     steps_per_fruit: int  # harvest reports a session takes, per fruit it opened with
     image_max_side: int  # longest side of a session's working image, pixels
     max_image_aspect: float = 8.0  # longest image side over its shortest
+    max_failures: int = 3  # failed picks of one fruit, after which it leaves the order
 
 
 # ------------------------------------------------------------------------------ a request
@@ -55,7 +62,7 @@ class Report:
 
     fruit_id: str
     step: int
-    outcome: str  # "picked" or "failed"
+    outcome: str  # one of OUTCOMES
     photo: Cluster | None = None  # with an image; its fruits, if any, are the new boxes
 
 
@@ -212,3 +219,18 @@ class SessionView:
     @property
     def harvested(self) -> list[str]:
         return [h.fruit_id for h in self.history if h.outcome == "picked"]
+
+    @property
+    def skipped(self) -> list[str]:
+        """Fruit left out of the order, still on the truss, in the order they left it: given
+        up by a ``skipped`` report, or after too many failed picks."""
+        return skipped_fruit(self.history, set(self.order))
+
+
+def skipped_fruit(history: list[Step], remaining: set[str]) -> list[str]:
+    """Fruit the ``history`` names that were neither picked nor are ``remaining``, by the
+    step that last named them (the step that took them out of the order)."""
+    picked = {h.fruit_id for h in history if h.outcome == "picked"}
+    last = {h.fruit_id: h.step for h in history}
+    out = [fid for fid in last if fid not in picked and fid not in remaining]
+    return sorted(out, key=last.__getitem__)

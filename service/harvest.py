@@ -7,9 +7,12 @@ A report names the ``step`` it acted on; ``apply_step`` takes the one at the ses
 - ``picked``: the fruit leaves the truss; without a new photo it is painted out of the
   working image and the rest are scored again on it.
 - ``failed``: the fruit stays and moves behind every fruit that failed fewer times; fruit
-  with equal failure counts keep the model's order.
+  with equal failure counts keep the model's order. At ``limits.max_failures`` failed picks
+  it leaves the order (it is ``skipped``), so a fruit the robot cannot pick ends the loop.
+- ``skipped``: the robot gives up on the fruit: it stays on the truss, out of the order.
+  Neither a failure nor a skip changes the working image or the others' scores.
 - a new photo: its fruit (by id, every one still on the truss) are scored on it, and it
-  becomes the working image.
+  becomes the working image. A skipped fruit may be in it, and is left out.
 
 Nothing here writes: the caller stores the state it returns."""
 
@@ -129,7 +132,10 @@ def check_report(s: Session, report: Report, limits: Limits) -> None:
     if s.step >= limit:
         raise Conflict(f"session reached its limit of {limit} steps")
     if report.fruit_id not in s.state.remaining:
-        raise BadInput(f"fruit_id: {report.fruit_id!r} is not on the cluster")
+        state = s.state
+        gone = report.fruit_id in state.harvested or report.fruit_id not in state.fruits
+        why = "is not on the cluster" if gone else "was skipped"
+        raise BadInput(f"fruit_id: {report.fruit_id!r} {why}")
 
 
 def check_retry(s: Session, report: Report) -> Step:
@@ -151,9 +157,10 @@ def apply_step(
     fruits = {k: replace(v) for k, v in old.fruits.items()}
     state = replace(old, fruits=fruits)
     fid, picked = report.fruit_id, report.outcome == "picked"
-    remaining = [f for f in old.remaining if not picked or f != fid]
-    if not picked:
+    if report.outcome == "failed":
         fruits[fid].failed += 1
+    leaves = picked or report.outcome == "skipped" or fruits[fid].failed >= limits.max_failures
+    remaining = [f for f in old.remaining if f != fid or not leaves]
     timing, image = dict(NO_TIMING), None  # a failed pick leaves the stored image as it is
     photo = report.photo
     if photo is not None and photo.fruits is not None:
@@ -201,7 +208,8 @@ def _paint_out(
 
 
 def check_frame(old: HarvestState, report: Report, remaining: list[str], frame: list[Fruit]):
-    """A new image's fruits name, by id, exactly the fruit still on the truss."""
+    """A new image's fruits name, by id, every fruit still in the order (and maybe some
+    that were skipped: they are still on the truss)."""
     for i, f in enumerate(frame):
         if not f.named:
             raise BadInput(f"fruits[{i}].id: required with a new image")
@@ -226,8 +234,8 @@ def rerank_new_image(
     """Scores the fruit on a new photo, which becomes the working image (``state`` is
     updated in place): (fruit on it, working image, timing)."""
     fruits = state.fruits
-    if photo.fruits is not None:
-        live = photo.fruits
+    if photo.fruits is not None:  # every fruit left, and maybe some that were skipped
+        live = [f for f in photo.fruits if f.id in remaining]
     else:
         live = [Fruit(k, np.array(fruits[k].box)) for k in remaining]
     cb = photo.cluster_box

@@ -11,7 +11,8 @@ two-thread runs in turn, and a lone request keeps the two-thread latency (README
 from __future__ import annotations
 
 import threading
-from collections.abc import Mapping
+import time
+from collections.abc import Callable, Mapping
 
 import numpy as np
 
@@ -26,6 +27,7 @@ class LaneScheduler:
         self._running = 0
         self._limit = max(1, len(self.lanes))
         self._turn = threading.Condition()
+        self.on_wait: Callable[[float], None] | None = None  # told each inference's wait, s
 
     @property
     def running(self) -> int:
@@ -39,11 +41,14 @@ class LaneScheduler:
     def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
         """The backend's scores for named ``inputs``, on the full backend when nothing else
         runs, else on a free lane (waiting for one, or for the limit, when none is)."""
+        t0 = time.perf_counter()
         with self._turn:
             while self._running >= self._limit or (self._running and not self._free):
                 self._turn.wait()
             lane = self._free.pop() if self._running else None
             self._running += 1
+        if self.on_wait is not None:
+            self.on_wait(time.perf_counter() - t0)
         try:
             return (lane or self.backend).run(inputs)
         finally:

@@ -17,10 +17,12 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 
 from service.errors import ServiceError, SlowBody, TooLarge
+from service.logs import client_request_id, request_id
 from service.metrics import Metrics
 from service.server import request_start
 
 log = logging.getLogger("service")
+access = logging.getLogger("service.access")
 
 
 def _route_paths(app: FastAPI) -> list[str | None]:
@@ -62,23 +64,31 @@ class RouteLabels:
 
 
 class Observe:
-    """Counts and times every answer by route and status, and tags it with the worker.
+    """Counts and times every answer by route and status, tags it with the worker and with
+    its request id (the client's ``X-Request-ID``, or a new one), which every log record of
+    the request carries (service.logs).
 
     The edge of the application: an unexpected error is logged once and answered 500 with
     ``Connection: close`` (what the connection holds after it is unknown); a client that went
     away before its answer counts as status 499, never as an error of ours."""
 
-    def __init__(self, app, metrics: Metrics, worker: str, label_of: RouteLabels):
+    def __init__(
+        self, app, metrics: Metrics, worker: str, label_of: RouteLabels, access_log_of=None
+    ):
         self.app = app
         self.metrics = metrics
         self.label_of = label_of
         self.worker = worker.encode()  # tells the worker processes apart, reveals nothing
+        self.access_log_of = access_log_of or (lambda: False)
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
         t0 = time.perf_counter()
         status, gone = None, False
+        rid = client_request_id(dict(scope.get("headers") or []).get(b"x-request-id"))
+        token = request_id.set(rid)
+        self.metrics.in_flight.inc()
 
         async def watched_receive():
             nonlocal gone
@@ -91,7 +101,8 @@ class Observe:
             nonlocal status
             if message["type"] == "http.response.start":
                 status = message["status"]
-                message["headers"] = [*message.get("headers", []), (b"x-worker", self.worker)]
+                tags = [(b"x-worker", self.worker), (b"x-request-id", rid.encode())]
+                message["headers"] = [*message.get("headers", []), *tags]
             await send(message)
 
         try:
@@ -108,18 +119,31 @@ class Observe:
         finally:
             label = self.label_of(scope["path"])
             code = "499" if gone else str(status or 500)
+            seconds = time.perf_counter() - t0
+            self.metrics.in_flight.dec()
             self.metrics.requests.labels(label, scope["method"], code).inc()
-            self.metrics.latency.labels(label).observe(time.perf_counter() - t0)
+            self.metrics.latency.labels(label).observe(seconds)
             if not gone and (status or 500) >= 400:
                 self.metrics.errors.labels(label, code).inc()
+            if self.access_log_of():
+                # The route's template, not the path: no session id or client text in logs.
+                access.info(
+                    "%s %s %s %.1f ms",
+                    scope["method"],
+                    label,
+                    code,
+                    seconds * 1e3,
+                    extra={"method": scope["method"], "route": label, "status": int(code)},
+                )
+            request_id.reset(token)
 
 
 class ApiKey:
-    """With a key configured, every route but /healthz and /readyz needs it (compared in
+    """With a key configured, every route but the probes needs it (compared in
     constant time). Both reveal nothing, and probes (a Docker HEALTHCHECK, a load balancer)
     seldom carry secrets."""
 
-    OPEN: ClassVar[set[str]] = {"/healthz", "/readyz"}
+    OPEN: ClassVar[set[str]] = {"/healthz", "/livez", "/readyz"}
 
     def __init__(self, app, key_of):
         self.app = app

@@ -1,8 +1,12 @@
 """Reading a cluster from either content type, with one set of rules and stable messages.
 
 ``multipart/form-data``: an ``image`` file, a ``fruits`` JSON field, optional ``cluster_box``
-JSON field (and, for harvest reports, ``fruit_id``, ``step``, ``outcome``).
+JSON field and ``box_format`` (and, for harvest reports, ``fruit_id``, ``step``, ``outcome``).
 ``application/json``: the same fields, ``image`` as base64.
+
+A fruit's box is ``box`` in ``box_format`` (default ``xyxy`` pixels; the same format applies
+to ``cluster_box``), or ``bbox``, a ROS 2 ``vision_msgs/BoundingBox2D`` in pixels. Every box
+becomes [x1, y1, x2, y2] in the image's pixels here, before anything else sees it.
 
 This is where a request becomes the domain's types (``service.domain``), once; a box is
 validated here only (``service.schemas`` documents the same rules for OpenAPI).
@@ -16,39 +20,138 @@ import numpy as np
 from starlette.datastructures import UploadFile
 from starlette.requests import Request
 
-from service.domain import MAX_ID_LENGTH, Cluster, Fruit, Limits, Report
+from service.domain import BOX_FORMATS, MAX_ID_LENGTH, OUTCOMES, Cluster, Fruit, Limits, Report
 from service.errors import BadInput, TooLarge, UnsupportedMedia
-from service.imageio import decode_base64
+from service.imageio import check_image, decode_base64
 
 MAX_STEP = 2**31 - 1  # far past any session's step limit; keeps messages and SQLite small
+CLUSTER_FIELDS = ("image", "fruits", "cluster_box", "box_format")
 
 
-def parse_box(value, field: str) -> np.ndarray:
+# What each box_format's four numbers are; a trailing "n": fractions of the image's width and
+# height (as YOLO and Ultralytics' xyxyn / xywhn write them) rather than pixels.
+BOX_FORMAT_TEXT = {
+    "xyxy": "[x1, y1, x2, y2]",
+    "xywh": "[x, y, width, height]",  # COCO's bbox: the top-left corner and the size
+    "cxcywh": "[cx, cy, width, height]",  # the centre and the size
+}
+ROTATED = "rotated boxes are not supported (theta must be 0)"
+
+
+def _numbers(value, field: str, form: str) -> np.ndarray:
+    """Four finite numbers, or BadInput naming ``field``."""
+    expected = f"{field}: expected 4 numbers {form}"
     if not isinstance(value, list | tuple) or len(value) != 4:
-        raise BadInput(f"{field}: expected 4 numbers [x1, y1, x2, y2]")
-    if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in value):
-        raise BadInput(f"{field}: expected 4 numbers [x1, y1, x2, y2]")
+        raise BadInput(expected)
+    return np.array([_number(v, field, expected) for v in value], np.float64)
+
+
+def _number(value, field: str, expected: str | None = None) -> float:
+    if not isinstance(value, int | float) or isinstance(value, bool):
+        raise BadInput(expected or f"{field}: expected a number")
     try:
-        box = np.array([float(v) for v in value], np.float64)
+        number = float(value)
     except OverflowError as exc:  # an integer of hundreds of digits
         raise BadInput(f"{field}: must be finite numbers") from exc
+    if not np.isfinite(number):
+        raise BadInput(f"{field}: must be finite numbers")
+    return number
+
+
+def parse_box(value, field: str, box_format: str = "xyxy") -> np.ndarray:
+    """[x1, y1, x2, y2] of a box given in ``box_format`` (in its units: pixels, or fractions
+    of the image for a normalized format, which ``to_pixels`` scales once the size is known)."""
+    normalized = box_format.endswith("n")
+    base = box_format.removesuffix("n")
+    v = _numbers(value, field, BOX_FORMAT_TEXT[base])
+    if normalized and (v.min() < 0 or v.max() > 1):
+        raise BadInput(f"{field}: normalized values must be within 0 and 1 ({box_format})")
+    if base == "xywh":
+        v = np.array([v[0], v[1], v[0] + v[2], v[1] + v[3]])
+    elif base == "cxcywh":
+        v = np.array([v[0] - v[2] / 2, v[1] - v[3] / 2, v[0] + v[2] / 2, v[1] + v[3] / 2])
+    if not np.all(np.isfinite(v)):  # a width of 1e308 added to x
+        raise BadInput(f"{field}: must be finite numbers")
+    if v[2] <= v[0] or v[3] <= v[1]:
+        raise BadInput(f"{field}: must have positive width and height")
+    return v
+
+
+def _object(value, field: str, keys: str) -> dict:
+    if not isinstance(value, dict):
+        raise BadInput(f"{field}: expected an object with {keys}")
+    return value
+
+
+def parse_bbox(value, field: str) -> np.ndarray:
+    """[x1, y1, x2, y2] pixels of a ROS 2 ``vision_msgs/BoundingBox2D`` as JSON: ``center``
+    a Pose2D (``position.x/y`` since vision_msgs 4, ``x/y`` before), ``size_x``, ``size_y``."""
+    bbox = _object(value, field, "center, size_x and size_y")
+    center = _object(bbox.get("center"), f"{field}.center", "position {x, y} or x, y")
+    where = f"{field}.center"
+    if "position" in center:
+        if "x" in center or "y" in center:
+            raise BadInput(f"{where}: give position {{x, y}} or x, y, not both")
+        where = f"{where}.position"
+        point = _object(center["position"], where, "x and y")
+    else:
+        point = center
+    if "x" not in point or "y" not in point:
+        raise BadInput(f"{where}: expected an object with x and y")
+    cx, cy = _number(point["x"], f"{where}.x"), _number(point["y"], f"{where}.y")
+    if _number(center.get("theta", 0.0), f"{field}.center.theta") != 0:
+        raise BadInput(f"{field}.center.theta: {ROTATED}")
+    sizes = []
+    for key in ("size_x", "size_y"):
+        if key not in bbox:
+            raise BadInput(f"{field}.{key}: required")
+        size = _number(bbox[key], f"{field}.{key}")
+        if size <= 0:
+            raise BadInput(f"{field}.{key}: must be positive")
+        sizes.append(size)
+    w, h = sizes
+    box = np.array([cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2])
     if not np.all(np.isfinite(box)):
         raise BadInput(f"{field}: must be finite numbers")
-    if box[2] <= box[0] or box[3] <= box[1]:
-        raise BadInput(f"{field}: must have positive width and height")
     return box
 
 
-def parse_fruits(value, max_fruits: int, min_fruits: int = 1) -> list[Fruit]:
+def parse_box_format(value) -> str:
+    if value is None:
+        return "xyxy"
+    if value not in BOX_FORMATS:
+        raise BadInput(f"box_format: expected one of {', '.join(BOX_FORMATS)}")
+    return value
+
+
+def _fruit_box(item: dict, i: int, box_format: str) -> np.ndarray:
+    """A fruit's box, from ``box`` (in ``box_format``) or a Detection2D ``bbox`` (pixels)."""
+    if "box" in item and "bbox" in item:
+        raise BadInput(f"fruits[{i}]: give box or bbox, not both")
+    if "bbox" in item:
+        if box_format.endswith("n"):
+            raise BadInput(
+                f"fruits[{i}].bbox: a Detection2D bbox is in pixels; box_format "
+                f"{box_format} applies to box only"
+            )
+        return parse_bbox(item["bbox"], f"fruits[{i}].bbox")
+    return parse_box(item["box"], f"fruits[{i}].box", box_format)
+
+
+def parse_fruits(
+    value, max_fruits: int, min_fruits: int = 1, box_format: str = "xyxy"
+) -> list[Fruit]:
     if not isinstance(value, list):
         raise BadInput("fruits: expected a list of {id, box}")
     if not min_fruits <= len(value) <= max_fruits:
         raise BadInput(f"fruits: expected {min_fruits} to {max_fruits} fruits")
     fruits, seen = [], set()
     for i, item in enumerate(value):
-        if not isinstance(item, dict) or "box" not in item:
+        if not isinstance(item, dict) or ("box" not in item and "bbox" not in item):
             raise BadInput(f"fruits[{i}]: expected an object with a box")
         fid = item.get("id")
+        if fid == "" and "bbox" in item:  # a Detection2D's default id: not tracked
+            fid = None
         named = fid is not None
         if fid is None:
             fid = str(i)
@@ -57,12 +160,23 @@ def parse_fruits(value, max_fruits: int, min_fruits: int = 1) -> list[Fruit]:
         if fid in seen:
             raise BadInput(f"fruits: duplicate id {fid!r}")
         seen.add(fid)
-        fruits.append(Fruit(fid, parse_box(item["box"], f"fruits[{i}].box"), named=named))
+        fruits.append(Fruit(fid, _fruit_box(item, i, box_format), named=named))
     return fruits
 
 
-def parse_cluster_box(value) -> np.ndarray | None:
-    return None if value is None else parse_box(value, "cluster_box")
+def parse_cluster_box(value, box_format: str = "xyxy") -> np.ndarray | None:
+    return None if value is None else parse_box(value, "cluster_box", box_format)
+
+
+def to_pixels(cluster: Cluster, limits: Limits) -> None:
+    """Scales the normalized boxes of ``cluster`` to the pixels of its image as displayed, in
+    place (a normalized box_format admits no Detection2D bbox: every box is a fraction)."""
+    _, w, h = check_image(cluster.image, limits.max_image_bytes, limits.max_image_pixels)
+    scale = np.array([w, h, w, h], np.float64)
+    for f in cluster.fruits or []:
+        f.box = f.box * scale
+    if cluster.cluster_box is not None:
+        cluster.cluster_box = cluster.cluster_box * scale
 
 
 # json.loads holds the GIL from start to end, in a worker thread too: a 23 MB list of 480,000
@@ -119,7 +233,8 @@ async def read_cluster(
         image = body.get("image")
         image_bytes = None if image is None else decode_base64(image, max_image_bytes)
         fruits_raw, box_raw = body.get("fruits"), body.get("cluster_box")
-        fields = {k: v for k, v in body.items() if k not in ("image", "fruits", "cluster_box")}
+        format_raw = body.get("box_format")
+        fields = {k: v for k, v in body.items() if k not in CLUSTER_FIELDS}
     elif ctype == "multipart/form-data":
         try:
             form = await request.form(max_files=1, max_fields=16, max_part_size=max_image_bytes + 1)
@@ -133,17 +248,24 @@ async def read_cluster(
         image_bytes = None if upload is None else await upload.read()
         fruits_raw = _json_field(form.get("fruits"), "fruits", max_fruits)
         box_raw = _json_field(form.get("cluster_box"), "cluster_box", max_fruits)
-        fields = {k: v for k, v in form.items() if k not in ("image", "fruits", "cluster_box")}
+        format_raw = form.get("box_format")
+        fields = {k: v for k, v in form.items() if k not in CLUSTER_FIELDS}
     else:
         raise UnsupportedMedia("content type must be application/json or multipart/form-data")
     if image_bytes is None and image_required:
         raise BadInput("image: required")
     if fruits_raw is None and fruits_required:
         raise BadInput("fruits: required")
+    box_format = parse_box_format(format_raw)
     # Optional fruits may be an empty list: a harvest's last photo shows none left.
     min_fruits = 1 if fruits_required else 0
-    fruits = None if fruits_raw is None else parse_fruits(fruits_raw, max_fruits, min_fruits)
-    return Cluster(image_bytes, fruits, parse_cluster_box(box_raw)), fields
+    fruits = None
+    if fruits_raw is not None:
+        fruits = parse_fruits(fruits_raw, max_fruits, min_fruits, box_format)
+    cluster = Cluster(image_bytes, fruits, parse_cluster_box(box_raw, box_format))
+    if box_format.endswith("n") and image_bytes is not None:
+        to_pixels(cluster, limits)
+    return cluster, fields
 
 
 def harvest_report(fields: dict, cluster: Cluster) -> Report:
@@ -162,6 +284,6 @@ def harvest_report(fields: dict, cluster: Cluster) -> Report:
     if step > MAX_STEP:
         raise BadInput(f"step: must be at most {MAX_STEP}")
     outcome = fields.get("outcome", "picked")
-    if outcome not in ("picked", "failed"):
-        raise BadInput("outcome: expected 'picked' or 'failed'")
+    if not isinstance(outcome, str) or outcome not in OUTCOMES:
+        raise BadInput("outcome: expected 'picked', 'failed' or 'skipped'")
     return Report(fid, step, outcome, None if cluster.image is None else cluster)

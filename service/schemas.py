@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, Field
 
-from service.domain import MAX_ID_LENGTH
+from service.domain import BOX_FORMATS, MAX_ID_LENGTH, OUTCOMES
 
 Box = list[float]
 ImageFrame = Annotated[
@@ -21,17 +21,95 @@ ImageFrame = Annotated[
 
 # ---------------------------------------------------------------------------------- requests
 
+# A 64 x 48 PNG of two fruit (drawn with OpenCV), so that every example is a request that
+# succeeds as it stands; EXAMPLE_BOXES are its fruit in each box_format.
+EXAMPLE_IMAGE = (
+    "iVBORw0KGgoAAAANSUhEUgAAAEAAAAAwCAIAAAAuKetIAAAA/UlEQVRo3u2YPQ7DIAyFEyvn6JzDdOjUs+RMmTr0RD1J"
+    "I3VBHYix8QOU5w0JpPf5F5jXbZ1GNpkGNwIQgAAEIAABnLa/WgIsVUSny+ejb4BTf/82wDAkKFtgeSVxuY5huEwXsrkT"
+    "EATOAQIgADypHF0GKgDPVMqffX8aXSU89ic6Xd5v3ddA3uWGgEg/6m0MUiWVNaf0yooYpB/f2/aLzZ3RvSsqAnpNsPfA"
+    "YkvrzHgCv8hm/+/0ARM0rTRjoUIRn7rcMJ70p3gbJcAYAKVloN+Pi4BeUxEtNIU0ykpjha6BvD5Dw23woElVHjPONiV6"
+    "6UJO9WyjBCAAAQjgtS/10jonPOVD4AAAAABJRU5ErkJggg=="
+)
+EXAMPLE_BOXES = {
+    "xyxy": {"a": [12, 10, 32, 30], "b": [33, 21, 51, 39]},
+    "xywh": {"a": [12, 10, 20, 20], "b": [33, 21, 18, 18]},
+    "cxcywh": {"a": [22, 20, 20, 20], "b": [42, 30, 18, 18]},
+    "xyxyn": {"a": [0.1875, 0.2083, 0.5, 0.625], "b": [0.515625, 0.4375, 0.796875, 0.8125]},
+    "xywhn": {"a": [0.1875, 0.2083, 0.3125, 0.4167], "b": [0.515625, 0.4375, 0.28125, 0.375]},
+    "cxcywhn": {"a": [0.34375, 0.4167, 0.3125, 0.4167], "b": [0.65625, 0.625, 0.28125, 0.375]},
+}
+BOX_FORMAT_TEXT = (
+    "how each `box` (and `cluster_box`) is written: `xyxy` [x1, y1, x2, y2] corners (the "
+    "default), `xywh` [x, y, width, height] (COCO's bbox), `cxcywh` [cx, cy, width, height]; "
+    "each in pixels of the image as displayed, or, with a trailing `n` (`xyxyn`, `xywhn`, "
+    "`cxcywhn`, as YOLO labels and Ultralytics' `xyxyn`/`xywhn` write them), in fractions of "
+    "its width and height (0 to 1). Answers are always `xyxy` pixels."
+)
+BoxFormat = Annotated[Literal[BOX_FORMATS], Field(description=BOX_FORMAT_TEXT)]
+
+
+class Point2D(BaseModel):
+    x: float
+    y: float
+
+
+class Pose2D(BaseModel):
+    """vision_msgs 4 (ROS 2 Humble on) writes the centre as `position: {x, y}`; older
+    versions as `x`, `y`: either is taken, not both."""
+
+    position: Point2D | None = None
+    x: float | None = None
+    y: float | None = None
+    theta: float = Field(0.0, description="must be 0: rotated boxes are not supported")
+
+
+class BoundingBox2D(BaseModel):
+    """A ROS 2 `vision_msgs/BoundingBox2D`, in pixels of the image as displayed."""
+
+    center: Pose2D
+    size_x: float = Field(..., gt=0, description="width, pixels")
+    size_y: float = Field(..., gt=0, description="height, pixels")
+
 
 class FruitIn(BaseModel):
+    """One fruit: `box` (in the request's `box_format`), or `bbox`, a ROS 2
+    `vision_msgs/Detection2D`'s box; not both. A Detection2D's other fields (`header`,
+    `results`) may come along and are ignored."""
+
     id: str | None = Field(
-        None, max_length=MAX_ID_LENGTH, description="client's id; default: its index"
+        None,
+        max_length=MAX_ID_LENGTH,
+        description="client's id, e.g. a tracker's (a Detection2D's `id`; an empty one with "
+        "a bbox counts as none); default: its index",
     )
-    box: Box = Field(
-        ...,
-        min_length=4,
-        max_length=4,
-        description="[x1, y1, x2, y2], pixels of the image as displayed",
-    )
+    box: Box | None = Field(None, min_length=4, max_length=4, description="4 numbers")
+    bbox: BoundingBox2D | None = None
+
+
+def _example(box_format: str, **extra) -> dict:
+    boxes = EXAMPLE_BOXES[box_format]
+    fruits = [{"id": k, "box": b} for k, b in boxes.items()]
+    fmt = {} if box_format == "xyxy" else {"box_format": box_format}
+    return {"image": EXAMPLE_IMAGE, **fmt, "fruits": fruits, **extra}
+
+
+def _detection(fid: str, box: list[float]) -> dict:
+    x1, y1, x2, y2 = box
+    center = {"position": {"x": (x1 + x2) / 2, "y": (y1 + y2) / 2}, "theta": 0.0}
+    return {"id": fid, "bbox": {"center": center, "size_x": x2 - x1, "size_y": y2 - y1}}
+
+
+# Named examples of a cluster, one per way of writing its boxes (service.api.openapi).
+RANK_EXAMPLES = {
+    **{fmt: {"summary": f"boxes as {fmt}", "value": _example(fmt)} for fmt in EXAMPLE_BOXES},
+    "detection2d": {
+        "summary": "fruit as ROS 2 vision_msgs/Detection2D",
+        "value": {
+            "image": EXAMPLE_IMAGE,
+            "fruits": [_detection(k, b) for k, b in EXAMPLE_BOXES["xyxy"].items()],
+        },
+    },
+}
 
 
 class RankJSON(BaseModel):
@@ -42,20 +120,9 @@ class RankJSON(BaseModel):
     cluster_box: Box | None = Field(
         None, min_length=4, max_length=4, description="cut the global view from a camera frame"
     )
+    box_format: BoxFormat = "xyxy"
 
-    model_config = {
-        "json_schema_extra": {
-            "examples": [
-                {
-                    "image": "<base64 JPEG>",
-                    "fruits": [
-                        {"id": "a", "box": [120, 80, 210, 170]},
-                        {"id": "b", "box": [200, 150, 290, 236]},
-                    ],
-                }
-            ]
-        }
-    }
+    model_config = {"json_schema_extra": {"examples": [_example("xyxy")]}}
 
 
 class HarvestJSON(BaseModel):
@@ -63,10 +130,16 @@ class HarvestJSON(BaseModel):
 
     fruit_id: str = Field(..., max_length=MAX_ID_LENGTH)
     step: int = Field(..., ge=0, description="the session step the robot acted on")
-    outcome: Literal["picked", "failed"] = "picked"
+    outcome: Literal[OUTCOMES] = Field(
+        "picked",
+        description="picked: the fruit leaves the truss; failed: it stays, behind the others, "
+        "until its failures reach GLSEQ_MAX_FAILURES_PER_FRUIT and it is skipped; skipped: "
+        "the robot gives up on it, it leaves the order",
+    )
     image: str | None = Field(None, description="new JPEG/PNG (base64) taken after the pick")
     fruits: list[FruitIn] | None = Field(None, description="boxes in the new image")
     cluster_box: Box | None = Field(None, min_length=4, max_length=4)
+    box_format: BoxFormat = "xyxy"
 
     model_config = {
         "json_schema_extra": {"examples": [{"fruit_id": "a", "step": 0, "outcome": "picked"}]}
@@ -111,7 +184,7 @@ class RankResponse(BaseModel):
 class HarvestRecord(BaseModel):
     step: int
     fruit_id: str
-    outcome: Literal["picked", "failed"]
+    outcome: Literal[OUTCOMES]
 
 
 class SessionState(BaseModel):
@@ -122,8 +195,13 @@ class SessionState(BaseModel):
     fruits: list[FruitOut] = Field(..., description="fruit still on the truss, best first")
     remaining: int
     harvested: list[str] = Field(..., description="fruit picked, in order")
+    skipped: list[str] = Field(
+        [],
+        description="fruit left out of the order, still on the truss, in order: reported "
+        "skipped, or failed GLSEQ_MAX_FAILURES_PER_FRUIT times",
+    )
     history: list[HarvestRecord]
-    done: bool
+    done: bool = Field(..., description="no fruit left in the order")
     expires_at: float = Field(..., description="unix time")
     model: ModelInfo
     image_frame: ImageFrame = "exif-oriented"

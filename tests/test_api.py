@@ -373,7 +373,10 @@ def test_session_bad_harvest_fields(client, clusters):
     r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": "a", "step": -1})
     assert (r.status_code, r.json()["detail"]) == (422, "step: expected a non-negative integer")
     r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": "a", "step": 0, "outcome": "x"})
-    assert (r.status_code, r.json()["detail"]) == (422, "outcome: expected 'picked' or 'failed'")
+    assert (r.status_code, r.json()["detail"]) == (
+        422,
+        "outcome: expected 'picked', 'failed' or 'skipped'",
+    )
     assert client.get(f"/sessions/{sid}").json()["step"] == 0
 
 
@@ -411,7 +414,8 @@ def test_missing_model_stops_start_with_one_line(tmp_path):
     )
     assert p.returncode == 2
     assert p.stderr.strip().splitlines() == [
-        f"glseqnet: configuration error: model file {tmp_path / 'missing.onnx'} does not exist"
+        "glseqnet: configuration error: GLSEQ_MODEL_PATH: "
+        f"model file {tmp_path / 'missing.onnx'} does not exist"
     ]
 
 

@@ -4,6 +4,7 @@ service.harvest, service.picking) over a fake ranker that scores the leftmost fr
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from types import SimpleNamespace
 
 import cv2
@@ -131,6 +132,7 @@ def test_conflicting_retry_and_a_step_ahead_are_conflicts(picker):
 
 
 def test_steps_past_the_cap_are_409(picker):
+    picker.limits = replace(LIMITS, max_failures=100)  # the step cap comes first here
     sid = opened(picker)
     for step in range(6):  # 2 steps per fruit, 3 fruit
         picker.harvest(sid, Report("a", step, "failed"), time.perf_counter())

@@ -151,7 +151,8 @@ def test_session_rows_grow_linearly_over_400_steps(clusters):
     """Every history entry embedded the whole answer, history included: quadratic growth.
     Now the doc grows by one flat entry a step, and each step's stored answer is one size."""
     c = clusters[1]
-    with TestClient(create_app(make_settings(session_steps_per_fruit=250))) as tc:
+    settings = make_settings(session_steps_per_fruit=250, max_failures_per_fruit=1000)
+    with TestClient(create_app(settings)) as tc:
         st = open_json(tc, c["jpeg"], c["fruits"][:2]).json()
         sid, sizes = st["session_id"], {0: store_of(tc).footprint(st["session_id"])}
         for step in range(400):
@@ -172,7 +173,8 @@ def test_session_rows_grow_linearly_over_400_steps(clusters):
 
 def test_steps_past_the_limit_are_409_and_change_nothing(clusters):
     c = clusters[1]
-    with TestClient(create_app(make_settings())) as tc:  # 4 steps per fruit
+    settings = make_settings(max_failures_per_fruit=10)  # the step cap comes first here
+    with TestClient(create_app(settings)) as tc:  # 4 steps per fruit
         st = open_json(tc, c["jpeg"], c["fruits"][:2]).json()
         sid, answers = st["session_id"], []
         for step in range(8):

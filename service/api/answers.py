@@ -49,6 +49,7 @@ def session_answer(v: SessionView) -> SessionState:
             "fruits": [_fruit(f) for f in a.fruits],
             "remaining": len(order),
             "harvested": v.harvested,
+            "skipped": v.skipped,
             "history": [
                 {"step": h.step, "fruit_id": h.fruit_id, "outcome": h.outcome} for h in v.history
             ],

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from fastapi import APIRouter, Request, Response
-from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
+from prometheus_client import CONTENT_TYPE_LATEST
 
 from service.deps import MetricsDep, PickerDep
 from service.schemas import Health
@@ -11,13 +11,16 @@ from service.schemas import Health
 router = APIRouter(tags=["operations"])
 
 
-# HEAD too, for probes that ask for no body. Both answer on the event loop itself (a plain
-# def would wait for a worker thread, behind any rendering or parsing there), and both are
-# open with an API key configured: they reveal nothing.
+# HEAD too, for probes that ask for no body. They answer on the event loop itself (a plain
+# def would wait for a worker thread, behind any rendering or parsing there), and are open
+# with an API key configured: they reveal nothing. /livez is /healthz under the name
+# Kubernetes and BentoML give a liveness probe.
 @router.get("/healthz", response_model=Health)
 @router.head("/healthz", response_model=Health, include_in_schema=False)
+@router.get("/livez", response_model=Health)
+@router.head("/livez", response_model=Health, include_in_schema=False)
 async def healthz() -> dict:
-    """The process is up."""
+    """The process is up (liveness)."""
     return {"status": "ok"}
 
 
@@ -35,7 +38,7 @@ async def readyz(request: Request, response: Response) -> dict:
 def metrics(metrics: MetricsDep, picker: PickerDep) -> Response:
     """Prometheus metrics in text format."""
     metrics.sessions.set(picker.store.count_live())
-    return Response(generate_latest(metrics.registry), media_type=CONTENT_TYPE_LATEST)
+    return Response(metrics.exposition(), media_type=CONTENT_TYPE_LATEST)
 
 
 @router.get("/model")

@@ -31,6 +31,8 @@ INPUT_ERRORS = {413: {"model": Problem}, 415: {"model": Problem}, 422: {"model":
 
 def _timed(view: SessionView, metrics, status: int = 200) -> Response:
     metrics.observe_timing(view.timing)
+    if view.timing and view.timing.get("inference", 0) > 0 and view.order:
+        metrics.fruits.observe(len(view.order))  # the fruit this answer ranked
     return session_response(view, status)
 
 
@@ -114,7 +116,7 @@ async def harvest(
     settings: SettingsDep,
     metrics: MetricsDep,
 ) -> Response:
-    """Report a pick (or a failed pick) for `step`, optionally with a new image; re-rank."""
+    """Report a pick, a failed pick or a skip for `step`, maybe with a new image; re-rank."""
     t0 = time.perf_counter()
     cluster, fields = await read_cluster(
         request,
