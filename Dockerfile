@@ -4,7 +4,8 @@ WORKDIR /src
 COPY pyproject.toml README.md ./
 COPY service/ service/
 COPY export/__init__.py export/__init__.py
-RUN pip install --no-cache-dir --prefix=/install .
+# The redis extra (the Redis client, pure Python): replicas sharing sessions (deploy/).
+RUN pip install --no-cache-dir --prefix=/install .[redis]
 
 FROM python:3.11-slim
 RUN useradd --create-home --uid 10001 glseq
