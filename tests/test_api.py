@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import json
+import re
 import struct
 import zlib
 from pathlib import Path
@@ -380,6 +381,36 @@ def test_session_bad_harvest_fields(client, clusters):
     assert client.get(f"/sessions/{sid}").json()["step"] == 0
 
 
+def test_session_skips_a_fruit_that_keeps_failing_and_ends(client, clusters):
+    st = open_session(client, clusters[2]).json()
+    sid, fruits = st["session_id"], len(st["order"])
+    while st["next"] is not None:  # a robot whose every pick fails
+        r = client.post(
+            f"/sessions/{sid}/harvest",
+            json={"fruit_id": st["next"], "step": st["step"], "outcome": "failed"},
+        )
+        assert r.status_code == 200, r.text
+        st = r.json()
+    assert st["step"] == 3 * fruits and st["done"]  # GLSEQ_MAX_FAILURES_PER_FRUIT's default
+    assert sorted(st["skipped"]) == sorted(open_session(client, clusters[2]).json()["order"])
+    assert st["harvested"] == [] and {h["outcome"] for h in st["history"]} == {"failed"}
+
+
+def test_session_skipped_outcome_leaves_the_order(client, clusters):
+    st = open_session(client, clusters[3]).json()
+    sid, first = st["session_id"], st["next"]
+    r = client.post(
+        f"/sessions/{sid}/harvest", json={"fruit_id": first, "step": 0, "outcome": "skipped"}
+    )
+    after = r.json()
+    assert r.status_code == 200 and after["order"] == st["order"][1:]
+    assert after["skipped"] == [first] and after["harvested"] == []
+    assert after["history"] == [{"step": 0, "fruit_id": first, "outcome": "skipped"}]
+    assert client.get(f"/sessions/{sid}").json()["skipped"] == [first]
+    r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": first, "step": 1})
+    assert (r.status_code, r.json()["detail"]) == (422, f"fruit_id: {first!r} was skipped")
+
+
 # ----------------------------------------------------------------------------- operations
 
 
@@ -444,3 +475,66 @@ def test_torchscript_backend_serves_the_same_order(clusters):
         assert body["model"]["backend"] == "torchscript"
     with TestClient(create_app(make_settings())) as c:
         assert rank_json(c, clusters[0]).json()["order"] == body["order"]
+
+
+# ------------------------------------------------------------------------ OpenAPI and /docs
+
+
+def examples_of(spec: dict) -> list[tuple[str, dict]]:
+    """(path, example) of every JSON request example the document gives."""
+    out = []
+    for path, item in spec["paths"].items():
+        for op in item.values():
+            media = op.get("requestBody", {}).get("content", {}).get("application/json")
+            if media is None:
+                continue
+            schema = resolve(spec, media["schema"])
+            out += [(path, ex) for ex in schema.get("examples", [])]
+            out += [(path, ex["value"]) for ex in media.get("examples", {}).values()]
+    return out
+
+
+def resolve(spec: dict, node: dict) -> dict:
+    ref = node.get("$ref")
+    if ref is None:
+        return node
+    assert ref.startswith("#/"), ref
+    node = spec
+    for part in ref[2:].split("/"):
+        node = node[part]
+    return node
+
+
+def test_every_openapi_example_is_a_request_that_succeeds(client):
+    spec = client.get("/openapi.json").json()
+    examples = examples_of(spec)
+    assert {p for p, _ in examples} == {"/rank", "/sessions", "/sessions/{session_id}/harvest"}
+    assert len(examples) >= 16  # per box_format and Detection2D, for /rank and /sessions
+    for path, example in examples:
+        if "{session_id}" in path:  # a harvest report: of a session opened for it
+            opened = client.post("/sessions", json=examples[0][1]).json()
+            path = path.format(session_id=opened["session_id"])
+        r = client.post(path, json=example)
+        assert r.status_code in (200, 201), (path, example, r.text)
+
+
+def test_every_openapi_reference_resolves(client):
+    spec = client.get("/openapi.json").json()
+    text = json.dumps(spec)
+    refs = set(re.findall(r'"\$ref": "([^"]+)"', text))
+    assert "#/components/schemas/FruitIn" in refs
+    for ref in refs:
+        assert resolve(spec, {"$ref": ref}), ref
+
+
+@pytest.mark.parametrize("page", ["/docs", "/redoc"])
+def test_docs_load_nothing_from_another_host(client, page):
+    r = client.get(page)
+    assert r.status_code == 200
+    assert re.findall(r"(?:https?:)?//[\w.-]+", r.text) == []
+    assets = re.findall(r"""(?:src|href)=["']?([^"' >]+)""", r.text)
+    assert any(a.endswith(".js") for a in assets), assets
+    for asset in assets:
+        assert asset.startswith("/docs/assets/"), asset
+        assert client.get(asset).status_code == 200, asset
+    assert client.get("/docs/assets/../config.py").status_code == 404

@@ -165,7 +165,7 @@ def test_streamed_body_over_the_limit_is_413_whatever_the_content_type(client, c
 
 def test_probes_answer_head_and_need_no_key():
     with TestClient(create_app(make_settings(api_key=KEY))) as c:
-        for path in ("/healthz", "/readyz"):
+        for path in ("/healthz", "/livez", "/readyz"):
             for method in ("GET", "HEAD"):
                 r = c.request(method, path)
                 assert r.status_code == 200, (method, path)
@@ -180,6 +180,11 @@ def test_probes_answer_head_and_need_no_key():
         ("GLSEQ_CORS_ORIGINS", "http://a", "GLSEQ_CORS_ORIGINS: not valid JSON"),
         ("GLSEQ_MAX_CONNECTIONS", "0", "GLSEQ_MAX_CONNECTIONS: Input should be greater than"),
         ("GLSEQ_REQUEST_TIMEOUT_S", "soon", "GLSEQ_REQUEST_TIMEOUT_S: Input should be a valid"),
+        ("GLSEQ_MAX_FRUITS", "abc", "GLSEQ_MAX_FRUITS: Input should be a valid integer"),
+        ("GLSEQ_MAX_FAILURES_PER_FRUIT", "0", "GLSEQ_MAX_FAILURES_PER_FRUIT: Input should be"),
+        ("GLSEQ_LOG_FORMAT", "xml", "GLSEQ_LOG_FORMAT: Input should be 'text' or 'json'"),
+        ("GLSEQ_MODEL_PATH", "/nowhere/m.onnx", "GLSEQ_MODEL_PATH: model file /nowhere/m.onnx"),
+        ("GLSEQ_MODEL_CARD", str(WEIGHTS / "glseqnet.onnx"), "GLSEQ_MODEL_CARD: model card"),
     ],
 )
 def test_settings_error_names_its_variable(monkeypatch, capsys, name, value, message):

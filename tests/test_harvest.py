@@ -169,3 +169,49 @@ def test_new_photo_must_name_every_fruit_left(picker):
     moved = {"b": [120, 60, 150, 90], "c": [20, 60, 50, 90]}  # c now leftmost
     view = picker.harvest(sid, Report("a", 0, "picked", photo(moved)), time.perf_counter())
     assert view.order == ["c", "b"] and view.answer.fruits[0].box == [20.0, 60.0, 50.0, 90.0]
+
+
+def step(picker, sid: str, fid: str, n: int, outcome: str, frame=None):
+    return picker.harvest(sid, Report(fid, n, outcome, frame), time.perf_counter())
+
+
+def test_a_fruit_that_keeps_failing_is_skipped_and_the_loop_ends(picker):
+    picker.limits = replace(LIMITS, steps_per_fruit=10, max_failures=3)
+    sid = opened(picker)
+    view, n = picker.get(sid), 0
+    while view.order:  # the robot fails every pick
+        view = step(picker, sid, view.order[0], n, "failed")
+        n += 1
+    assert n == 9 and view.harvested == []  # 3 failures of each of 3 fruit
+    assert view.skipped == ["a", "b", "c"]  # in the order they left
+    assert [h.outcome for h in view.history] == ["failed"] * 9
+    assert refused(Conflict, lambda: step(picker, sid, "a", 9, "failed")) == (
+        "nothing left to harvest"
+    )
+
+
+def test_a_skip_takes_the_fruit_out_of_the_order_at_once(picker):
+    sid = opened(picker)
+    view = step(picker, sid, "a", 0, "skipped")
+    assert (view.order, view.skipped, view.harvested) == (["b", "c"], ["a"], [])
+    assert refused(BadInput, lambda: step(picker, sid, "a", 1, "picked")) == (
+        "fruit_id: 'a' was skipped"
+    )
+    view = step(picker, sid, "b", 1, "picked")
+    assert (view.order, view.skipped, view.harvested) == (["c"], ["a"], ["b"])
+    assert picker.get(sid).skipped == ["a"]
+
+
+def test_a_new_photo_may_show_a_skipped_fruit_which_stays_out(picker):
+    sid = opened(picker)
+    step(picker, sid, "a", 0, "skipped")
+    view = step(picker, sid, "b", 1, "picked", photo({"a": BOXES["a"], "c": BOXES["c"]}))
+    assert (view.order, view.skipped, view.harvested) == (["c"], ["a"], ["b"])
+
+
+def test_failures_under_the_limit_keep_the_fruit_behind(picker):
+    sid = opened(picker)  # the default limit: 3 failures
+    view = step(picker, sid, "a", 0, "failed")
+    view = step(picker, sid, "a", 1, "failed")
+    assert (view.order, view.skipped) == (["b", "c", "a"], [])
+    assert view.answer.fruits[-1].failed_picks == 2
