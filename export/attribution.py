@@ -17,12 +17,12 @@ import argparse
 import json
 from pathlib import Path
 
-import cv2
 import numpy as np
 import torch
 
 from export.checkpoint import load_checkpoint
 from export.dataset import load_states
+from export.images import read_bgr
 from export.model import crop_box_mask
 from export.proxy import blocked_flags
 from service.preprocess import global_boxes, prepare
@@ -32,9 +32,9 @@ from service.preprocess import global_boxes, prepare
 def occlusion(checkpoint: Path, data: Path) -> dict:
     model, pcfg, _ = load_checkpoint(checkpoint)
     flags = blocked_flags(data)
-    rows = {"blocked": [], "free": []}
+    rows: dict[str, list[tuple[float, float]]] = {"blocked": [], "free": []}
     for st in load_states(data):
-        image = cv2.imread(str(st.image), cv2.IMREAD_COLOR)
+        image = read_bgr(st.image)
         g, loc = (torch.from_numpy(a) for a in prepare(image, st.boxes, pcfg))
         n = loc.shape[1]
         boxes = torch.from_numpy(global_boxes(image.shape, st.boxes)).float()[None]
@@ -51,7 +51,7 @@ def occlusion(checkpoint: Path, data: Path) -> dict:
             target, context = deltas
             kind = "blocked" if blocked.get(st.ids[i]) else "free"
             rows[kind].append((target, context))
-    out = {"checkpoint": str(checkpoint), "data": str(data)}
+    out: dict[str, object] = {"checkpoint": str(checkpoint), "data": str(data)}
     for kind, vals in rows.items():
         if not vals:
             continue

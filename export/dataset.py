@@ -235,16 +235,18 @@ def import_annotations(
     ``out`` whole (no state image of it is left); with problems ``out`` is left as it was."""
     import shutil
 
-    from export.formats import READERS
+    from export.formats import read_coco, read_cvat, read_labelme, read_yolo
 
     if fmt == "coco":
-        items = READERS[fmt](src, images, category, order)
+        items = read_coco(src, images, category, order)
     elif fmt == "cvat":
-        items = READERS[fmt](src, images)
+        items = read_cvat(src, images)
     elif fmt == "yolo":
-        items = READERS[fmt](src, category, order)
+        items = read_yolo(src, category, order)
+    elif fmt == "labelme":
+        items = read_labelme(src)
     else:
-        items = READERS[fmt](src)
+        raise KeyError(fmt)
     out = Path(out)
     _replaceable(out)
     staging = out.with_name(f".{out.name}.importing")
@@ -289,6 +291,7 @@ def build_states(root: str | Path) -> dict:
     folder gives ``{"<state>": {"<fruit id>": rank, ...}}`` for that state."""
     import cv2
 
+    from export.images import read_bgr
     from service.inpaint import remove_fruit
 
     root = Path(root)
@@ -309,7 +312,7 @@ def build_states(root: str | Path) -> dict:
                 stale.unlink()
         overrides_path = root / cid / "ranks_override.json"
         overrides = json.loads(overrides_path.read_text()) if overrides_path.is_file() else {}
-        image = cv2.imread(str(root / cid / first["image"]), cv2.IMREAD_COLOR)
+        image = read_bgr(root / cid / first["image"])
         fruits = sorted(first["fruits"], key=lambda f: f["rank"])
         states = [first]
         for k in range(1, len(fruits)):

@@ -16,11 +16,11 @@ import argparse
 import json
 from pathlib import Path
 
-import cv2
 import numpy as np
 
 from export.baselines import BASELINES
 from export.dataset import load_states
+from export.images import decode_bgr, read_bgr
 from export.metrics import ranking_metrics
 from service.domain import Fruit
 from service.inpaint import remove_fruit
@@ -48,13 +48,14 @@ def evaluate(
     ranker = Ranker.from_files(model, backend=backend)
     states = load_states(data)
     rng = np.random.default_rng(seed)
-    model_pairs, base_pairs = [], {name: [] for name in BASELINES}
+    model_pairs: list[tuple[np.ndarray, np.ndarray]] = []
+    base_pairs: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {name: [] for name in BASELINES}
     for st in states:
         blob = st.image.read_bytes()
         boxes = jitter_boxes(st.boxes.astype(np.float64), box_jitter, rng)
         scores, boxes = score_encoded(ranker, blob, st.ids, boxes)
         model_pairs.append((scores, st.ranks))
-        image = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
+        image = decode_bgr(blob)
         for name, fn in BASELINES.items():
             base_pairs[name].append((fn(image, boxes), st.ranks))
     m = ranking_metrics(model_pairs)
@@ -83,7 +84,7 @@ def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) ->
         pairs = []
         for cid in doc["clusters"]:
             ann = json.loads((test / cid / "annotations.json").read_text())
-            image = cv2.imread(str(test / cid / ann["states"][0]["image"]), cv2.IMREAD_COLOR)
+            image = read_bgr(test / cid / ann["states"][0]["image"])
             first = {f["id"]: f["box"] for f in ann["states"][0]["fruits"]}
             for k, st in enumerate(ann["states"]):
                 if k > 0:

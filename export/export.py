@@ -101,7 +101,8 @@ def _training_data(ckpt: dict) -> Path | None:
 def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-4) -> ModelCard:
     """Writes the artifacts and model.json; returns the model card."""
     model, pcfg, ckpt = load_checkpoint(checkpoint)
-    model = model.float().to(memory_format=torch.contiguous_format).eval()
+    # torch's stubs list no memory_format for Module.to, which takes it at run time.
+    model = model.float().to(memory_format=torch.contiguous_format).eval()  # type: ignore[call-overload]
     out.mkdir(parents=True, exist_ok=True)
     ts_path, onnx_path = out / f"{MODEL_NAME}.ts", out / f"{MODEL_NAME}.onnx"
     export_torchscript(model, pcfg, ts_path)
@@ -161,7 +162,7 @@ def build_card(
         validation=Validation(val["top1"], val["pmr"], val["n"]) if val is not None else None,
         flops_gmac={"one_global_five_local": round(gmacs(model.cfg, g, loc, 5), 4)},
         params=sum(p.numel() for p in model.parameters()),
-        artifacts=Artifacts(**{kind: p.name for kind, p in files.items()}),
+        artifacts=Artifacts.from_dict({kind: p.name for kind, p in files.items()}),
         quantization=quantization,
         sha256=digests,
         parity=parity,

@@ -49,6 +49,12 @@ class Fruit:
     polygon: list[list[float]] | None = None
     where: str = ""  # file and field, for error messages
 
+    def xyxy(self) -> list[float]:
+        """The box, for a writer: a fruit without one cannot be written."""
+        if self.box is None:
+            raise FormatError(f"{self.where}: fruit {self.id} has no box")
+        return self.box
+
 
 @dataclass
 class Annotated:
@@ -58,6 +64,12 @@ class Annotated:
     height: int | None
     fruits: list[Fruit] = field(default_factory=list)
     where: str = ""
+
+    def size(self) -> tuple[int, int]:
+        """(width, height), for a writer that scales boxes by them."""
+        if self.width is None or self.height is None:
+            raise FormatError(f"{self.where}: {self.name} has no image size")
+        return self.width, self.height
 
 
 def _poly_box(points: list[list[float]]) -> list[float]:
@@ -105,6 +117,7 @@ def read_coco(
             ring = seg[0]
             poly = [[float(ring[i]), float(ring[i + 1])] for i in range(0, len(ring) - 1, 2)]
         bbox = ann.get("bbox")
+        box: list[float] | None
         if bbox and len(bbox) == 4:
             box = [bbox[0], bbox[1], bbox[0] + bbox[2], bbox[1] + bbox[3]]
         else:
@@ -122,11 +135,12 @@ def read_coco(
 
 
 def write_coco(items: list[Annotated], out: Path, category: str = "ripe_tomato") -> None:
-    images, anns = [], []
+    images: list[dict] = []
+    anns: list[dict] = []
     for k, item in enumerate(items, 1):
         images.append({"id": k, "file_name": item.name, "width": item.width, "height": item.height})
         for f in item.fruits:
-            x1, y1, x2, y2 = f.box
+            x1, y1, x2, y2 = f.xyxy()
             ann = {
                 "id": int(f.id) if f.id and f.id.isdigit() else len(anns) + 1,
                 "image_id": k,
@@ -184,9 +198,9 @@ def read_labelme(src: Path) -> list[Annotated]:
 def write_labelme(items: list[Annotated], out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
     for item in items:
-        shapes = []
+        shapes: list[dict] = []
         for f in item.fruits:
-            x1, y1, x2, y2 = f.box
+            x1, y1, x2, y2 = f.xyxy()
             pts, kind = (f.polygon, "polygon") if f.polygon else ([[x1, y1], [x2, y2]], "rectangle")
             shapes.append(
                 {
@@ -198,7 +212,7 @@ def write_labelme(items: list[Annotated], out: Path) -> None:
                     "flags": {},
                 }
             )
-        doc = {
+        doc: dict[str, object] = {
             "version": "5.4.1",
             "flags": {},
             "shapes": shapes,
@@ -225,14 +239,22 @@ def _parse_xml(src: Path) -> ET.Element:
         raise FormatError(f"{src.name}: not well-formed XML ({exc})") from exc
 
 
+def _xml_attr(el: ET.Element, name: str, where: str) -> str:
+    value = el.get(name)
+    if value is None:
+        raise FormatError(f"{where}: <{el.tag}> has no {name!r}")
+    return value
+
+
 def read_cvat(src: Path, images_dir: Path | None = None) -> list[Annotated]:
     root = _parse_xml(src)
     images_dir = images_dir or src.parent
     out = []
     for img in root.iter("image"):
+        name = _xml_attr(img, "name", f"{src.name}: image {img.get('id')}")
         item = Annotated(
-            img.get("name"),
-            images_dir / img.get("name"),
+            name,
+            images_dir / name,
             _int_or_none(img.get("width")),
             _int_or_none(img.get("height")),
             where=f"{src.name}: image {img.get('id')}",
@@ -240,7 +262,7 @@ def read_cvat(src: Path, images_dir: Path | None = None) -> list[Annotated]:
         for k, el in enumerate(e for e in img if e.tag in ("box", "polygon")):
             attrs = {a.get("name"): (a.text or "").strip() for a in el.iter("attribute")}
             if el.tag == "box":
-                box = [float(el.get(c)) for c in ("xtl", "ytl", "xbr", "ybr")]
+                box = [float(_xml_attr(el, c, item.where)) for c in ("xtl", "ytl", "xbr", "ybr")]
                 poly = None
             else:
                 poly = [
@@ -276,7 +298,7 @@ def write_cvat(items: list[Annotated], out: Path) -> None:
                     points=";".join(f"{x},{y}" for x, y in f.polygon),
                 )
             else:
-                x1, y1, x2, y2 = f.box
+                x1, y1, x2, y2 = f.xyxy()
                 el = ET.SubElement(
                     img,
                     "box",
@@ -359,7 +381,7 @@ def read_yolo(
                 raise FormatError(f"{where}: expected 'class cx cy w h' or a polygon")
             if category is not None and names.get(cls) != category:
                 continue
-            box, poly = _yolo_box(values, width, height) if width else (None, None)
+            box, poly = _yolo_box(values, width, height) if width and height else (None, None)
             rank = order.index(n) + 1 if n in order else None
             item.fruits.append(Fruit(str(n), box, rank, poly, where=where))
         out.append(item)
@@ -376,8 +398,8 @@ def write_yolo(items: list[Annotated], out: Path, category: str = "ripe_tomato")
     for item in items:
         lines, ranked = [], []
         for n, f in enumerate(item.fruits):
-            x1, y1, x2, y2 = f.box
-            w, h = item.width, item.height
+            x1, y1, x2, y2 = f.xyxy()
+            w, h = item.size()
             cx, cy, bw, bh = (x1 + x2) / 2 / w, (y1 + y2) / 2 / h, (x2 - x1) / w, (y2 - y1) / h
             lines.append(f"0 {cx:.8g} {cy:.8g} {bw:.8g} {bh:.8g}")
             if f.rank is not None:

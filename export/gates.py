@@ -14,11 +14,11 @@ import logging
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import cv2
 import numpy as np
 import torch
 
 from export.dataset import load_states
+from export.images import read_bgr
 from export.metrics import ranking_metrics
 from export.model import GLSeqNet
 from service.backends import (
@@ -129,8 +129,7 @@ def state_inputs(states, pcfg: PreprocessConfig, with_boxes: bool = False) -> li
     """Named model inputs of each state, through the service's preprocessing; ``with_boxes``
     for a model that takes the fruit boxes."""
     return [
-        model_inputs(cv2.imread(str(st.image)), st.boxes, pcfg, with_boxes=with_boxes)
-        for st in states
+        model_inputs(read_bgr(st.image), st.boxes, pcfg, with_boxes=with_boxes) for st in states
     ]
 
 

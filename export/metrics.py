@@ -9,25 +9,30 @@ descending) is the j-th fruit of the annotated order; averaged over samples.
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from typing import TypeAlias
 
 import numpy as np
 
+# Scores and ranks come as lists in tests and as arrays from a model or a data set.
+Scores: TypeAlias = Sequence[float] | np.ndarray
+Ranks: TypeAlias = Sequence[int] | np.ndarray
 
-def predicted_order(scores: Sequence[float]) -> np.ndarray:
+
+def predicted_order(scores: Scores) -> np.ndarray:
     """Candidate indices, best first; equal scores keep input order."""
     return np.argsort(-np.asarray(scores, dtype=np.float64), kind="stable")
 
 
-def top1_hit(scores: Sequence[float], ranks: Sequence[int]) -> bool:
+def top1_hit(scores: Scores, ranks: Ranks) -> bool:
     return int(np.asarray(ranks)[predicted_order(scores)[0]]) == 1
 
 
-def position_match(scores: Sequence[float], ranks: Sequence[int]) -> float:
+def position_match(scores: Scores, ranks: Ranks) -> float:
     true_order = np.argsort(np.asarray(ranks), kind="stable")
     return float(np.mean(predicted_order(scores) == true_order))
 
 
-def ranking_metrics(samples: Iterable[tuple[Sequence[float], Sequence[int]]]) -> dict:
+def ranking_metrics(samples: Iterable[tuple[Scores, Ranks]]) -> dict:
     """{"top1", "pmr", "n"} over (scores, ranks) pairs of real fruit."""
     hits, pmrs = [], []
     for scores, ranks in samples:

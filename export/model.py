@@ -121,6 +121,13 @@ def roi_mean(fmap: torch.Tensor, boxes: torch.Tensor) -> torch.Tensor:
     return torch.einsum("bnhw,bdhw->bnd", cells, fmap.float())
 
 
+def _needed(boxes: torch.Tensor | None) -> torch.Tensor:
+    """The boxes, for the parts of the model that need them (``cfg.needs_boxes``)."""
+    if boxes is None:
+        raise ValueError("this model needs the fruit boxes")
+    return boxes
+
+
 def crop_box_mask(boxes: torch.Tensor, size: int, margin: float) -> torch.Tensor:
     """Where each fruit's own box lies in its local crop: [B, N, 4] -> [B, N, 1, L, L] of 0/1.
 
@@ -289,15 +296,13 @@ class GLSeqNet(nn.Module):
     ) -> torch.Tensor:
         b, n = local_imgs.shape[:2]
         streams = self.cfg.streams
-        if self.cfg.needs_boxes and boxes is None:
-            raise ValueError("this model needs the fruit boxes")
         if self.cfg.local_mask:
-            target = crop_box_mask(boxes, int(local_imgs.shape[-1]), self.cfg.crop_margin)
+            target = crop_box_mask(_needed(boxes), int(local_imgs.shape[-1]), self.cfg.crop_margin)
             local_imgs = torch.cat([local_imgs, (2 * target - 1).to(local_imgs.dtype)], 2)
         if streams == "global":
             fmap = self.global_backbone.feature_map(global_img)
             g = fmap.float().mean((-2, -1))
-            fused = self._fuse(g.unsqueeze(1).expand(-1, n, -1), roi_mean(fmap, boxes))
+            fused = self._fuse(g.unsqueeze(1).expand(-1, n, -1), roi_mean(fmap, _needed(boxes)))
         elif streams == "local":
             fused = self._local(local_imgs, mask, b, n)
         else:
@@ -305,7 +310,7 @@ class GLSeqNet(nn.Module):
             loc = self._local(local_imgs, mask, b, n)
             fused = self._fuse(g.unsqueeze(1).expand(-1, n, -1).to(loc.dtype), loc)
         if self.cfg.geometry or self.cfg.attention:
-            per_fruit, pairs = box_geometry(boxes, mask)
+            per_fruit, pairs = box_geometry(_needed(boxes), mask)
             if self.cfg.geometry:
                 geo = self.geometry(per_fruit.to(fused.dtype)).to(fused.dtype)
                 fused = torch.cat([fused, geo], -1)  # [B, N, W]

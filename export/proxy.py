@@ -26,13 +26,13 @@ import argparse
 import json
 from pathlib import Path
 
-import cv2
 import numpy as np
 
 from export import hardcases
 from export.baselines import BASELINES
 from export.dataset import inpainted_copy, load_states
 from export.evaluate import score_encoded, service_inpaint_scores
+from export.images import decode_bgr
 from export.metrics import ranking_metrics
 from export.synth import SceneGeometry, SynthParams, generate, priorities
 from service.ranker import Ranker
@@ -102,11 +102,11 @@ def score_set(rankers: dict[str, Ranker], root: Path) -> dict:
     """{method: {"top1", "pmr", "pair_acc", "states", "pairs"}} on one dataset folder."""
     flags = blocked_flags(root)
     methods = [*rankers, *BASELINES]
-    pairs = {m: [] for m in methods}
-    bpairs = {m: [] for m in methods}
+    pairs: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {m: [] for m in methods}
+    bpairs: dict[str, list[tuple[np.ndarray, list[bool]]]] = {m: [] for m in methods}
     for st in load_states(root):
         blob = st.image.read_bytes()
-        image = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
+        image = decode_bgr(blob)
         scores = {}
         boxes = st.boxes.astype(np.float64)
         for name, ranker in rankers.items():
@@ -124,7 +124,7 @@ def score_set(rankers: dict[str, Ranker], root: Path) -> dict:
 def run(models: dict[str, Path], data: Path, holes=(None, 24)) -> dict:
     sets = build_sets(data)
     rankers = {name: Ranker.from_files(path) for name, path in models.items()}
-    out = {"models": {k: str(v) for k, v in models.items()}, "sets": {}}
+    out: dict[str, dict] = {"models": {k: str(v) for k, v in models.items()}, "sets": {}}
     for name, root in sets.items():
         out["sets"][name] = score_set(rankers, root)
     out["inpainted"] = {

@@ -18,9 +18,10 @@ import json
 import logging
 import os
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from multiprocessing import Pool
 from pathlib import Path
+from typing import TypedDict
 
 import cv2
 import numpy as np
@@ -66,9 +67,19 @@ class SynthParams:
     backgrounds: tuple[str, ...] = ()  # empty: the style's own families
 
 
+class Appearance(TypedDict, total=False):
+    """SynthParams fields that move a data set away from the training distribution."""
+
+    style: str
+    fruit_scale: tuple[float, float]
+    exposure: tuple[float, float]
+    cast: tuple[float, float]
+    backgrounds: tuple[str, ...]
+
+
 # A test distribution outside every training range: dim light with a strong colour cast,
 # a dark background never seen in training, and smaller fruit.
-SHIFTED = {
+SHIFTED: Appearance = {
     "style": "classic",
     "fruit_scale": (0.6, 0.8),
     "exposure": (0.45, 0.7),
@@ -732,7 +743,9 @@ def _shadow_patch(
     sigma = max(1.0, f["r"] * 0.12)
     pad = int(np.ceil(3 * sigma + f["r"] * 0.1)) + 1
     a = cv2.copyMakeBorder(alpha, pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=0)
-    shift = np.float32([[1, 0, -light[0] * f["r"] * 0.1], [0, 1, -light[1] * f["r"] * 0.1]])
+    shift = np.array(
+        [[1, 0, -light[0] * f["r"] * 0.1], [0, 1, -light[1] * f["r"] * 0.1]], np.float32
+    )
     a = cv2.warpAffine(a, shift, (a.shape[1], a.shape[0]))
     return -pad, -pad, cv2.GaussianBlur(a, (0, 0), sigma) * strength
 
@@ -801,7 +814,8 @@ class Renderer:
         self.gain = cv2.merge([gain * c for c in cast])
         noise = np.zeros((h // 2 + 1, w // 2 + 1, 3), np.float32)
         cv2.setRNGSeed(scene["background"]["seed"])
-        cv2.randn(noise, 0, scene["noise"])
+        # OpenCV takes scalars for the mean and deviation; its stubs ask for arrays.
+        cv2.randn(noise, 0, scene["noise"])  # type: ignore[call-overload]
         self.noise = cv2.resize(noise, (w, h), interpolation=cv2.INTER_NEAREST)
 
     def _pedicel_line(self, f: dict) -> tuple[np.ndarray, int]:
@@ -931,7 +945,7 @@ def state_is_crisp(st: dict, style: str = "classic") -> bool:
 
 def _crisp_states(scene: dict, geometry: SceneGeometry, params: SynthParams) -> list | None:
     """All states, or None as soon as one is not crisp (the scene is then re-drawn)."""
-    states = []
+    states: list[dict] = []
     for st in iter_states(scene, geometry):
         if not states and len(st["priorities"]) < params.mature[0]:
             return None
@@ -1094,8 +1108,9 @@ def main(argv: list[str] | None = None) -> None:
         label_noise=args.label_noise,
         box_noise=args.box_noise,
         size=tuple(args.size),
-        **(SHIFTED if args.shifted else {}),
     )
+    if args.shifted:  # its style too: the same distribution as the experiments' shifted set
+        params = replace(params, **SHIFTED)
     t0 = time.perf_counter()
     summary = generate(args.out, args.clusters, args.seed, params, args.workers)
     dt = time.perf_counter() - t0

@@ -23,13 +23,13 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import cv2
 import numpy as np
 import torch
 from tqdm import tqdm
 
 from export.checkpoint import load_checkpoint, read_checkpoint, save_checkpoint, transfer_weights
 from export.dataset import State, load_states, read_manifest
+from export.images import decode_bgr
 from export.losses import LOSSES
 from export.metrics import ranking_metrics
 from export.model import GLSeqNet, GLSeqNetConfig
@@ -108,9 +108,11 @@ class StateSet:
         """(global uint8 [G,G,3], locals uint8 [N,L,L,3], ranks [N], boxes [N,4]) for state
         ``i``; the boxes are fractions of the global view (for the global-stream ablation)."""
         st = self.states[i]
-        image = cv2.imdecode(self.jpegs[i], cv2.IMREAD_COLOR)
+        image = decode_bgr(self.jpegs[i])
         boxes = st.boxes.astype(np.float64)
-        if aug is not None and aug.box_jitter > 0:
+        if aug is not None and rng is None:
+            raise ValueError("augmenting a sample needs an rng")
+        if aug is not None and rng is not None and aug.box_jitter > 0:
             wh = np.tile(boxes[:, 2:] - boxes[:, :2], 2)
             boxes = boxes + rng.uniform(-aug.box_jitter, aug.box_jitter, boxes.shape) * wh
         g, locs = crop_all(image, boxes, self.pcfg)
@@ -342,7 +344,8 @@ def setup(config: TrainConfig) -> Run:
     train_set = StateSet(train_states, pcfg)
     val_set = StateSet(val_states, pcfg)
     aug = Augment(box_jitter=config.box_jitter, color_jitter=config.color_jitter)
-    model = build_model(config, pcfg).to(memory_format=torch.channels_last)
+    # torch's stubs list no memory_format for Module.to, which takes it at run time.
+    model = build_model(config, pcfg).to(memory_format=torch.channels_last)  # type: ignore[call-overload]
     bf16 = bf16_supported() and not config.fp32
     loss_fn = LOSSES[config.loss]
     steps_per_epoch = (len(train_set) + config.batch_size - 1) // config.batch_size
@@ -455,6 +458,8 @@ def train(config: TrainConfig) -> dict:
         end_epoch(run, epoch, train_loss, progress, t0)
         if progress.step >= run.total:
             break
+    if progress.best is None:
+        raise RuntimeError(f"no epoch ran (epochs={config.epochs}): nothing to summarise")
     summary = {
         "best_top1": progress.best[0],
         "best_pmr": progress.best[1],

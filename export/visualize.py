@@ -28,6 +28,7 @@ import numpy as np
 
 from export.dataset import load_states, read_manifest
 from export.evaluate import score_encoded
+from export.images import decode_bgr, read_bgr
 from service.preprocess import crop_all
 from service.ranker import Ranker
 
@@ -65,7 +66,7 @@ def contact_sheet(
         ann = json.loads((data / cid / "annotations.json").read_text())
         tiles = []
         for st in ann["states"][:states]:
-            image = cv2.imread(str(data / cid / st["image"]))
+            image = read_bgr(data / cid / st["image"])
             tiles.append(_tile(image, st["fruits"], f"{cid} state {st['state']}"))
         while len(tiles) < states:
             tiles.append(np.full((TILE + CAPTION, TILE, 3), 255, np.uint8))
@@ -131,7 +132,7 @@ def _state_picture(ranker, st) -> tuple[np.ndarray, np.ndarray]:
     scores, boxes = score_encoded(ranker, blob, st.ids, st.boxes.astype(np.float64))
     pred = np.empty(len(scores), np.int64)
     pred[np.argsort(-scores, kind="stable")] = np.arange(1, len(scores) + 1)
-    image = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
+    image = decode_bgr(blob)
     _, locs = crop_all(image, boxes, ranker.cfg)
     return pred, ranking_picture(image, boxes, pred, st.ranks, locs)
 
@@ -168,7 +169,7 @@ def styles_sheet(data: Path, out: Path, per_style: int = 6) -> Path:
         tiles = []
         for cid in read_manifest(data / name)["clusters"][:per_style]:
             st = json.loads((data / name / cid / "annotations.json").read_text())["states"][0]
-            image = cv2.imread(str(data / name / cid / st["image"]))
+            image = read_bgr(data / name / cid / st["image"])
             tiles.append(_tile(image, st["fruits"], f"{name} {cid}"))
         rows.append(
             np.hstack([np.pad(t, ((2, 2), (2, 2), (0, 0)), constant_values=255) for t in tiles])

@@ -304,7 +304,7 @@ class ModelCard:
 
     def with_artifact(self, kind: str, path: Path) -> ModelCard:
         """This card with the file ``path`` (beside the card) recorded as format ``kind``."""
-        artifacts = dataclasses.replace(self.artifacts, **{kind: path.name})
+        artifacts = Artifacts.from_dict({**self.artifacts.to_dict(), kind: path.name})
         digests = {**self.sha256, path.name: file_sha256(path)}
         return dataclasses.replace(self, artifacts=artifacts, sha256=digests)
 

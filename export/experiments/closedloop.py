@@ -11,6 +11,7 @@ import numpy as np
 from export.baselines import BASELINES
 from export.evaluate import score_encoded
 from export.experiments.grids import CLASSIC, SEEDS
+from export.images import decode_bgr
 from export.synth import Renderer, make_cluster, priorities
 from service.ranker import Ranker
 
@@ -44,17 +45,18 @@ def play_cluster(scene, geometry, name: str, fn, ranker: Ranker, tally: dict) ->
     """One policy picks one cluster until no fruit is seen; counts into ``tally``."""
     renderer = Renderer(scene, geometry)
     present = {f["id"] for f in scene["fruits"]}
-    image, removed, blocked_picks, step = None, None, 0, 0
+    image: np.ndarray | None = None
+    removed: str | None = None  # the fruit picked last, set from the second render on
+    blocked_picks = step = 0
     while True:
         pr = priorities(scene, present, geometry)
         seen = sorted(fid for fid, m in pr.items() if m["box"] is not None)
         if not seen:
             break
-        image = (
-            renderer.render(present)
-            if image is None
-            else renderer.render_after(image, present, removed)
-        )
+        if image is None or removed is None:
+            image = renderer.render(present)
+        else:
+            image = renderer.render_after(image, present, removed)
         choice = choose(name, fn, ranker, scene, image, pr, seen)
         blocked = pr[choice]["blocked"]
         blocked_picks += blocked
@@ -81,5 +83,7 @@ def choose(
     if name == "model":
         scores, _ = score_encoded(ranker, buf.tobytes(), seen, boxes)
     else:
-        scores = fn(cv2.imdecode(buf, cv2.IMREAD_COLOR), boxes)
+        if fn is None:
+            raise ValueError(f"policy {name!r} has no scoring function")
+        scores = fn(decode_bgr(buf), boxes)
     return seen[int(np.argmax(scores))]

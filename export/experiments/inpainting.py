@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 from export.dataset import inpainted_copy
 from export.evaluate import evaluate
@@ -20,8 +21,9 @@ def inpainting(init: Path, budget_name: str, paths: dict) -> dict:
     tests["inpainted"] = inpainted_copy(tests["exact"], root / "test-inpainted")
     val = dataset(root, "val", b.val_clusters)
     trained_on = {"exact": exact, "inpainted": inpainted_copy(exact, root / "inpaint-inpainted")}
-    out = {"init": str(init), "clusters": b.inpaint_clusters, "epochs": b.inpaint_epochs,
-           "val": describe(val), "rows": {}}  # fmt: skip
+    out: dict[str, Any] = {"init": str(init), "clusters": b.inpaint_clusters,
+                           "epochs": b.inpaint_epochs, "val": describe(val),
+                           "rows": {}}  # fmt: skip
     for kind, data in trained_on.items():
         run = paths["runs"] / f"inpainting-{kind}"
         config = TrainConfig(

@@ -37,7 +37,8 @@ def _fill(name: str, **values) -> str:
 
 def load_results(results: Path) -> tuple[dict[str, dict], dict[str, dict]]:
     """(trained rows by name, the other experiments' results by command)."""
-    rows, extra = {}, {}
+    rows: dict[str, dict] = {}
+    extra: dict[str, dict] = {}
     for path in sorted(results.glob("*.json")):
         doc = json.loads(path.read_text())
         (rows if "row" in doc else extra)[path.stem] = doc
@@ -55,7 +56,7 @@ def _f(v, spec: str = ".3f") -> str:
 
 def _threads_line(rows: dict) -> str:
     """Training threads of the rows, e.g. "2 threads (1 thread: row-a, row-b)."."""
-    by = {}
+    by: dict[int, list[str]] = {}
     for name, doc in sorted(rows.items()):
         by.setdefault(doc["env"]["threads"], []).append(name)
     common = max(by, key=lambda t: len(by[t]))

@@ -18,6 +18,7 @@ def robustness(model: Path, budget_name: str, paths: dict) -> dict:
     for jitter in (0.0, 0.05, 0.1, 0.2):
         rows[f"jitter {jitter:.2f}"] = evaluate(model, test, box_jitter=jitter)
     rows["shifted"] = evaluate(model, shifted)
-    return {"model": str(model), "shifted_params": {k: list(v) for k, v in SHIFTED.items()},
+    shifted_params = {k: list(v) if isinstance(v, tuple) else v for k, v in SHIFTED.items()}
+    return {"model": str(model), "shifted_params": shifted_params,
             "sets": rows,
             "harvest_without_image": service_inpaint_scores(model, test)}  # fmt: skip

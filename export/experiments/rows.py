@@ -189,7 +189,8 @@ def training_cost(budget_name: str, data: dict[str, Path], steps: int = 3) -> di
 
 def _train_step_ms(n: int, g_size: int, l_size: int, steps: int) -> float:
     """The fastest of ``steps`` training steps on random batches of ``n``, ms per state."""
-    model = GLSeqNet().to(memory_format=torch.channels_last).train()
+    # torch's stubs list no memory_format for Module.to, which takes it at run time.
+    model = GLSeqNet().to(memory_format=torch.channels_last).train()  # type: ignore[call-overload]
     opt = torch.optim.AdamW(model.parameters(), 1e-3)
     g = torch.randn(n, 3, g_size, g_size).contiguous(memory_format=torch.channels_last)
     loc, mask = torch.randn(n, 4, 3, l_size, l_size), torch.ones(n, 4)
