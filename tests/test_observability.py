@@ -1,0 +1,253 @@
+"""What an operator sees: request ids (echoed, made, on every log record), JSON logs, and
+metrics in Prometheus' conventions that add up over ``--workers 2``."""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import re
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import httpx
+import pytest
+from fastapi.testclient import TestClient
+
+from service.app import create_app
+from service.logs import JsonFormatter, RequestIdFilter
+from service.schemas import RANK_EXAMPLES
+from tests.live import ROOT, free_port, make_settings
+
+RANK = RANK_EXAMPLES["xyxy"]["value"]  # a cluster of two fruit that /rank takes
+
+
+@pytest.fixture(scope="module")
+def client():
+    app = create_app(make_settings(access_log=True))
+
+    async def boom():
+        logging.getLogger("service").warning("about to fail")
+        raise RuntimeError("a bug")
+
+    app.add_api_route("/boom", boom)
+    with TestClient(app) as c:
+        yield c
+
+
+class Records(logging.Handler):
+    """The records of the ``service`` loggers, with the request id the filter adds."""
+
+    def __init__(self):
+        super().__init__()
+        self.addFilter(RequestIdFilter())
+        self.records: list[logging.LogRecord] = []
+
+    def emit(self, record):
+        self.records.append(record)
+
+    def __enter__(self):
+        logger = logging.getLogger("service")
+        self.level = logger.level
+        logger.setLevel(logging.INFO)  # setLevel, not .level: it clears the loggers' caches
+        logger.addHandler(self)
+        return self
+
+    def __exit__(self, *exc):
+        logger = logging.getLogger("service")
+        logger.removeHandler(self)
+        logger.setLevel(self.level)
+
+
+def samples(text: str, name: str) -> dict[str, float]:
+    """{label text: value} of metric ``name``'s samples."""
+    out = {}
+    for m in re.finditer(rf"^{re.escape(name)}(\{{[^}}]*\}})? (\S+)$", text, re.M):
+        out[m.group(1) or ""] = float(m.group(2))
+    return out
+
+
+def total(text: str, name: str, **labels: str) -> float:
+    want = [f'{k}="{v}"' for k, v in labels.items()]
+    return sum(v for k, v in samples(text, name).items() if all(w in k for w in want))
+
+
+# ------------------------------------------------------------------------------ request ids
+
+
+def test_request_id_is_echoed_or_made(client):
+    assert client.get("/healthz", headers={"X-Request-ID": "robot-7:step-3"}).headers[
+        "x-request-id"
+    ] == ("robot-7:step-3")
+    made = client.get("/healthz").headers["x-request-id"]
+    assert re.fullmatch(r"[0-9a-f]{32}", made)
+    for odd in ("x" * 129, "two words", "tab\there", "é".encode(), "a\"b"):
+        echoed = client.get("/healthz", headers={"X-Request-ID": odd}).headers["x-request-id"]
+        assert re.fullmatch(r"[0-9a-f]{32}", echoed), odd  # replaced, never echoed
+    assert client.get("/healthz").headers["x-request-id"] != made
+
+
+def test_request_id_is_on_every_log_record_of_the_request(client):
+    with Records() as logs:
+        r = client.get("/boom", headers={"X-Request-ID": "trace-1"})
+        assert r.status_code == 500 and r.headers["x-request-id"] == "trace-1"
+        client.post("/rank", json=RANK, headers={"X-Request-ID": "trace-2"})
+    by_id = {}
+    for rec in logs.records:
+        by_id.setdefault(rec.request_id, []).append(rec.getMessage())
+    assert "about to fail" in by_id["trace-1"]
+    assert "unexpected error on /boom" in by_id["trace-1"]
+    assert any(m.startswith("GET other 500") for m in by_id["trace-1"]), by_id  # access log
+    assert any(m.startswith("POST /rank 200") for m in by_id["trace-2"])
+
+
+def test_json_log_lines_carry_the_fields():
+    record = logging.LogRecord("service.access", logging.INFO, "f", 1, "GET %s", ("/x",), None)
+    record.request_id, record.status = "abc", 200
+    line = json.loads(JsonFormatter().format(record))
+    assert line["message"] == "GET /x" and line["request_id"] == "abc"
+    assert (line["level"], line["logger"], line["status"]) == ("INFO", "service.access", 200)
+    assert re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z", line["time"])
+
+
+# ----------------------------------------------------------------------------------- metrics
+
+
+def test_metric_names_follow_prometheus_conventions(client):
+    text = client.get("/metrics").text
+    types = dict(re.findall(r"^# TYPE (glseq_\w+) (\w+)$", text, re.M))
+    assert types, text[:500]
+    for name, kind in types.items():
+        if kind == "counter":
+            assert f"{name}_total" in text or name.endswith("_total"), name
+        if kind == "histogram" and name != "glseq_fruits_per_request":
+            assert name.endswith("_seconds"), name
+    assert {"glseq_requests_in_flight", "glseq_lane_wait_seconds", "glseq_model_info"} <= set(types)
+    assert "process_cpu_seconds_total" in text and "process_resident_memory_bytes" in text
+
+
+def test_model_info_names_model_version_backend_and_replica(client):
+    model = client.get("/model").json()
+    info = samples(client.get("/metrics").text, "glseq_model_info")
+    assert len(info) == 1
+    labels, value = next(iter(info.items()))
+    assert value == 1.0
+    for key, want in (
+        ("model", model["name"]),
+        ("version", model["version"]),
+        ("backend", "onnxruntime"),
+        ("replica", os.uname().nodename),
+    ):
+        assert f'{key}="{want}"' in labels, (key, labels)
+
+
+def test_fruits_per_request_counts_rank_session_opens_and_harvests(client):
+    before = client.get("/metrics").text
+    count, lanes = "glseq_fruits_per_request_count", "glseq_lane_wait_seconds_count"
+    assert client.post("/rank", json=RANK).status_code == 200
+    opened = client.post("/sessions", json=RANK).json()
+    report = {"fruit_id": opened["next"], "step": 0}  # a pick: the one left is ranked again
+    assert client.post(f"/sessions/{opened['session_id']}/harvest", json=report).status_code == 200
+    after = client.get("/metrics").text
+    assert total(after, count) - total(before, count) == 3
+    assert total(after, "glseq_fruits_per_request_sum") - total(
+        before, "glseq_fruits_per_request_sum"
+    ) == (2 + 2 + 1)
+    assert total(after, lanes) - total(before, lanes) == 3  # each inference took a lane
+    assert total(after, "glseq_requests_in_flight") == 1.0  # the scrape itself
+
+
+# ------------------------------------------------------------------- a live server, 2 workers
+
+
+def by_worker(url: str, want: int = 2, deadline_s: float = 60) -> dict[str, httpx.Client]:
+    """One keep-alive client per worker (a connection stays with the worker that took it)."""
+    found, spare = {}, []
+    deadline = time.monotonic() + deadline_s
+    with ThreadPoolExecutor(8) as pool:
+        while len(found) < want and time.monotonic() < deadline:
+            batch = [httpx.Client(base_url=url, timeout=30) for _ in range(8)]
+            tags = pool.map(lambda c: c.get("/livez").headers["x-worker"], batch)
+            for c, tag in zip(batch, tags, strict=True):
+                (spare.append(c) if tag in found else found.__setitem__(tag, c))
+    for c in spare:
+        c.close()
+    return found
+
+
+@pytest.fixture(scope="module")
+def workers(tmp_path_factory):
+    """`python -m service --workers 2` with JSON logs and the access log, its stderr in a file."""
+    folder = tmp_path_factory.mktemp("observability")
+    port, log = free_port(), folder / "stderr.log"
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "GLSEQ_SESSION_DB": str(folder / "s.db")}
+    env |= {"GLSEQ_LOG_FORMAT": "json", "GLSEQ_ACCESS_LOG": "true", "GLSEQ_REPLICA": "replica-a"}
+    env.pop("PROMETHEUS_MULTIPROC_DIR", None)
+    cmd = [sys.executable, "-m", "service", "--port", str(port), "--workers", "2"]
+    with log.open("wb") as err:
+        proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stderr=err)
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.monotonic() + 120
+    while True:
+        try:
+            if httpx.get(f"{url}/readyz", timeout=1).status_code == 200:
+                break
+        except httpx.HTTPError:
+            pass
+        assert proc.poll() is None and time.monotonic() < deadline, log.read_text()[-2000:]
+        time.sleep(0.1)
+    clients = by_worker(url)
+    assert len(clients) == 2, "did not reach two workers"
+    yield clients, log
+    for c in clients.values():
+        c.close()
+    proc.terminate()
+    try:
+        proc.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait(timeout=10)
+
+
+def test_metrics_add_up_over_two_workers(workers):
+    clients, _ = workers
+    (w1, c1), (w2, c2) = clients.items()
+    before = c1.get("/metrics").text
+    for c, tag in ((c1, w1), (c2, w2)):
+        for _ in range(10):
+            assert c.get("/healthz").headers["x-worker"] == tag
+        r = c.post("/rank", json=RANK)
+        assert r.status_code == 200 and r.headers["x-worker"] == tag
+    one, two = c1.get("/metrics").text, c2.get("/metrics").text
+    for text in (one, two):  # whichever worker answers the scrape, it sums both
+        healthz = total(text, "glseq_requests_total", route="/healthz")
+        assert healthz - total(before, "glseq_requests_total", route="/healthz") == 20
+        rank = total(text, "glseq_requests_total", route="/rank", status="200")
+        assert rank - total(before, "glseq_requests_total", route="/rank", status="200") == 2
+        assert total(text, "glseq_fruits_per_request_count") == 2
+        assert total(text, "glseq_lane_wait_seconds_count") >= 2
+        pids = re.findall(r'^process_cpu_seconds_total\{pid="(\d+)"\}', text, re.M)
+        assert len(set(pids)) == 2, pids
+        info = samples(text, "glseq_model_info")
+        assert len(info) == 1 and 'replica="replica-a"' in next(iter(info))
+
+
+def test_json_logs_carry_the_request_id_in_every_worker(workers):
+    clients, log = workers
+    for k, c in enumerate(clients.values()):
+        assert c.get("/model", headers={"X-Request-ID": f"probe-{k}"}).status_code == 200
+    deadline = time.monotonic() + 10
+    lines: list[dict] = []
+    while time.monotonic() < deadline:
+        text = log.read_text()
+        lines = [json.loads(line) for line in text.splitlines() if line.strip()]  # all JSON
+        ids = {line.get("request_id") for line in lines if line["logger"] == "service.access"}
+        if {"probe-0", "probe-1"} <= ids:
+            break
+        time.sleep(0.1)
+    access = {line["request_id"]: line for line in lines if line["logger"] == "service.access"}
+    assert {"probe-0", "probe-1"} <= set(access), lines[-5:]
+    assert access["probe-0"]["status"] == 200 and access["probe-0"]["route"] == "/model"
+    assert any(line["message"].startswith("ready:") for line in lines)  # each worker's start
