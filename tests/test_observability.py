@@ -32,7 +32,12 @@ def client():
         logging.getLogger("service").warning("about to fail")
         raise RuntimeError("a bug")
 
+    def threaded() -> dict:  # a plain def: FastAPI runs it in a worker thread
+        logging.getLogger("service").warning("from a thread")
+        return {}
+
     app.add_api_route("/boom", boom)
+    app.add_api_route("/thread", threaded)
     with TestClient(app) as c:
         yield c
 
@@ -83,7 +88,7 @@ def test_request_id_is_echoed_or_made(client):
     ] == ("robot-7:step-3")
     made = client.get("/healthz").headers["x-request-id"]
     assert re.fullmatch(r"[0-9a-f]{32}", made)
-    for odd in ("x" * 129, "two words", "tab\there", "é".encode(), "a\"b"):
+    for odd in ("x" * 129, "two words", "tab\there", "é".encode(), 'a"b'):
         echoed = client.get("/healthz", headers={"X-Request-ID": odd}).headers["x-request-id"]
         assert re.fullmatch(r"[0-9a-f]{32}", echoed), odd  # replaced, never echoed
     assert client.get("/healthz").headers["x-request-id"] != made
@@ -94,6 +99,7 @@ def test_request_id_is_on_every_log_record_of_the_request(client):
         r = client.get("/boom", headers={"X-Request-ID": "trace-1"})
         assert r.status_code == 500 and r.headers["x-request-id"] == "trace-1"
         client.post("/rank", json=RANK, headers={"X-Request-ID": "trace-2"})
+        client.get("/thread", headers={"X-Request-ID": "trace-3"})
     by_id = {}
     for rec in logs.records:
         by_id.setdefault(rec.request_id, []).append(rec.getMessage())
@@ -101,6 +107,7 @@ def test_request_id_is_on_every_log_record_of_the_request(client):
     assert "unexpected error on /boom" in by_id["trace-1"]
     assert any(m.startswith("GET other 500") for m in by_id["trace-1"]), by_id  # access log
     assert any(m.startswith("POST /rank 200") for m in by_id["trace-2"])
+    assert "from a thread" in by_id["trace-3"]
 
 
 def test_json_log_lines_carry_the_fields():
