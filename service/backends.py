@@ -152,7 +152,10 @@ class OpenVinoBackend:
             raise BackendError(f"cannot read {path} with OpenVINO: {exc}") from exc
         names = tuple(i.get_any_name() for i in self.model.inputs)
         self.input_names = _checked_names(names, path)
-        config = {"INFERENCE_PRECISION_HINT": precision, "PERFORMANCE_HINT": "LATENCY"}
+        config: dict[str, str | int] = {
+            "INFERENCE_PRECISION_HINT": precision,
+            "PERFORMANCE_HINT": "LATENCY",
+        }
         if threads:
             config["INFERENCE_NUM_THREADS"] = threads
         self.compiled = self._compile(config)

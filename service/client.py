@@ -107,19 +107,26 @@ class Client:
             time.sleep(self.backoff_s * (2**attempt))
         raise AssertionError("unreachable")
 
+    def document(self, method: str, path: str, **kwargs) -> dict:
+        """``request`` for a route that answers with a JSON object."""
+        doc = self.request(method, path, **kwargs)
+        if not isinstance(doc, dict):
+            raise ValueError(f"{method} {path}: expected a JSON object, got {doc!r}")
+        return doc
+
     def rank(self, image: bytes, fruits: Sequence[dict], cluster_box=None) -> dict:
         """Scores and order for one cluster image and its fruit boxes."""
-        return self.request("POST", "/rank", **_body(image, fruits, cluster_box))
+        return self.document("POST", "/rank", **_body(image, fruits, cluster_box))
 
     def open_session(self, image: bytes, fruits: Sequence[dict], cluster_box=None) -> Session:
         """A new session; its retries carry one Idempotency-Key, so they open it only once."""
         headers = {"Idempotency-Key": secrets.token_urlsafe(16)}
         body = _body(image, fruits, cluster_box)
-        return Session(self, self.request("POST", "/sessions", headers=headers, **body))
+        return Session(self, self.document("POST", "/sessions", headers=headers, **body))
 
     def resume(self, session_id: str) -> Session:
         """A session opened earlier (for instance before the controller restarted)."""
-        return Session(self, self.request("GET", f"/sessions/{session_id}"))
+        return Session(self, self.document("GET", f"/sessions/{session_id}"))
 
 
 class Session:
@@ -151,11 +158,11 @@ class Session:
     ) -> dict:
         """Report the pick of ``fruit_id`` at the current step; retries reuse the step."""
         body = _body(image, fruits, cluster_box, fruit_id=fruit_id, step=self.step, outcome=outcome)
-        self.state = self.client.request("POST", f"/sessions/{self.id}/harvest", **body)
+        self.state = self.client.document("POST", f"/sessions/{self.id}/harvest", **body)
         return self.state
 
     def refresh(self) -> dict:
-        self.state = self.client.request("GET", f"/sessions/{self.id}")
+        self.state = self.client.document("GET", f"/sessions/{self.id}")
         return self.state
 
     def close(self) -> None:
@@ -219,7 +226,7 @@ def _fruits(xyxy, class_ids, track_ids, names, classes) -> list[dict]:
         raise ValueError("classes given, but the detections carry no class ids")
     fruits = []
     for i, box in enumerate(boxes):
-        if wanted is not None and int(cls[i]) not in wanted:
+        if wanted is not None and cls is not None and int(cls[i]) not in wanted:
             continue
         track = None if tracks is None else tracks[i]
         fid = str(i) if track is None else str(int(track))

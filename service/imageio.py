@@ -106,7 +106,9 @@ def _scan_units(sof: bytes, scan_components: list[int]) -> int:
 def _jpeg_layout(data: bytes, header_only: bool) -> Layout:
     n = len(data)
     i, frame, coding, orientation, restart, scans, exif_seen = 2, b"", 0, 1, 0, 0, False
-    components, scanned, final = set(), set(), {}  # final: coefficients sent in full, per id
+    components: set[int] = set()
+    scanned: set[int] = set()
+    final: dict[int, int] = {}  # coefficients sent in full (a bit mask), per component id
     while i + 2 <= n:
         if data[i] != 0xFF:  # stray bytes between segments, which libjpeg skips too
             i += 1

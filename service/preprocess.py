@@ -43,10 +43,18 @@ class PreprocessConfig:
             global_size=int(d["global_size"]),
             local_size=int(d["local_size"]),
             box_margin=float(d["box_margin"]),
-            mean=tuple(float(v) for v in d["mean"]),
-            std=tuple(float(v) for v in d["std"]),
+            mean=_rgb(d["mean"], "mean"),
+            std=_rgb(d["std"], "std"),
             channel_order=str(d.get("channel_order", "RGB")),
         )
+
+
+def _rgb(values, name: str) -> tuple[float, float, float]:
+    """One value per RGB channel, from a model card."""
+    if len(values) != 3:
+        raise ValueError(f"preprocess {name} needs 3 values (RGB), got {list(values)}")
+    r, g, b = (float(v) for v in values)
+    return r, g, b
 
 
 PAD_FIRST_PIXELS = 1 << 20  # a padded square this small is cheap, whatever the image

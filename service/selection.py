@@ -67,12 +67,12 @@ def open_backend(
 ) -> Backend:
     """The backend ``kind`` (default: the one ``model_path``'s suffix names; "auto": the
     fastest allowed), on the card's file for that format when ``model_path`` is the other's."""
-    model_path = Path(model_path)
-    kind = kind or ("torchscript" if model_path.suffix == ".ts" else "onnxruntime")
+    path = Path(model_path)
+    kind = kind or ("torchscript" if path.suffix == ".ts" else "onnxruntime")
     wanted, suffix = ("torchscript", ".ts") if kind == "torchscript" else ("onnx", ".onnx")
     artifact = getattr(card.artifacts, wanted)
-    if artifact and model_path.suffix != suffix:
-        model_path = model_path.parent / artifact
+    if artifact and path.suffix != suffix:
+        path = path.parent / artifact
     if kind == "auto":
-        return auto_backend(card, model_path, threads, spin)
-    return load_backend(kind, model_path, threads, spin)
+        return auto_backend(card, path, threads, spin)
+    return load_backend(kind, path, threads, spin)
