@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 export evaluate proxy variants bench lint install-serve install-all redis-server
+.PHONY: serve test data train train2 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -36,8 +36,10 @@ install-all: $(VENV)/.all
 serve: $(VENV)/.serve
 	$(BIN)/python -m service --host $(HOST) --port $(PORT)
 
+# The habits run after the tests; typecheck joins once mypy passes on every module.
 test: $(VENV)/.all
 	$(BIN)/python -m pytest
+#	$(MAKE) --no-print-directory lint typecheck
 
 # The Redis store's tests start a real redis-server (7.0 or later); Debian's package has it.
 # As root, or through sudo where there is one.
@@ -112,3 +114,7 @@ bench: $(VENV)/.all
 lint: $(VENV)/.all
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+
+# Configured in pyproject.toml ([tool.mypy]).
+typecheck: $(VENV)/.all
+	$(BIN)/mypy service export
