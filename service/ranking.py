@@ -16,7 +16,10 @@ class Scorer(Protocol):
     """What the core needs of ``service.ranker.Ranker`` (the core's tests pass a fake)."""
 
     cfg: PreprocessConfig  # the model's input sizes and crop margin
-    info: dict  # name, version, backend
+
+    @property
+    def info(self) -> dict:  # name, version, backend
+        ...
 
     def load_cluster(
         self, data: bytes, fruits: list[Fruit], cluster_box, max_bytes: int, max_pixels: int
