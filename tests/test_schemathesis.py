@@ -103,8 +103,16 @@ def cluster_fields(where: str, odd: str) -> dict[str, str | None]:
     box = {"box[0]": f"[{odd},70,210,170]", "box[3]": f"[110,70,210,{odd}]", "box": odd}
     fid = odd if where == "id" else '"a"'
     fruit = f'{{"id":{fid},"box":{box.get(where, "[110,70,210,170]")}}}'
+    if where.startswith("bbox"):  # a Detection2D-shaped fruit
+        x, size = (odd if where == k else "160" for k in ("bbox.x", "bbox.size_x"))
+        center = f'{{"position":{{"x":{x},"y":120}}}}'
+        fruit = f'{{"id":"a","bbox":{{"center":{center},"size_x":{size},"size_y":100}}}}'
     cluster_box = {"cluster_box": odd, "cluster_box[2]": f"[0,0,{odd},240]"}.get(where)
-    return {"fruits": odd if where == "fruits" else f"[{fruit}]", "cluster_box": cluster_box}
+    return {
+        "fruits": odd if where == "fruits" else f"[{fruit}]",
+        "cluster_box": cluster_box,
+        "box_format": odd if where == "box_format" else None,
+    }
 
 
 def json_body(fields: dict[str, str | None]) -> str:
@@ -112,6 +120,7 @@ def json_body(fields: dict[str, str | None]) -> str:
 
 
 CLUSTER_PLACES = ["fruits", "id", "box", "box[0]", "box[3]", "cluster_box", "cluster_box[2]"]
+CLUSTER_PLACES += ["box_format", "bbox.x", "bbox.size_x"]
 RANK_JSON = st.builds(
     lambda where, odd: (
         odd
