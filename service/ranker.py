@@ -14,20 +14,28 @@ from pathlib import Path
 import numpy as np
 
 from service.backends import Backend
+from service.batching import stack
 from service.card import ModelCard, ModelCardError
 from service.decode import DecodedCluster, decode_cluster
 from service.domain import Fruit
-from service.lanes import LaneScheduler
+from service.lanes import MAX_BATCH, MAX_WAIT_S, LaneScheduler
 from service.preprocess import model_inputs
 from service.selection import open_backend
 
 
 class Ranker:
     """Scores every fruit of a cluster; the highest score is picked first. Inferences run
-    on ``backend``, or on one of its one-thread ``lanes`` while another runs
-    (``LaneScheduler``)."""
+    on ``backend``, or on one of its one-thread ``lanes`` while another runs, and requests
+    that wait for a lane are scored together, up to ``max_batch`` (``LaneScheduler``)."""
 
-    def __init__(self, card: ModelCard, backend: Backend, lanes: list[Backend] | None = None):
+    def __init__(
+        self,
+        card: ModelCard,
+        backend: Backend,
+        lanes: list[Backend] | None = None,
+        max_batch: int = MAX_BATCH,
+        max_wait_s: float = MAX_WAIT_S,
+    ):
         takes = getattr(backend, "input_names", card.input_names)
         if tuple(takes) != card.input_names:
             raise ModelCardError(
@@ -37,7 +45,7 @@ class Ranker:
         self.card = card
         self.backend = backend
         self.cfg = card.preprocess
-        self.scheduler = LaneScheduler(backend, lanes)
+        self.scheduler = LaneScheduler(backend, lanes, max_batch, max_wait_s)
 
     @property
     def lanes(self) -> list[Backend]:
@@ -56,11 +64,14 @@ class Ranker:
         threads: int = 0,
         lanes: int = 0,
         spin: str = "run",
+        max_batch: int = MAX_BATCH,
+        max_wait_s: float = MAX_WAIT_S,
     ) -> Ranker:
         model_path = Path(model_path)
         card = ModelCard.load(card_path or model_path.parent / "model.json")
         chosen = open_backend(card, model_path, backend, threads, spin)
-        return cls(card, chosen, chosen.lanes(lanes) if lanes > 1 else [])
+        lane_list = chosen.lanes(lanes) if lanes > 1 else []
+        return cls(card, chosen, lane_list, max_batch, max_wait_s)
 
     def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
         """The backend's scores for named ``inputs`` (``model_inputs``)."""
@@ -105,3 +116,7 @@ class Ranker:
         for lane in self.lanes:  # a lane's first run is slow too
             for _ in range(runs):
                 lane.run(inputs)
+        if self.scheduler.max_batch > 1:  # so is a batch's (OpenVINO meets a new shape)
+            pair = stack([inputs, self.inputs(image, boxes[:3])])
+            for runner in [self.backend, *self.lanes]:
+                runner.run(pair)

@@ -30,7 +30,8 @@ class Recorder:
         time.sleep(self.hold)
         with self.lock:
             self.running[0] -= 1
-        return np.full(x["mask"].shape, x["global"][0, 0, 0, 0], np.float32)
+        # One score per row of a batch: each cluster's own first pixel.
+        return np.broadcast_to(x["global"][:, :1, 0, 0], x["mask"].shape).astype(np.float32)
 
     def lanes(self, n):
         return [Recorder(f"lane{i}", *self.shared) for i in range(n)]
