@@ -213,7 +213,8 @@ class SqliteStore:
         with self._lock:
             return self._find_key(client, key, fingerprint, time.time())
 
-    def _find_key(self, client: str, key: str, fingerprint: str, now: float) -> str | None:
+    def _find_key(self, client: str, key: str, fingerprint: str | None, now: float) -> str | None:
+        # ``fingerprint`` None matches a row written without one (the column is nullable).
         row = self._db.execute(
             "SELECT id, fingerprint FROM sessions "
             "WHERE client = ? AND idem_key = ? AND expires >= ?",
@@ -416,7 +417,7 @@ def dump_state(state: HarvestState) -> str:
     return json.dumps(doc)
 
 
-def load_state(text: str) -> HarvestState:
+def load_state(text: str | bytes) -> HarvestState:
     doc = json.loads(text)
     return HarvestState(
         fruits={
@@ -451,7 +452,7 @@ def dump_answer(a: StepAnswer) -> str:
     return json.dumps({"fruits": fruits, "expires_at": a.expires_at, "timing_ms": a.timing})
 
 
-def load_answer(text: str) -> StepAnswer:
+def load_answer(text: str | bytes) -> StepAnswer:
     doc = json.loads(text)
     fruits = [
         RankedFruit(f["id"], f["box"], f["score"], f["rank"], f["clipped"], f["failed_picks"])

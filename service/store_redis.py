@@ -33,10 +33,12 @@ import logging
 import secrets
 import time
 from collections.abc import Callable
+from typing import ParamSpec, TypeVar
 
 import redis
 from redis.backoff import ExponentialBackoff
 from redis.retry import Retry
+from redis.typing import EncodableT
 
 from service.domain import HarvestState, Session, StepAnswer
 from service.errors import Conflict, NotFound, StoreFull, StoreUnavailable, TooManySessions
@@ -156,12 +158,16 @@ return 1
 """
 
 
-def _reachable(method):
+P = ParamSpec("P")
+R = TypeVar("R")
+
+
+def _reachable(method: Callable[P, R]) -> Callable[P, R]:
     """Redis out of reach (down, restarting, a timeout) is a 503 the client may retry, not
     a 500: the step it sent was applied whole or not at all."""
 
     @functools.wraps(method)
-    def wrapper(*args, **kwargs):
+    def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
         try:
             return method(*args, **kwargs)
         except (redis.ConnectionError, redis.TimeoutError) as exc:
@@ -169,6 +175,15 @@ def _reachable(method):
             raise StoreUnavailable("session store unavailable") from exc
 
     return wrapper
+
+
+def _stored(value: bytes | str | None) -> bytes:
+    """A field the scripts wrote: bytes, as the client does not decode answers. The scripts
+    write a session's fields together, so a missing one is a broken store, not a client's
+    error."""
+    if not isinstance(value, bytes):
+        raise RuntimeError(f"session store answered {type(value).__name__}, not bytes")
+    return value
 
 
 class RedisStore:
@@ -253,11 +268,11 @@ class RedisStore:
         sid = self._r.hget(f"{PREFIX}k:{client}", key)
         if sid is None:
             return None
-        sid = sid.decode()
+        sid = _stored(sid).decode()
         expires, fp = self._r.hmget(self._keys(sid)[0], "expires", "fingerprint")
-        if expires is None or float(expires) < time.time():
+        if expires is None or float(_stored(expires)) < time.time():
             return None
-        if fp.decode() != fingerprint:
+        if _stored(fp).decode() != fingerprint:
             raise Conflict(IDEMPOTENCY_REUSED)
         return sid
 
@@ -282,7 +297,7 @@ class RedisStore:
             f"{PREFIX}k:{client}",
             *self._keys(sid),
         ]
-        args = [
+        args: list[EncodableT] = [
             repr(now),
             self.max_sessions,
             self.max_per_client,
@@ -313,15 +328,18 @@ class RedisStore:
         )
         if step is None:
             raise NotFound(f"session {sid} not found")
-        if float(expires) < time.time():
+        expires_at = float(_stored(expires))
+        if expires_at < time.time():
             raise NotFound(f"session {sid} expired")
-        return Session(sid, int(step), float(expires), load_state(doc), image)
+        return Session(
+            sid, int(_stored(step)), expires_at, load_state(_stored(doc)), _stored(image)
+        )
 
     @_reachable
     def answer(self, sid: str, step: int) -> StepAnswer | None:
         """The answer given when the session reached ``step`` (0: its opening)."""
         text = self._r.hget(self._keys(sid)[1], step)
-        return None if text is None else load_answer(text)
+        return None if text is None else load_answer(_stored(text))
 
     @_reachable
     def advance(
@@ -334,7 +352,7 @@ class RedisStore:
     ) -> bool:
         """Writes step ``s.step + 1`` and its answer if the session is still at ``s.step``;
         False if another request moved it first. ``image`` None keeps the stored one."""
-        args = [
+        args: list[EncodableT] = [
             s.step,
             s.id,
             repr(expires),
@@ -352,7 +370,9 @@ class RedisStore:
         """Bytes the session holds: its state, its working image, its stored answers."""
         skey, akey = self._keys(sid)
         with self._r.pipeline(transaction=False) as p:
-            p.hstrlen(skey, "doc").hstrlen(skey, "image").hvals(akey)
+            p.hstrlen(skey, "doc")
+            p.hstrlen(skey, "image")
+            p.hvals(akey)
             doc, image, answers = p.execute()
         return {
             "doc": doc,
