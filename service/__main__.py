@@ -44,20 +44,21 @@ def card_error(settings) -> str | None:
     return None
 
 
-def metrics_dir(workers: int) -> tuple[str | None, bool]:
-    """(PROMETHEUS_MULTIPROC_DIR for the workers, whether it is ours to remove): with several
-    workers each writes its metrics there and a scrape sums them (service.metrics). Set
-    before any worker imports prometheus_client, which reads it on import."""
+def metrics_dir(workers: int) -> str | None:
+    """Readies PROMETHEUS_MULTIPROC_DIR for the workers: with several, each writes its
+    metrics there and a scrape sums them (service.metrics). Set before any worker imports
+    prometheus_client, which reads it on import. Returns the folder made here, for the
+    caller to remove; None when the environment named one or one worker needs none."""
     given = os.environ.get(MULTIPROC_ENV)
     if given:
         for stale in Path(given).glob("*.db"):  # a previous run's values would add up too
             stale.unlink()
-        return given, False
+        return None
     if workers == 1:
-        return None, False
+        return None
     path = tempfile.mkdtemp(prefix="glseq-metrics-")
     os.environ[MULTIPROC_ENV] = path
-    return path, True
+    return path
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -91,7 +92,7 @@ def main(argv: list[str] | None = None) -> int:
 
     import uvicorn
 
-    path, ours = metrics_dir(args.workers)
+    ours = metrics_dir(args.workers)
     try:
         uvicorn.run(
             "service.app:create_app",
@@ -104,11 +105,12 @@ def main(argv: list[str] | None = None) -> int:
             access_log=False,  # GLSEQ_ACCESS_LOG logs each request, with its request id
             # Header size, request deadline and connection limit (service/server.py).
             http="service.server:LimitedHttpToolsProtocol",
-            timeout_keep_alive=settings.keep_alive_s,
+            # uvicorn annotates int, but uses it as call_later's delay: seconds, a float.
+            timeout_keep_alive=settings.keep_alive_s,  # type: ignore[arg-type]
         )
     finally:
-        if ours:
-            shutil.rmtree(path, ignore_errors=True)
+        if ours is not None:
+            shutil.rmtree(ours, ignore_errors=True)
     return 0
 
 

@@ -9,7 +9,7 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 
 from service.api import docs, health, rank, sessions
-from service.api.openapi import install_openapi
+from service.api.openapi import ServiceApp
 from service.backends import BackendError
 from service.config import Settings, get_settings
 from service.domain import Limits
@@ -72,7 +72,7 @@ async def lifespan(app: FastAPI):
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
-    app = FastAPI(
+    app = ServiceApp(
         title="GL-SeqNet harvest-order service",
         version="0.1.0",
         description="Which tomato of a cluster to pick first, then next, re-ranked after each "
@@ -87,7 +87,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.ready = False
     for router in (rank.router, sessions.router, health.router, docs.router):
         app.include_router(router)
-    install_openapi(app)
     install_error_handlers(app)
 
     def current() -> Settings:

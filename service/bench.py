@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import functools
 import importlib.util
 import json
 import os
@@ -30,6 +31,7 @@ import sys
 import tempfile
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -37,7 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from service import loadgen
-from service.backends import OnnxRuntimeBackend
+from service.backends import Backend, OnnxRuntimeBackend
 from service.card import ModelCard
 from service.config import REPO_WEIGHTS
 from service.selection import int8_path, load_backend
@@ -101,19 +103,26 @@ def matmul_gflops(dtype: str = "fp32", threads: int = 1, n: int = 1024, repeats:
 
         torch.set_num_threads(threads)
         kind = torch.bfloat16 if dtype == "bf16" else torch.float32
-        a, b = torch.randn(n, n).to(kind), torch.randn(n, n).to(kind)
+        ta, tb = torch.randn(n, n).to(kind), torch.randn(n, n).to(kind)
+        best = _fastest(lambda: ta @ tb, repeats)
     else:
         rng = np.random.default_rng(0)
-        a = rng.standard_normal((n, n), np.float32)
-        b = rng.standard_normal((n, n), np.float32)
+        na = rng.standard_normal((n, n), np.float32)
+        nb = rng.standard_normal((n, n), np.float32)
+        best = _fastest(lambda: na @ nb, repeats)
+    return 2 * n**3 / best / 1e9
+
+
+def _fastest(product: Callable[[], object], repeats: int) -> float:
+    """The shortest of ``repeats`` runs of ``product``, seconds, after 3 to warm up."""
     for _ in range(3):
-        a @ b
+        product()
     best = float("inf")
     for _ in range(repeats):
         t0 = time.perf_counter()
-        a @ b
+        product()
         best = min(best, time.perf_counter() - t0)
-    return 2 * n**3 / best / 1e9
+    return best
 
 
 def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
@@ -124,8 +133,8 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     if importlib.util.find_spec("torch") is not None:
         rates["bf16"] = matmul_gflops("bf16", threads)
     results = {}
-    backends = {
-        name: (lambda n=name, p=path: load_backend(n, p, threads))
+    backends: dict[str, Callable[[], Backend]] = {
+        name: functools.partial(load_backend, name, path, threads)
         for name, path in installed_backends(weights).items()
     }
     # fp32 onnxruntime whose worker threads sleep between operators (GLSEQ_SPIN=off): what

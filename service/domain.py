@@ -6,6 +6,7 @@ them; the store (service.sessions) reads and writes them."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -14,10 +15,12 @@ from service.errors import BadInput
 MAX_ID_LENGTH = 64  # characters of a fruit id
 # How a request's box arrays are written (service.requests): corners, corner and size (COCO),
 # centre and size; with "n", in fractions of the image's width and height.
-BOX_FORMATS = ("xyxy", "xywh", "cxcywh", "xyxyn", "xywhn", "cxcywhn")
+BoxFormat = Literal["xyxy", "xywh", "cxcywh", "xyxyn", "xywhn", "cxcywhn"]
+BOX_FORMATS: tuple[str, ...] = get_args(BoxFormat)
 # What a robot reports of a fruit: picked (it leaves the truss), failed (it stays, behind the
 # others), skipped (it stays on the truss but leaves the order: the robot gives up on it).
-OUTCOMES = ("picked", "failed", "skipped")
+Outcome = Literal["picked", "failed", "skipped"]
+OUTCOMES: tuple[str, ...] = get_args(Outcome)
 Timing = dict[str, float]  # milliseconds per stage, in the order Server-Timing lists them
 
 
@@ -49,11 +52,21 @@ class Fruit:
 
 @dataclass
 class Cluster:
-    """One photo of a cluster and its fruit; a harvest report may carry one without fruit."""
+    """One photo of a cluster and its fruit: what /rank and a session's opening send."""
 
-    image: bytes | None
-    fruits: list[Fruit] | None
+    image: bytes
+    fruits: list[Fruit]
     cluster_box: np.ndarray | None  # the cluster's region of a camera frame, client pixels
+
+
+@dataclass
+class Photo:
+    """A new photo a harvest report may carry; without fruit, they keep their boxes (the
+    photo must then have the size of the last one)."""
+
+    image: bytes
+    fruits: list[Fruit] | None
+    cluster_box: np.ndarray | None
 
 
 @dataclass(frozen=True)
@@ -63,7 +76,7 @@ class Report:
     fruit_id: str
     step: int
     outcome: str  # one of OUTCOMES
-    photo: Cluster | None = None  # with an image; its fruits, if any, are the new boxes
+    photo: Photo | None = None  # its fruits, if any, are the new boxes
 
 
 def _clip(box: np.ndarray, limit: np.ndarray, field: str) -> np.ndarray:
@@ -203,18 +216,17 @@ class SessionView:
 
     session_id: str
     step: int
-    answer: StepAnswer | None  # None only with ``kept``
+    answer: StepAnswer
     history: list[Step]  # the first ``step`` entries
     model: dict
-    kept: dict | None = None  # the whole answer, as a store older than answers kept it
 
     @property
     def order(self) -> list[str]:
-        return [] if self.answer is None else [f.id for f in self.answer.fruits]
+        return [f.id for f in self.answer.fruits]
 
     @property
     def timing(self) -> Timing | None:
-        return self.kept.get("timing_ms") if self.answer is None else self.answer.timing
+        return self.answer.timing
 
     @property
     def harvested(self) -> list[str]:
@@ -225,6 +237,18 @@ class SessionView:
         """Fruit left out of the order, still on the truss, in the order they left it: given
         up by a ``skipped`` report, or after too many failed picks."""
         return skipped_fruit(self.history, set(self.order))
+
+
+@dataclass(frozen=True)
+class KeptAnswer:
+    """A step's whole answer, as a store older than the answers table kept it in the
+    step's history entry: given again as it was first given."""
+
+    doc: dict
+
+    @property
+    def timing(self) -> Timing | None:
+        return self.doc.get("timing_ms")
 
 
 def skipped_fruit(history: list[Step], remaining: set[str]) -> list[str]:

@@ -27,11 +27,11 @@ import cv2
 import numpy as np
 
 from service.domain import (
-    Cluster,
     Fruit,
     FruitState,
     HarvestState,
     Limits,
+    Photo,
     Ranking,
     Report,
     Session,
@@ -228,8 +228,8 @@ def rerank_new_image(
     limits: Limits,
     state: HarvestState,
     remaining: list[str],
-    photo: Cluster,
-    t_start,
+    photo: Photo,
+    t_start: float,
 ) -> tuple[list[str], bytes, Timing]:
     """Scores the fruit on a new photo, which becomes the working image (``state`` is
     updated in place): (fruit on it, working image, timing)."""

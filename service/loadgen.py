@@ -68,6 +68,8 @@ class Client:
 
     def __init__(self, base_url: str, timeout: float = 30):
         url = urllib.parse.urlsplit(base_url)
+        if url.hostname is None:
+            raise ValueError(f"base URL without a host: {base_url!r} (e.g. http://127.0.0.1:8000)")
         self.host, self.port = url.hostname, url.port or 80
         self.timeout = timeout
         self.conn: http.client.HTTPConnection | None = None

@@ -7,7 +7,16 @@ from __future__ import annotations
 import time
 from typing import TYPE_CHECKING
 
-from service.domain import Cluster, Limits, Ranking, Report, Session, SessionView, StepAnswer
+from service.domain import (
+    Cluster,
+    KeptAnswer,
+    Limits,
+    Ranking,
+    Report,
+    Session,
+    SessionView,
+    StepAnswer,
+)
 from service.harvest import apply_step, check_retry, first_state
 from service.ranking import ms_since, rank
 from service.sessions import SessionStore, fingerprint
@@ -58,7 +67,7 @@ class Picker:
     def delete(self, sid: str) -> None:
         self.store.delete(sid)
 
-    def harvest(self, sid: str, report: Report, t_start: float) -> SessionView:
+    def harvest(self, sid: str, report: Report, t_start: float) -> SessionView | KeptAnswer:
         """The answer to ``report``: applied at the session's step, or, at an earlier step,
         the answer that step was first given."""
         s = self.store.get(sid)
@@ -74,13 +83,16 @@ class Picker:
         # stops before the session write.
         return SessionView(sid, s.step + 1, answer, state.history[: s.step + 1], state.model)
 
-    def _retry(self, s: Session, report: Report) -> SessionView:
+    def _retry(self, s: Session, report: Report) -> SessionView | KeptAnswer:
         kept = check_retry(s, report).response
         if kept is not None:  # a store older than the answers table kept the whole answer
-            return SessionView(s.id, report.step + 1, None, [], s.state.model, kept)
+            return KeptAnswer(kept)
         return self._view(s, report.step + 1)
 
     def _view(self, s: Session, step: int) -> SessionView:
         """The session as answered at ``step``, from the answer stored then."""
         answer = self.store.answer(s.id, step)
+        if answer is None:
+            # Every step's answer is written with the step; a missing one is a broken store.
+            raise RuntimeError(f"session {s.id} has no stored answer for step {step}")
         return SessionView(s.id, step, answer, s.state.history[:step], s.state.model)

@@ -79,7 +79,5 @@ def score(
 
 def rank(ranker: Scorer, limits: Limits, cluster: Cluster, t_start: float) -> Ranking:
     """What POST /rank answers: the cluster's fruit scored, on the image as decoded."""
-    if cluster.image is None or cluster.fruits is None:  # the request parser requires both
-        raise ValueError("ranking needs the cluster's image and its fruit")
     d = decode(ranker, limits, cluster.image, cluster.fruits, cluster.cluster_box)
     return score(ranker, d.image, d.scale, cluster.fruits, d.cluster_box, d.ms, t_start)

@@ -15,12 +15,22 @@ validated here only (``service.schemas`` documents the same rules for OpenAPI).
 from __future__ import annotations
 
 import json
+from typing import NamedTuple
 
 import numpy as np
 from starlette.datastructures import UploadFile
 from starlette.requests import Request
 
-from service.domain import BOX_FORMATS, MAX_ID_LENGTH, OUTCOMES, Cluster, Fruit, Limits, Report
+from service.domain import (
+    BOX_FORMATS,
+    MAX_ID_LENGTH,
+    OUTCOMES,
+    Cluster,
+    Fruit,
+    Limits,
+    Photo,
+    Report,
+)
 from service.errors import BadInput, TooLarge, UnsupportedMedia
 from service.imageio import check_image, decode_base64
 
@@ -168,7 +178,7 @@ def parse_cluster_box(value, box_format: str = "xyxy") -> np.ndarray | None:
     return None if value is None else parse_box(value, "cluster_box", box_format)
 
 
-def to_pixels(cluster: Cluster, limits: Limits) -> None:
+def to_pixels(cluster: Cluster | Photo, limits: Limits) -> None:
     """Scales the normalized boxes of ``cluster`` to the pixels of its image as displayed, in
     place (a normalized box_format admits no Detection2D bbox: every box is a fraction)."""
     _, w, h = check_image(cluster.image, limits.max_image_bytes, limits.max_image_pixels)
@@ -187,8 +197,8 @@ def too_many_values(raw: str | bytes, max_fruits: int) -> bool:
 
     Each value of an array or object but the first follows a comma, so a text holds at most
     its commas plus its nesting depth (which the parser bounds) values. Base64 has no comma."""
-    comma = "," if isinstance(raw, str) else b","
-    return raw.count(comma) > (max_fruits + 4) * (MAX_ID_LENGTH + 16)
+    commas = raw.count(",") if isinstance(raw, str) else raw.count(b",")
+    return commas > (max_fruits + 4) * (MAX_ID_LENGTH + 16)
 
 
 def _json_field(raw, field: str, max_fruits: int):
@@ -206,14 +216,18 @@ def _json_field(raw, field: str, max_fruits: int):
         raise BadInput(f"{field}: nested too deeply") from exc
 
 
-async def read_cluster(
-    request: Request,
-    limits: Limits,
-    max_json_bytes: int,
-    fruits_required: bool = True,
-    image_required: bool = True,
-) -> tuple[Cluster, dict]:
-    """The cluster a request sends, and its other fields as sent."""
+class _Body(NamedTuple):
+    """A request's cluster fields as sent (the image decoded, JSON fields parsed) and its
+    other fields."""
+
+    image: bytes | None
+    fruits: object
+    cluster_box: object
+    box_format: object
+    fields: dict
+
+
+async def _read_body(request: Request, limits: Limits, max_json_bytes: int) -> _Body:
     max_fruits, max_image_bytes = limits.max_fruits, limits.max_image_bytes
     ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
     if ctype == "application/json":
@@ -231,11 +245,14 @@ async def read_cluster(
         if not isinstance(body, dict):
             raise BadInput("body: expected a JSON object")
         image = body.get("image")
-        image_bytes = None if image is None else decode_base64(image, max_image_bytes)
-        fruits_raw, box_raw = body.get("fruits"), body.get("cluster_box")
-        format_raw = body.get("box_format")
-        fields = {k: v for k, v in body.items() if k not in CLUSTER_FIELDS}
-    elif ctype == "multipart/form-data":
+        return _Body(
+            None if image is None else decode_base64(image, max_image_bytes),
+            body.get("fruits"),
+            body.get("cluster_box"),
+            body.get("box_format"),
+            {k: v for k, v in body.items() if k not in CLUSTER_FIELDS},
+        )
+    if ctype == "multipart/form-data":
         try:
             form = await request.form(max_files=1, max_fields=16, max_part_size=max_image_bytes + 1)
         except Exception as exc:  # starlette raises its own MultiPartException and others
@@ -245,32 +262,51 @@ async def read_cluster(
         upload = form.get("image")
         if upload is not None and not isinstance(upload, UploadFile):
             raise BadInput("image: expected a file upload")
-        image_bytes = None if upload is None else await upload.read()
-        fruits_raw = _json_field(form.get("fruits"), "fruits", max_fruits)
-        box_raw = _json_field(form.get("cluster_box"), "cluster_box", max_fruits)
-        format_raw = form.get("box_format")
-        fields = {k: v for k, v in form.items() if k not in CLUSTER_FIELDS}
-    else:
-        raise UnsupportedMedia("content type must be application/json or multipart/form-data")
-    if image_bytes is None and image_required:
+        return _Body(
+            None if upload is None else await upload.read(),
+            _json_field(form.get("fruits"), "fruits", max_fruits),
+            _json_field(form.get("cluster_box"), "cluster_box", max_fruits),
+            form.get("box_format"),
+            {k: v for k, v in form.items() if k not in CLUSTER_FIELDS},
+        )
+    raise UnsupportedMedia("content type must be application/json or multipart/form-data")
+
+
+async def read_cluster(request: Request, limits: Limits, max_json_bytes: int) -> Cluster:
+    """The cluster a request to /rank or a session's opening sends: an image and its fruit."""
+    body = await _read_body(request, limits, max_json_bytes)
+    if body.image is None:
         raise BadInput("image: required")
-    if fruits_raw is None and fruits_required:
+    if body.fruits is None:
         raise BadInput("fruits: required")
-    box_format = parse_box_format(format_raw)
-    # Optional fruits may be an empty list: a harvest's last photo shows none left.
-    min_fruits = 1 if fruits_required else 0
-    fruits = None
-    if fruits_raw is not None:
-        fruits = parse_fruits(fruits_raw, max_fruits, min_fruits, box_format)
-    cluster = Cluster(image_bytes, fruits, parse_cluster_box(box_raw, box_format))
-    if box_format.endswith("n") and image_bytes is not None:
+    box_format = parse_box_format(body.box_format)
+    fruits = parse_fruits(body.fruits, limits.max_fruits, 1, box_format)
+    cluster = Cluster(body.image, fruits, parse_cluster_box(body.cluster_box, box_format))
+    if box_format.endswith("n"):
         to_pixels(cluster, limits)
-    return cluster, fields
+    return cluster
 
 
-def harvest_report(fields: dict, cluster: Cluster) -> Report:
-    """The harvest report of a request's fields; ``cluster`` is its photo if it has an
-    image (boxes only mean something with a new image)."""
+async def read_report(request: Request, limits: Limits, max_json_bytes: int) -> Report:
+    """The harvest report a request sends, with its photo if it has an image (boxes only mean
+    something with a new image; without one they are checked and dropped)."""
+    body = await _read_body(request, limits, max_json_bytes)
+    box_format = parse_box_format(body.box_format)
+    fruits = None
+    if body.fruits is not None:
+        # They may be an empty list: a harvest's last photo shows none left.
+        fruits = parse_fruits(body.fruits, limits.max_fruits, 0, box_format)
+    cluster_box = parse_cluster_box(body.cluster_box, box_format)
+    photo = None
+    if body.image is not None:
+        photo = Photo(body.image, fruits, cluster_box)
+        if box_format.endswith("n"):
+            to_pixels(photo, limits)
+    return harvest_report(body.fields, photo)
+
+
+def harvest_report(fields: dict, photo: Photo | None) -> Report:
+    """The harvest report of a request's fields, after the photo they came with."""
     fid = fields.get("fruit_id")
     if not isinstance(fid, str) or not 1 <= len(fid) <= MAX_ID_LENGTH:
         raise BadInput(f"fruit_id: expected a string of 1 to {MAX_ID_LENGTH} characters")
@@ -286,4 +322,4 @@ def harvest_report(fields: dict, cluster: Cluster) -> Report:
     outcome = fields.get("outcome", "picked")
     if not isinstance(outcome, str) or outcome not in OUTCOMES:
         raise BadInput("outcome: expected 'picked', 'failed' or 'skipped'")
-    return Report(fid, step, outcome, None if cluster.image is None else cluster)
+    return Report(fid, step, outcome, photo)

@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, Field
 
-from service.domain import BOX_FORMATS, MAX_ID_LENGTH, OUTCOMES
+from service.domain import MAX_ID_LENGTH, BoxFormat, Outcome
 
 Box = list[float]
 ImageFrame = Annotated[
@@ -30,7 +30,7 @@ EXAMPLE_IMAGE = (
     "YkvrzHgCv8hm/+/0ARM0rTRjoUIRn7rcMJ70p3gbJcAYAKVloN+Pi4BeUxEtNIU0ykpjha6BvD5Dw23woElVHjPONiV6"
     "6UJO9WyjBCAAAQjgtS/10jonPOVD4AAAAABJRU5ErkJggg=="
 )
-EXAMPLE_BOXES = {
+EXAMPLE_BOXES: dict[str, dict[str, Box]] = {
     "xyxy": {"a": [12, 10, 32, 30], "b": [33, 21, 51, 39]},
     "xywh": {"a": [12, 10, 20, 20], "b": [33, 21, 18, 18]},
     "cxcywh": {"a": [22, 20, 20, 20], "b": [42, 30, 18, 18]},
@@ -45,7 +45,7 @@ BOX_FORMAT_TEXT = (
     "`cxcywhn`, as YOLO labels and Ultralytics' `xyxyn`/`xywhn` write them), in fractions of "
     "its width and height (0 to 1). Answers are always `xyxy` pixels."
 )
-BoxFormat = Annotated[Literal[BOX_FORMATS], Field(description=BOX_FORMAT_TEXT)]
+BoxFormatField = Annotated[BoxFormat, Field(description=BOX_FORMAT_TEXT)]
 
 
 class Point2D(BaseModel):
@@ -120,7 +120,7 @@ class RankJSON(BaseModel):
     cluster_box: Box | None = Field(
         None, min_length=4, max_length=4, description="cut the global view from a camera frame"
     )
-    box_format: BoxFormat = "xyxy"
+    box_format: BoxFormatField = "xyxy"
 
     model_config = {"json_schema_extra": {"examples": [_example("xyxy")]}}
 
@@ -130,7 +130,7 @@ class HarvestJSON(BaseModel):
 
     fruit_id: str = Field(..., max_length=MAX_ID_LENGTH)
     step: int = Field(..., ge=0, description="the session step the robot acted on")
-    outcome: Literal[OUTCOMES] = Field(
+    outcome: Outcome = Field(
         "picked",
         description="picked: the fruit leaves the truss; failed: it stays, behind the others, "
         "until its failures reach GLSEQ_MAX_FAILURES_PER_FRUIT and it is skipped; skipped: "
@@ -139,7 +139,7 @@ class HarvestJSON(BaseModel):
     image: str | None = Field(None, description="new JPEG/PNG (base64) taken after the pick")
     fruits: list[FruitIn] | None = Field(None, description="boxes in the new image")
     cluster_box: Box | None = Field(None, min_length=4, max_length=4)
-    box_format: BoxFormat = "xyxy"
+    box_format: BoxFormatField = "xyxy"
 
     model_config = {
         "json_schema_extra": {"examples": [{"fruit_id": "a", "step": 0, "outcome": "picked"}]}
@@ -184,7 +184,7 @@ class RankResponse(BaseModel):
 class HarvestRecord(BaseModel):
     step: int
     fruit_id: str
-    outcome: Literal[OUTCOMES]
+    outcome: Outcome
 
 
 class SessionState(BaseModel):

@@ -51,7 +51,9 @@ class LimitedHttpToolsProtocol(HttpToolsProtocol):
         self.started = 0.0
         self.timer: asyncio.TimerHandle | None = None  # the request's deadline
 
-    def connection_made(self, transport) -> None:  # type: ignore[override]
+    # uvicorn's base takes a Transport where asyncio's protocol says BaseTransport, and
+    # ignores the same check.
+    def connection_made(self, transport: asyncio.Transport) -> None:  # type: ignore[override]
         super().connection_made(transport)
         if len(self.connections) > self.max_connections:
             detail = f"too many connections (at most {self.max_connections})"

@@ -8,7 +8,7 @@ import json
 from fastapi import Response
 from pydantic import BaseModel
 
-from service.domain import RankedFruit, Ranking, SessionView, Timing
+from service.domain import KeptAnswer, RankedFruit, Ranking, SessionView, Timing
 from service.imageio import IMAGE_FRAME
 from service.schemas import RankResponse, SessionState
 
@@ -71,9 +71,9 @@ def json_answer(answer: BaseModel, status: int = 200, timing: Timing | None = No
     return Response(body, status_code=status, media_type="application/json", headers=headers)
 
 
-def session_response(v: SessionView, status: int = 200) -> Response:
-    if v.kept is None:
+def session_response(v: SessionView | KeptAnswer, status: int = 200) -> Response:
+    if isinstance(v, SessionView):
         return json_answer(session_answer(v), status, v.timing)
     headers = {"Server-Timing": server_timing(v.timing)} if v.timing else None
-    body = json.dumps(v.kept, separators=(",", ":"))  # given again as it was first given
+    body = json.dumps(v.doc, separators=(",", ":"))  # given again as it was first given
     return Response(body, status_code=status, media_type="application/json", headers=headers)

@@ -33,8 +33,11 @@ SWAGGER_PARAMETERS = {"validatorUrl": None, "tryItOutEnabled": True}
 router = APIRouter(include_in_schema=False)
 
 
-def assets_present() -> bool:
-    return ASSETS is not None and all((ASSETS / n).is_file() for n in ASSET_NAMES)
+def asset_folder() -> Path | None:
+    """The folder of the pages' scripts, if fastapi-offline is there with every one."""
+    if ASSETS is not None and all((ASSETS / n).is_file() for n in ASSET_NAMES):
+        return ASSETS
+    return None
 
 
 def _plain_page(title: str, openapi_url: str) -> HTMLResponse:
@@ -49,7 +52,7 @@ def _plain_page(title: str, openapi_url: str) -> HTMLResponse:
 async def swagger_ui(request: Request) -> HTMLResponse:
     root = request.scope.get("root_path", "")
     title = f"{request.app.title} - Swagger UI"
-    if not assets_present():
+    if asset_folder() is None:
         return _plain_page(title, f"{root}/openapi.json")
     return get_swagger_ui_html(
         openapi_url=f"{root}/openapi.json",
@@ -71,7 +74,7 @@ async def swagger_ui_redirect() -> HTMLResponse:
 async def redoc(request: Request) -> HTMLResponse:
     root = request.scope.get("root_path", "")
     title = f"{request.app.title} - ReDoc"
-    if not assets_present():
+    if asset_folder() is None:
         return _plain_page(title, f"{root}/openapi.json")
     return get_redoc_html(
         openapi_url=f"{root}/openapi.json",
@@ -84,7 +87,8 @@ async def redoc(request: Request) -> HTMLResponse:
 
 @router.get("/docs/assets/{name}")
 async def asset(name: str) -> FileResponse:
-    if name not in ASSET_NAMES or not assets_present():
+    folder = asset_folder()
+    if name not in ASSET_NAMES or folder is None:
         raise NotFound(f"no asset {name}")
     # A week: the files change only with the installed package.
-    return FileResponse(ASSETS / name, headers={"Cache-Control": "public, max-age=604800"})
+    return FileResponse(folder / name, headers={"Cache-Control": "public, max-age=604800"})

@@ -4,6 +4,8 @@ reference added to ``components``, and examples that are requests which succeed.
 
 from __future__ import annotations
 
+from typing import Any
+
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
 from pydantic.json_schema import models_json_schema
@@ -67,21 +69,23 @@ HARVEST_BODY = _body(
 )
 
 
-def install_openapi(app: FastAPI) -> None:
-    """``app.openapi()`` as FastAPI writes it, with the request models in components."""
+# What a route's ``responses=`` takes: extra answers by status code.
+Responses = dict[int | str, dict[str, Any]]
 
-    def openapi() -> dict:
-        if app.openapi_schema is None:
+
+class ServiceApp(FastAPI):
+    """FastAPI, whose ``openapi()`` also lists the request models in components."""
+
+    def openapi(self) -> dict[str, Any]:
+        if self.openapi_schema is None:
             doc = get_openapi(
-                title=app.title,
-                version=app.version,
-                description=app.description,
-                routes=app.routes,
+                title=self.title,
+                version=self.version,
+                description=self.description,
+                routes=self.routes,
             )
             schemas = doc.setdefault("components", {}).setdefault("schemas", {})
             for name, schema in request_schemas().items():
                 schemas.setdefault(name, schema)
-            app.openapi_schema = doc
-        return app.openapi_schema
-
-    app.openapi = openapi
+            self.openapi_schema = doc
+        return self.openapi_schema

@@ -9,7 +9,7 @@ from fastapi import APIRouter, Query, Request, Response
 from starlette.concurrency import run_in_threadpool
 
 from service.api.answers import json_answer, rank_answer, server_timing
-from service.api.openapi import RANK_BODY
+from service.api.openapi import RANK_BODY, Responses
 from service.deps import MetricsDep, PickerDep, SettingsDep
 from service.render import ranking_png
 from service.requests import read_cluster
@@ -17,7 +17,7 @@ from service.schemas import Problem, RankResponse
 
 router = APIRouter(tags=["ranking"])
 
-ERRORS = {
+ERRORS: Responses = {
     200: {
         "content": {"image/png": {}},
         "description": "JSON, or with render=png the image "
@@ -47,7 +47,7 @@ async def rank(
 ):
     """Rank the fruit of one cluster: the first in `order` is the one to pick now."""
     t0 = time.perf_counter()
-    cluster, _ = await read_cluster(request, picker.limits, settings.max_json_bytes)
+    cluster = await read_cluster(request, picker.limits, settings.max_json_bytes)
     ranked = await run_in_threadpool(picker.rank, cluster, t0)
     metrics.observe_timing(ranked.timing)
     metrics.fruits.observe(len(ranked.fruits))

@@ -9,11 +9,12 @@ from fastapi import APIRouter, Header, Request, Response
 from starlette.concurrency import run_in_threadpool
 
 from service.api.answers import session_response
-from service.api.openapi import HARVEST_BODY, RANK_BODY
+from service.api.openapi import HARVEST_BODY, RANK_BODY, Responses
 from service.deps import MetricsDep, PickerDep, SettingsDep
-from service.domain import SessionView
+from service.domain import KeptAnswer, SessionView
 from service.errors import BadInput
-from service.requests import harvest_report, read_cluster
+from service.metrics import Metrics
+from service.requests import read_cluster, read_report
 from service.schemas import Problem, SessionState
 
 router = APIRouter(prefix="/sessions", tags=["sessions"])
@@ -25,14 +26,19 @@ KEY_TEXT = (
     "Idempotent-Replayed: true); the same key with another body gets 409"
 )
 
-NOT_FOUND = {404: {"model": Problem}}
-INPUT_ERRORS = {413: {"model": Problem}, 415: {"model": Problem}, 422: {"model": Problem}}
+NOT_FOUND: Responses = {404: {"model": Problem}}
+INPUT_ERRORS: Responses = {
+    413: {"model": Problem},
+    415: {"model": Problem},
+    422: {"model": Problem},
+}
 
 
-def _timed(view: SessionView, metrics, status: int = 200) -> Response:
+def _timed(view: SessionView | KeptAnswer, metrics: Metrics, status: int = 200) -> Response:
     metrics.observe_timing(view.timing)
-    if view.timing and view.timing.get("inference", 0) > 0 and view.order:
-        metrics.fruits.observe(len(view.order))  # the fruit this answer ranked
+    order = view.order if isinstance(view, SessionView) else []  # a kept answer counts none
+    if view.timing and view.timing.get("inference", 0) > 0 and order:
+        metrics.fruits.observe(len(order))  # the fruit this answer ranked
     return session_response(view, status)
 
 
@@ -73,7 +79,7 @@ async def open_session(
     """Open a picking session for one cluster (same input as /rank), at step 0."""
     t0 = time.perf_counter()
     key = idempotency_key(key)
-    cluster, _ = await read_cluster(request, picker.limits, settings.max_json_bytes)
+    cluster = await read_cluster(request, picker.limits, settings.max_json_bytes)
     # A full store is 503 or 429, with the seconds until a session expires (service.middleware).
     view, created = await run_in_threadpool(picker.open, cluster, t0, client_of(request), key)
     metrics.sessions.set(picker.store.count_live())
@@ -118,13 +124,6 @@ async def harvest(
 ) -> Response:
     """Report a pick, a failed pick or a skip for `step`, maybe with a new image; re-rank."""
     t0 = time.perf_counter()
-    cluster, fields = await read_cluster(
-        request,
-        picker.limits,
-        settings.max_json_bytes,
-        fruits_required=False,
-        image_required=False,
-    )
-    report = harvest_report(fields, cluster)
+    report = await read_report(request, picker.limits, settings.max_json_bytes)
     view = await run_in_threadpool(picker.harvest, session_id, report, t0)
     return _timed(view, metrics)
