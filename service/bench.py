@@ -293,7 +293,7 @@ class Worker:
 class Tally:
     """Latencies, server stage timings and errors of one run, shared by its sender threads."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.lat: list[float] = []
         self.stages: list[dict] = []
         self.errors: dict[str, int] = {}

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from prometheus_client import (
@@ -152,6 +153,11 @@ class Metrics:
 _PID = re.compile(r"_(\d+)\.db$")
 
 
+def _returns(pid: int) -> Callable[[], int]:
+    """ProcessCollector's ``pid``: a function that gives the process id."""
+    return lambda: pid
+
+
 class WorkerProcesses:
     """``process_*`` metrics of every live worker that wrote to the multiprocess folder,
     each sample labelled with the worker's pid."""
@@ -163,10 +169,10 @@ class WorkerProcesses:
         found = {int(m.group(1)) for f in self.path.glob("*.db") if (m := _PID.search(f.name))}
         return sorted(p for p in found if Path(f"/proc/{p}").is_dir())
 
-    def collect(self):
+    def collect(self) -> Iterator[Metric]:
         families: dict[str, Metric] = {}
         for pid in self.pids():
-            for family in ProcessCollector(pid=lambda p=pid: p, registry=None).collect():
+            for family in ProcessCollector(pid=_returns(pid), registry=None).collect():
                 out = families.get(family.name)
                 if out is None:
                     out = families[family.name] = Metric(

@@ -9,12 +9,14 @@ import hmac
 import logging
 import re
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import ClassVar
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.errors import ServiceError, SlowBody, TooLarge
 from service.logs import client_request_id, request_id
@@ -184,11 +186,11 @@ class BodyGuard:
     any failure as an invalid form, say), and closes the connection: the rest of the body
     is not read."""
 
-    def __init__(self, app, limits_of):
+    def __init__(self, app: ASGIApp, limits_of: Callable[[], BodyLimits]) -> None:
         self.app = app
-        self.limits_of = limits_of  # () -> BodyLimits
+        self.limits_of = limits_of
 
-    async def __call__(self, scope, receive, send):
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
         limits = self.limits_of()
@@ -201,7 +203,7 @@ class BodyGuard:
         refused: ServiceError | None = None
         answered = False
 
-        async def guarded_receive():
+        async def guarded_receive() -> Message:
             nonlocal seen, done, refused
             if done:
                 return await receive()
@@ -224,7 +226,7 @@ class BodyGuard:
                     raise refused
             return message
 
-        async def guarded_send(message):
+        async def guarded_send(message: Message) -> None:
             nonlocal answered
             if refused is None:
                 return await send(message)
