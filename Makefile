@@ -36,10 +36,10 @@ install-all: $(VENV)/.all
 serve: $(VENV)/.serve
 	$(BIN)/python -m service --host $(HOST) --port $(PORT)
 
-# The habits run after the tests; typecheck joins once mypy passes on every module.
+# The habits run after the tests; a lint or type error fails `make test` (and .ci/run) too.
 test: $(VENV)/.all
 	$(BIN)/python -m pytest
-#	$(MAKE) --no-print-directory lint typecheck
+	$(MAKE) --no-print-directory lint typecheck
 
 # The Redis store's tests start a real redis-server (7.0 or later); Debian's package has it.
 # As root, or through sudo where there is one.
