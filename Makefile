@@ -27,7 +27,7 @@ $(VENV)/.serve: $(BIN)/python pyproject.toml
 	touch $@
 
 $(VENV)/.all: $(BIN)/python pyproject.toml
-	$(BIN)/pip install -q -e '.[train,dev,openvino]'
+	$(BIN)/pip install -q -e '.[train,dev,openvino,int8]'
 	touch $@ $(VENV)/.serve
 
 install-serve: $(VENV)/.serve

@@ -134,16 +134,20 @@ class TorchScriptBackend:
 
 
 class OpenVinoBackend:
-    """OpenVINO on the CPU; ``precision="bf16"`` runs on AMX / AVX512-BF16 where present."""
+    """OpenVINO on the CPU, from an ONNX file or an OpenVINO IR (.xml); ``precision="bf16"``
+    runs on AMX / AVX512-BF16 where present. An int8 IR (``export.quantize``) runs its
+    quantized layers in int8 (AMX / VNNI) whatever ``precision``, the rest in ``precision``."""
 
-    def __init__(self, path: str | Path, precision: str = "f32", threads: int = 0):
+    def __init__(
+        self, path: str | Path, precision: str = "f32", threads: int = 0, name: str | None = None
+    ):
         try:
             import openvino as ov
         except ImportError as exc:
             raise BackendError(
                 "the openvino backend needs openvino (pip install '.[openvino]')"
             ) from exc
-        self.name = "openvino" if precision == "f32" else f"openvino-{precision}"
+        self.name = name or ("openvino" if precision == "f32" else f"openvino-{precision}")
         self.path, self.precision = Path(path), precision
         self.core = ov.Core()
         try:

@@ -101,6 +101,8 @@ class Artifacts:
     torchscript: str | None = field(default=None, metadata=OMIT_NONE)
     checkpoint: str | None = field(default=None, metadata=OMIT_NONE)  # the weights, for --init
     onnx_int8: str | None = field(default=None, metadata=OMIT_NONE)  # export.quantize's
+    # export.quantize --runtime openvino's OpenVINO IR (its weights: the .bin beside it)
+    openvino_int8: str | None = field(default=None, metadata=OMIT_NONE)
     extra: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
@@ -161,6 +163,7 @@ class PrecisionGate:
 class Quantization:
     calibration: str  # the dataset the int8 activations were calibrated on
     states: int
+    method: str | None = field(default=None, metadata=OMIT_NONE)  # absent: onnxruntime QDQ
     extra: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
@@ -280,6 +283,8 @@ class ModelCard:
     params: int | None = None
     artifacts: Artifacts
     quantization: Quantization | None = None  # None until an int8 model is calibrated
+    # The OpenVINO int8 model's (NNCF), absent until one is made.
+    openvino_quantization: Quantization | None = field(default=None, metadata=OMIT_NONE)
     sha256: dict[str, str] = field(default_factory=dict)  # per artifact file name
     parity: Parity | None = None
     precision_gates: dict[str, PrecisionGate] = field(default_factory=dict)  # per backend
@@ -335,6 +340,7 @@ class ModelCard:
             flops_gmac=known.get("flops_gmac"),
             params=known.get("params"),
             quantization=_optional(Quantization, known.get("quantization")),
+            openvino_quantization=_optional(Quantization, known.get("openvino_quantization")),
             sha256=dict(known.get("sha256") or {}),
             parity=_optional(Parity, known.get("parity")),
             precision_gates={

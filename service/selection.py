@@ -1,7 +1,10 @@
 """Which backend serves: build one by name, or choose the fastest the model card allows.
 
 ``GLSEQ_BACKEND=auto`` times fp32 onnxruntime and every reduced-precision backend that is
-installed and passed its precision gate in the card, and keeps the fastest."""
+installed and passed its precision gate in the card, and keeps the fastest.
+
+Every ONNX kind is named by the fp32 ONNX file; its reduced-precision model lies beside it
+(``int8_path``, ``openvino_int8_path``)."""
 
 from __future__ import annotations
 
@@ -19,6 +22,8 @@ from service.timing import median_ms
 
 # Used only after passing the export's precision gate against fp32 onnxruntime.
 REDUCED_PRECISION = ("openvino-bf16", "onnxruntime-int8")
+# Made and gated by ``python -m export.quantize --runtime openvino`` only, not every export.
+OPENVINO_INT8 = "openvino-int8"
 AUTO_RUNS, AUTO_WARMUP = 30, 5  # a start-up cost of well under a second per candidate
 
 
@@ -26,6 +31,13 @@ def int8_path(onnx_path: str | Path) -> Path:
     """Where the int8 (QDQ) model of an fp32 ONNX file lives: beside it, ``-int8`` added."""
     p = Path(onnx_path)
     return p.with_name(f"{p.stem}-int8{p.suffix}")
+
+
+def openvino_int8_path(onnx_path: str | Path) -> Path:
+    """Where the OpenVINO int8 IR of an fp32 ONNX file lives: beside it, ``-int8.xml`` (and
+    its weights, ``-int8.bin``)."""
+    p = Path(onnx_path)
+    return p.with_name(f"{p.stem}-int8.xml")
 
 
 def load_backend(kind: str, model_path: str | Path, threads: int = 0, spin: str = "run") -> Backend:
@@ -43,14 +55,24 @@ def load_backend(kind: str, model_path: str | Path, threads: int = 0, spin: str 
         return OpenVinoBackend(model_path, "f32", threads)
     if kind == "openvino-bf16":
         return OpenVinoBackend(model_path, "bf16", threads)
+    if kind == OPENVINO_INT8:
+        path = openvino_int8_path(model_path)
+        if not path.is_file():
+            raise BackendError(
+                f"no OpenVINO int8 model {path} (python -m export.quantize --runtime openvino)"
+            )
+        # The layers left in float run in fp32, as the precision gate measured them.
+        return OpenVinoBackend(path, "f32", threads, name=kind)
     raise ValueError(f"unknown backend {kind!r}")
 
 
-def auto_backend(card: ModelCard, onnx_path: Path, threads: int, spin: str = "run") -> Backend:
-    """The fastest installed backend: fp32 onnxruntime, or a reduced-precision one that passed
-    the precision gate recorded in the model card."""
+def auto_candidates(
+    card: ModelCard, onnx_path: Path, threads: int, spin: str = "run"
+) -> list[Backend]:
+    """fp32 onnxruntime, then each installed reduced-precision backend whose precision gate
+    in the model card passed."""
     candidates: list[Backend] = [OnnxRuntimeBackend(onnx_path, intra_threads=threads, spin=spin)]
-    for kind in REDUCED_PRECISION:
+    for kind in (*REDUCED_PRECISION, OPENVINO_INT8):
         gate = card.gate(kind)
         if gate is None or not gate.passed:
             continue
@@ -58,7 +80,13 @@ def auto_backend(card: ModelCard, onnx_path: Path, threads: int, spin: str = "ru
             candidates.append(load_backend(kind, onnx_path, threads, spin))
         except BackendError:
             continue  # not installed here
+    return candidates
+
+
+def auto_backend(card: ModelCard, onnx_path: Path, threads: int, spin: str = "run") -> Backend:
+    """The fastest of ``auto_candidates`` on the paper's input."""
     x = card.dummy_inputs()
+    candidates = auto_candidates(card, onnx_path, threads, spin)
     return min(candidates, key=lambda b: median_ms(b, x, AUTO_RUNS, AUTO_WARMUP))
 
 
