@@ -32,7 +32,14 @@ log = logging.getLogger("service")
 def build_picker(s: Settings) -> Picker:
     """The ranker (loaded and warmed up), the session store and the limits of ``s``."""
     ranker = Ranker.from_files(
-        s.model_path, s.card_path, s.backend, s.intra_threads, s.lanes, s.spin
+        s.model_path,
+        s.card_path,
+        s.backend,
+        s.intra_threads,
+        s.lanes,
+        s.spin,
+        s.max_batch,
+        s.batch_wait_ms / 1e3,
     )
     ranker.warm_up(s.warmup_runs)
     store = open_store(

@@ -19,7 +19,13 @@ class Settings(BaseSettings):
     model_path: Path = Field(REPO_WEIGHTS / "glseqnet.onnx", description="ONNX or TorchScript file")
     model_card: Path | None = Field(None, description="model.json (default: beside the model)")
     backend: Literal[
-        "onnxruntime", "onnxruntime-int8", "torchscript", "openvino", "openvino-bf16", "auto"
+        "onnxruntime",
+        "onnxruntime-int8",
+        "torchscript",
+        "openvino",
+        "openvino-bf16",
+        "openvino-int8",
+        "auto",
     ] = Field(
         "auto",
         description="auto: the fastest installed backend among fp32 onnxruntime and those "
@@ -39,6 +45,16 @@ class Settings(BaseSettings):
         le=64,
         description="inferences that may run at once, on one thread each, while requests "
         "overlap (0 or 1: one at a time); about one per core, plus one",
+    )
+    # Requests that find every lane busy wait in a queue; when one frees, those queued are
+    # scored in one inference (batch 4 cost 2.00 ms a cluster against 2.53 alone).
+    max_batch: int = Field(8, ge=1, le=64, description="queued requests scored in one inference")
+    batch_wait_ms: float = Field(
+        1.0,
+        ge=0.0,
+        le=100.0,
+        description="longest a queued request waits after its arrival for others to join its "
+        "batch; a request that finds a lane free never waits",
     )
     spin: Literal["off", "run", "always"] = Field(
         "run",
