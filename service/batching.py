@@ -6,11 +6,15 @@ different N are padded to the largest N with black crops, zero boxes and mask 0.
 never lets a padded slot reach a real one (its attention and box geometry skip mask-0 slots,
 each crop is encoded alone, batch norm is frozen), so a cluster's scores in a batch are its
 scores alone, within float rounding (tests/test_batching.py: 1e-5 on fp32 onnxruntime).
+
+Padded crops are still encoded, so a batch only takes clusters whose padding costs little
+(``BatchPolicy.max_padding``): a cluster of 1 fruit does not join one of 8.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -18,6 +22,39 @@ from service.backends import INPUT_NAMES
 
 GLOBAL_INPUT = INPUT_NAMES[0]  # the only input without a candidate axis
 MASK_INPUT = INPUT_NAMES[2]
+MAX_BATCH = 8  # requests scored in one inference
+MAX_WAIT_S = 0.001  # longest a queued request waits for company after it arrived
+# Batch 4 cost 2.00 ms a cluster against 2.53 alone (OpenVINO bf16, equal clusters): a 20%
+# saving, which padding of more than a fifth of the real work would eat.
+MAX_PADDING = 0.2
+
+
+@dataclass(frozen=True)
+class BatchPolicy:
+    """Which queued requests the lane scheduler scores together (``service.lanes``)."""
+
+    max_batch: int = MAX_BATCH
+    max_wait_s: float = MAX_WAIT_S
+    max_padding: float = MAX_PADDING  # work on padded slots over the batch's real work
+    global_crops: float = 4.0  # a global view's work in fruit crops: (global / crop side)^2
+
+    def __post_init__(self):
+        if self.max_batch < 1 or self.max_wait_s < 0 or self.max_padding < 0:
+            raise ValueError(f"max_batch must be >= 1, max_wait_s and max_padding >= 0: {self}")
+
+    def joins(self, batch: Sequence[Mapping[str, np.ndarray]], x: Mapping[str, np.ndarray]) -> bool:
+        """Whether ``x`` may join ``batch``: room left, and the padding stays within
+        ``max_padding`` (False for inputs whose shapes are not a cluster's)."""
+        if len(batch) >= self.max_batch:
+            return False
+        try:
+            sizes = [_candidates(y) for y in (*batch, x)]
+        except (KeyError, ValueError):
+            return False
+        n = max(k for _, k in sizes)
+        real = sum(b * (self.global_crops + k) for b, k in sizes)
+        padded = sum(b for b, _ in sizes) * (self.global_crops + n)
+        return padded <= (1 + self.max_padding) * real
 
 
 def _candidates(x: Mapping[str, np.ndarray]) -> tuple[int, int]:

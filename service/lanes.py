@@ -8,12 +8,13 @@ cores, one-thread runs side by side do more per second than two-thread runs in t
 lone request keeps the two-thread latency (docs/latency.md).
 
 Requests that find no runner free queue up. When one frees, the oldest waiting request
-takes it and brings along those queued behind it, up to ``max_batch``, in one inference
-(``service.batching``: one batch of B clusters costs less than B runs). If fewer are
-queued, it waits for more until ``max_wait_s`` after its own arrival, which has usually
-passed while it waited for the runner. A request that finds a runner free never queues.
-If a batched run fails (a runtime error, or one caller's inputs that do not stack), each of
-its requests is run alone, so that a failure reaches only the caller it belongs to.
+takes it and brings along those queued behind it, up to ``max_batch`` and as far as the
+padding allows, in one inference (``service.batching``: one batch of B clusters costs less
+than B runs). If fewer are queued, it waits for more until ``max_wait_s`` after its own
+arrival, which has usually passed while it waited for the runner. A request that finds a
+runner free never queues. If a batched run fails (a runtime error, or one caller's inputs
+that do not stack), each of its requests is run alone, so that a failure reaches only the
+caller it belongs to.
 """
 
 from __future__ import annotations
@@ -27,12 +28,9 @@ from collections.abc import Callable, Mapping
 import numpy as np
 
 from service.backends import Backend
-from service.batching import split, stack
+from service.batching import BatchPolicy, split, stack
 
 log = logging.getLogger(__name__)
-
-MAX_BATCH = 8  # requests scored in one inference
-MAX_WAIT_S = 0.001  # longest a queued request waits for company after it arrived
 
 
 class _Request:
@@ -58,16 +56,11 @@ class LaneScheduler:
         self,
         backend: Backend,
         lanes: list[Backend] | None = None,
-        max_batch: int = MAX_BATCH,
-        max_wait_s: float = MAX_WAIT_S,
+        policy: BatchPolicy | None = None,
     ):
-        if max_batch < 1 or max_wait_s < 0:
-            raise ValueError(
-                f"max_batch must be >= 1 and max_wait_s >= 0, not {max_batch}, {max_wait_s}"
-            )
         self.backend = backend
         self.lanes = list(lanes or [])
-        self.max_batch, self.max_wait_s = max_batch, max_wait_s
+        self.policy = policy or BatchPolicy()
         self._free = list(self.lanes)
         self._running = 0
         self._limit = max(1, len(self.lanes))
@@ -129,19 +122,27 @@ class LaneScheduler:
         while not request.done:
             if self._queue and self._queue[0] is request and self._can_start():
                 runner = self._take()
-                deadline = request.t0 + self.max_wait_s
-                while len(self._queue) < self.max_batch:
+                deadline = request.t0 + self.policy.max_wait_s
+                while len(self._queue) < self.policy.max_batch:
                     left = deadline - time.perf_counter()
                     if left <= 0:
                         break
                     self._turn.wait(left)
-                batch = [
-                    self._queue.popleft() for _ in range(min(self.max_batch, len(self._queue)))
-                ]
+                batch = self._gather()
                 self._turn.notify_all()  # the next in the queue may start on another runner
                 return batch, runner
             self._turn.wait()
         return [], None
+
+    def _gather(self) -> list[_Request]:
+        """The head of the queue and those behind it that ``policy`` lets join, taken out
+        of the queue (the rest keep their order); under the lock."""
+        batch = [self._queue.popleft()]
+        for r in list(self._queue):
+            if self.policy.joins([b.inputs for b in batch], r.inputs):
+                batch.append(r)
+                self._queue.remove(r)
+        return batch
 
     def _waited(self, t0: float) -> None:
         if self.on_wait is not None:

@@ -14,11 +14,11 @@ from pathlib import Path
 import numpy as np
 
 from service.backends import Backend
-from service.batching import stack
+from service.batching import MAX_BATCH, MAX_PADDING, MAX_WAIT_S, BatchPolicy, stack
 from service.card import ModelCard, ModelCardError
 from service.decode import DecodedCluster, decode_cluster
 from service.domain import Fruit
-from service.lanes import MAX_BATCH, MAX_WAIT_S, LaneScheduler
+from service.lanes import LaneScheduler
 from service.preprocess import model_inputs
 from service.selection import open_backend
 
@@ -35,6 +35,7 @@ class Ranker:
         lanes: list[Backend] | None = None,
         max_batch: int = MAX_BATCH,
         max_wait_s: float = MAX_WAIT_S,
+        max_padding: float = MAX_PADDING,
     ):
         takes = getattr(backend, "input_names", card.input_names)
         if tuple(takes) != card.input_names:
@@ -45,7 +46,9 @@ class Ranker:
         self.card = card
         self.backend = backend
         self.cfg = card.preprocess
-        self.scheduler = LaneScheduler(backend, lanes, max_batch, max_wait_s)
+        crops = (self.cfg.global_size / self.cfg.local_size) ** 2  # the views' work ratio
+        policy = BatchPolicy(max_batch, max_wait_s, max_padding, crops)
+        self.scheduler = LaneScheduler(backend, lanes, policy)
 
     @property
     def lanes(self) -> list[Backend]:
@@ -116,7 +119,7 @@ class Ranker:
         for lane in self.lanes:  # a lane's first run is slow too
             for _ in range(runs):
                 lane.run(inputs)
-        if self.scheduler.max_batch > 1:  # so is a batch's (OpenVINO meets a new shape)
+        if self.scheduler.policy.max_batch > 1:  # so is a batch's (OpenVINO meets a new shape)
             pair = stack([inputs, self.inputs(image, boxes[:3])])
             for runner in [self.backend, *self.lanes]:
                 runner.run(pair)

@@ -4,6 +4,7 @@ a request that finds a runner free never queues."""
 
 from __future__ import annotations
 
+import math
 import threading
 import time
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -91,7 +92,7 @@ def test_stacked_clusters_of_different_sizes_score_as_alone(fp32):
 
 def test_queued_callers_are_scored_in_one_inference_each_with_its_own_scores(fp32):
     gated = Gated(fp32)
-    ranker = Ranker(CARD, gated, max_batch=8, max_wait_s=0.0)
+    ranker = Ranker(CARD, gated, max_batch=8, max_wait_s=0.0, max_padding=math.inf)
     xs = clusters([4, 1, 6, 3])
     first, futures = queue_behind_a_blocked_run(ranker, gated, xs)
     assert gated.sizes == [1, 4]  # the blocked run, then the four queued in one
@@ -103,10 +104,22 @@ def test_queued_callers_are_scored_in_one_inference_each_with_its_own_scores(fp3
 
 def test_a_batch_never_exceeds_max_batch(fp32):
     gated = Gated(fp32)
-    ranker = Ranker(CARD, gated, max_batch=3, max_wait_s=0.0)
+    ranker = Ranker(CARD, gated, max_batch=3, max_wait_s=0.0, max_padding=math.inf)
     xs = clusters([2, 5, 1, 4, 3])
     _, futures = queue_behind_a_blocked_run(ranker, gated, xs)
     assert gated.sizes == [1, 3, 2]
+    for x, f in zip(xs, futures, strict=True):
+        np.testing.assert_allclose(f.result(), fp32.run(x), rtol=0, atol=ATOL)
+
+
+def test_a_small_cluster_does_not_join_a_batch_it_would_pad_past_the_limit(fp32):
+    """8 and 7 fruit batch together (4% of the work padded); 1 fruit beside 8 would make
+    its batch spend 29% more on padded crops than on real ones, past the 20% default."""
+    gated = Gated(fp32)
+    ranker = Ranker(CARD, gated, max_wait_s=0.0)
+    xs = clusters([8, 1, 7])
+    _, futures = queue_behind_a_blocked_run(ranker, gated, xs)
+    assert gated.sizes == [1, 2, 1]  # [8, 7] first, then the 1 that waited behind them
     for x, f in zip(xs, futures, strict=True):
         np.testing.assert_allclose(f.result(), fp32.run(x), rtol=0, atol=ATOL)
 
@@ -171,6 +184,7 @@ def test_a_request_that_finds_a_lane_free_does_not_queue(fp32):
     assert ranker.scheduler.queued == 0
 
 
-def test_scheduler_settings_are_checked():
-    with pytest.raises(ValueError, match="max_batch"):
-        Ranker(CARD, Gated(OnnxRuntimeBackend(WEIGHTS / "glseqnet.onnx")), max_batch=0)
+def test_scheduler_settings_are_checked(fp32):
+    for bad in ({"max_batch": 0}, {"max_wait_s": -1.0}, {"max_padding": -0.5}):
+        with pytest.raises(ValueError, match="max_batch must be >= 1"):
+            Ranker(CARD, fp32, **bad)
