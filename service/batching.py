@@ -67,28 +67,32 @@ def _candidates(x: Mapping[str, np.ndarray]) -> tuple[int, int]:
     return b, n
 
 
-def _pad(a: np.ndarray, n: int) -> np.ndarray:
-    """``a`` [b, k, ...] zero-padded to [b, n, ...] (a copy only when k < n)."""
-    if a.shape[1] == n:
-        return a
-    out = np.zeros((a.shape[0], n, *a.shape[2:]), a.dtype)
-    out[:, : a.shape[1]] = a
-    return out
-
-
 def stack(inputs: Sequence[Mapping[str, np.ndarray]]) -> dict[str, np.ndarray]:
-    """One batch of several callers' named inputs, padded to the largest candidate count.
-    ValueError if they do not name the same inputs or their shapes disagree."""
+    """One batch of several callers' named inputs, padded with zeros to the largest candidate
+    count (each array copied once, into its place). ValueError if they do not name the same
+    inputs or their shapes disagree."""
     names = tuple(inputs[0])
     if any(tuple(x) != names for x in inputs):
         raise ValueError(f"inputs name different arrays: {[tuple(x) for x in inputs]}")
-    n = max(_candidates(x)[1] for x in inputs)
-    return {
-        name: np.concatenate(
-            [x[name] if name == GLOBAL_INPUT else _pad(x[name], n) for x in inputs]
-        )
-        for name in names
-    }
+    sizes = [_candidates(x) for x in inputs]
+    n = max(k for _, k in sizes)
+    out = {}
+    for name in names:
+        first = inputs[0][name]
+        shape = first.shape[1:] if name == GLOBAL_INPUT else (n, *first.shape[2:])
+        buf = np.zeros((sum(b for b, _ in sizes), *shape), first.dtype)
+        start = 0
+        for x, (b, k) in zip(inputs, sizes, strict=True):
+            part = buf[start : start + b] if name == GLOBAL_INPUT else buf[start : start + b, :k]
+            a = x[name]
+            if a.shape != part.shape or a.dtype != buf.dtype:  # no broadcasting, no casting
+                raise ValueError(
+                    f"input {name} {a.dtype}{a.shape} does not stack with {first.dtype}"
+                )
+            part[...] = a
+            start += b
+        out[name] = buf
+    return out
 
 
 def split(scores: np.ndarray, inputs: Sequence[Mapping[str, np.ndarray]]) -> list[np.ndarray]:

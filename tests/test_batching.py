@@ -90,6 +90,14 @@ def test_stacked_clusters_of_different_sizes_score_as_alone(fp32):
         np.testing.assert_allclose(t, a, rtol=0, atol=ATOL)
 
 
+def test_stack_refuses_inputs_it_would_broadcast_or_cast():
+    x = clusters([2])[0]
+    one_pixel = dict(x, local=np.ascontiguousarray(x["local"][..., :1, :1]))
+    for bad in (one_pixel, dict(x, local=x["local"].astype(np.float64))):
+        with pytest.raises(ValueError, match="does not stack"):
+            stack([x, bad])
+
+
 def test_queued_callers_are_scored_in_one_inference_each_with_its_own_scores(fp32):
     gated = Gated(fp32)
     ranker = Ranker(CARD, gated, max_batch=8, max_wait_s=0.0, max_padding=math.inf)
