@@ -46,9 +46,10 @@ class Settings(BaseSettings):
         description="inferences that may run at once, on one thread each, while requests "
         "overlap (0 or 1: one at a time); about one per core, plus one",
     )
-    # Requests that find every lane busy wait in a queue; when one frees, those queued are
-    # scored in one inference (batch 4 cost 2.00 ms a cluster against 2.53 alone).
-    max_batch: int = Field(8, ge=1, le=64, description="queued requests scored in one inference")
+    # Requests that find every lane busy wait in a queue; when one frees, up to this many of
+    # those queued are scored in one inference. Off (1) by default: on the 2-core machine
+    # /rank at concurrency 8 served fewer requests/s with 8 than with 1 (docs/latency.md).
+    max_batch: int = Field(1, ge=1, le=64, description="queued requests scored in one inference")
     batch_wait_ms: float = Field(
         1.0,
         ge=0.0,
