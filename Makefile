@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -56,6 +56,7 @@ data: $(VENV)/.all
 	$(BIN)/python -m export.synth --out data/gh-inpaint-src --clusters $(INPAINT_CLUSTERS) --seed 23
 	$(BIN)/python -m export.synth --out data/gh-train2 --clusters $(GH_CLUSTERS) --seed 24
 	$(BIN)/python -m export.dataset inpaint --from data/gh-inpaint-src --out data/gh-inpainted
+	$(BIN)/python -m export.dataset inpaint --from data/gh-train2 --out data/gh-train2-inpainted
 
 # The weights shipped before this recipe (the paper's architecture), from git history.
 runs/shipped/glseqnet.pt:
@@ -96,13 +97,28 @@ train2: $(VENV)/.all
 		--lr 1e-3 --color-jitter 0.3 --local-mask --geometry --attention 1 \
 		--init $(RUN)/best.pt $(if $(wildcard $(RUN)-2/last.pt),--resume)
 
-proxy: $(VENV)/.all runs/shipped/glseqnet.pt
+# Phase 3, from phase 2's best: five times the inpainted harvests, a lower learning rate;
+# its best epoch (2 of 3) is the shipped model.
+train3: $(VENV)/.all
+	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/classic-train \
+		data/gh-inpainted data/gh-train2-inpainted --data-weight 3 3 1 1 2 --val data/gh-val \
+		--out $(RUN)-3 --epochs 3 --lr 5e-4 --color-jitter 0.3 --local-mask --geometry \
+		--attention 1 --init $(RUN)-2/best.pt $(if $(wildcard $(RUN)-3/last.pt),--resume)
+
+# The phase-2 weights shipped before phase 3, from git history.
+runs/shipped-2/glseqnet.onnx:
+	mkdir -p $(dir $@)
+	git show 5af9bb8:weights/glseqnet.onnx > $@
+	git show 5af9bb8:weights/model.json > $(dir $@)model.json
+
+proxy: $(VENV)/.all runs/shipped/glseqnet.pt runs/shipped-2/glseqnet.onnx
 	$(BIN)/python -m export.proxy --model new=weights/glseqnet.onnx \
+		--model phase2-2026-12-14=runs/shipped-2/glseqnet.onnx \
 		--model shipped-2026-12-12=runs/shipped/glseqnet.onnx \
 		--json docs/results/proxy.json --markdown docs/results/proxy.md
 
 export: $(VENV)/.all
-	$(BIN)/python -m export.export --checkpoint $(RUN)-2/best.pt --out weights/
+	$(BIN)/python -m export.export --checkpoint $(RUN)-3/best.pt --out weights/
 
 evaluate: $(VENV)/.all
 	$(BIN)/python -m export.synth --style classic --out data/heldout --clusters 150 --seed 4242
