@@ -24,7 +24,7 @@ from service.middleware import (
 )
 from service.picking import Picker
 from service.ranker import Ranker
-from service.sessions import open_store
+from service.stores import open_store
 
 log = logging.getLogger("service")
 

@@ -1,6 +1,6 @@
-"""Picking sessions: the store interface (``SessionStore``), the SQLite store, ``open_store``
-that picks one by its URL, and the one place a session is written as JSON and read back.
-The Redis store, for replicas that share sessions, is ``service.store_redis``.
+"""Picking sessions: the store interface (``SessionStore``), the SQLite store, and the one
+place a session is written as JSON and read back. The Redis store, for replicas that share
+sessions, is ``service.store_redis``; ``service.stores.open_store`` picks one by its URL.
 
 A row holds one session: its step, its expiry, its state as a JSON document (the fruit with
 boxes in the client's image, the current order, the flat log of applied steps) and the
@@ -105,30 +105,6 @@ class SessionStore(Protocol):
     def footprint(self, sid: str) -> dict[str, int]: ...
 
     def delete(self, sid: str) -> None: ...
-
-
-def open_store(
-    url: str,
-    ttl_s: float,
-    max_sessions: int,
-    max_per_client: int | None = None,
-    sqlite_sync: str = "FULL",
-) -> SessionStore:
-    """The store at ``url``: ``sqlite:///relative/path``, ``sqlite:////absolute/path``,
-    ``sqlite:///:memory:``, or ``redis://host:6379/0`` (``rediss://`` with TLS)."""
-    if url.startswith("sqlite:///"):
-        return SqliteStore(
-            url.removeprefix("sqlite:///"), ttl_s, max_sessions, sqlite_sync, max_per_client
-        )
-    if url.startswith(("redis://", "rediss://", "unix://")):
-        try:
-            from service.store_redis import RedisStore
-        except ImportError as exc:
-            raise ImportError(
-                "a redis:// session store needs the redis client: pip install 'glseqnet[redis]'"
-            ) from exc
-        return RedisStore(url, ttl_s, max_sessions, max_per_client)
-    raise ValueError(f"session store {url!r}: expected sqlite:///path or redis://host:port/db")
 
 
 class SqliteStore:

@@ -19,8 +19,8 @@ from service.sessions import (
     dump_state,
     load_answer,
     load_state,
-    open_store,
 )
+from service.stores import open_store
 
 
 def state(**kw) -> HarvestState:
