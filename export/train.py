@@ -1,4 +1,4 @@
-"""Train GL-SeqNet on a dataset folder.
+r"""Train GL-SeqNet on a dataset folder.
 
     python -m export.train --data data/train --val data/val --out runs/main \
         --loss ranknet --global-size 112 --local-size 56 --epochs 14
@@ -20,7 +20,7 @@ import logging
 import random
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import MISSING, dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
@@ -232,6 +232,15 @@ def split_datasets(
             n_held = min(len(clusters) - 1, max(1, round(len(clusters) * val_fraction)))
             rng = np.random.default_rng([seed, k])
             held = set(rng.choice(clusters, size=n_held, replace=False)) if n_held > 0 else set()
+            if n_held <= 1:
+                log.warning(
+                    "%s: --val-fraction %g of %d clusters holds out %d cluster for validation, "
+                    "so the best epoch is picked on noise: give --val or more clusters",
+                    path,
+                    val_fraction,
+                    len(clusters),
+                    n_held,
+                )
             val_states += [s for s in states if s.cluster_id in held]
             states = [s for s in states if s.cluster_id not in held]
         train_states += states
@@ -553,6 +562,12 @@ def parse_args(argv: list[str] | None = None) -> TrainConfig:
     ap.add_argument("--fp32", action="store_true", help="no bf16 autocast")
     ap.add_argument("--seed", type=int)
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
+    defaults = {f.name: f.default for f in fields(TrainConfig)}
+    for action in ap._actions:  # show the dataclass's defaults, which argparse does not hold
+        value = defaults.get(action.dest, MISSING)
+        if value is MISSING or value is None or isinstance(value, bool):
+            continue
+        action.help = f"{action.help} (default: {value})" if action.help else f"default: {value}"
     return TrainConfig(**vars(ap.parse_args(argv)))
 
 

@@ -5,13 +5,14 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 import torch
 
 from export.checkpoint import load_checkpoint, save_checkpoint
 from export.dataset import load_states
 from export.losses import ranknet_loss
 from export.model import GLSeqNet
-from export.train import StateSet, collate
+from export.train import StateSet, collate, parse_args, split_datasets
 from service.preprocess import PreprocessConfig
 
 
@@ -80,3 +81,21 @@ def test_load_checkpoint_rebuilds_a_model_with_identical_eval_outputs(tmp_path):
     fresh = GLSeqNet().eval()
     with torch.no_grad():
         assert not torch.allclose(fresh(g, loc, mask), want)
+
+
+def test_help_shows_the_examples_and_every_default(capsys):
+    with pytest.raises(SystemExit):
+        parse_args(["--help"])
+    out = capsys.readouterr().out
+    assert "--out runs/main \\\n" in out  # the example's line continuation survives
+    assert "default: 0.003" in out and "default: 30" in out and "default: ranknet" in out
+
+
+def test_a_validation_split_of_one_cluster_is_warned(tiny_dataset, caplog):
+    with caplog.at_level("WARNING", logger="export.train"):
+        split_datasets([tiny_dataset], None, None, 0.01, 0)
+    assert "holds out 1 cluster for validation" in caplog.text
+    caplog.clear()
+    with caplog.at_level("WARNING", logger="export.train"):
+        split_datasets([tiny_dataset], None, tiny_dataset, 0.2, 0)
+    assert "holds out" not in caplog.text
