@@ -102,3 +102,40 @@ def test_robot_loop_harvests_the_sample_cluster_in_the_serving_install(tmp_path)
     picked = [s.split()[2] for s in steps]
     assert sorted(picked) == sorted(ids)
     assert lines[-1] == f"done: harvested {' '.join(picked)}"
+
+
+def readme_blocks() -> list[str]:
+    """The code blocks of the README's "Try it" section, in order."""
+    text = (ROOT / "README.md").read_text()
+    section = text.split("## Try it", 1)[1].split("\n## ", 1)[0]
+    return section.split("```")[1::2]
+
+
+def test_readme_examples_run_as_written_in_the_serving_install(tmp_path):
+    shell, answer, python = readme_blocks()[:3]
+    assert python.startswith("python\n") and "curl" in shell
+    port = free_port()
+    url = f"http://127.0.0.1:{port}"
+    demo = str(tmp_path / "demo")
+    shell = shell.replace(".venv/bin/python", sys.executable).replace("/tmp/demo", demo)
+    python = python.removeprefix("python\n").replace("/tmp/demo", demo)
+    server = start_server(port, tmp_path / "sessions.db")
+    try:
+        p = subprocess.run(
+            ["bash", "-c", "set -euo pipefail\n" + shell.replace("http://127.0.0.1:8000", url)],
+            capture_output=True,
+            text=True,
+            cwd=ROOT,
+            timeout=120,
+        )
+        assert p.returncode == 0, p.stderr
+        ranked = json.loads(p.stdout.splitlines()[-1])  # after the generator's summary
+        script = tmp_path / "readme.py"
+        script.write_text(python.replace("http://127.0.0.1:8000", url))
+        q = run_guarded(script)
+    finally:
+        stop_server(server)
+    # The answers the README shows.
+    assert '"order":["b","a","c"]' in answer and ranked["order"] == ["b", "a", "c"]
+    assert q.returncode == 0, q.stderr
+    assert q.stdout.splitlines() == ["['b', 'a']"]
