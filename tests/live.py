@@ -11,7 +11,10 @@ import multiprocessing
 import socket
 import subprocess
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
+
+import httpx
 
 from service.config import Settings
 from service.loadgen import free_port, start_server, stop_server  # noqa: F401 (tests use them)
@@ -25,6 +28,26 @@ def make_settings(**kw) -> Settings:
     kw.setdefault("backend", "onnxruntime")  # the fp32 reference the scores are checked against
     kw.setdefault("session_db", ":memory:")
     return Settings(model_path=WEIGHTS / "glseqnet.onnx", **kw)
+
+
+def clients_per_worker(url: str, want: int = 2, deadline_s: float = 60) -> dict[str, httpx.Client]:
+    """{worker tag: keep-alive client}: a connection stays with the worker that accepted it,
+    so connect until ``want`` workers (``X-Worker``) are reached or ``deadline_s`` passes."""
+    found: dict[str, httpx.Client] = {}
+    spare = []
+    deadline = time.monotonic() + deadline_s
+    with ThreadPoolExecutor(16) as pool:
+        while len(found) < want and time.monotonic() < deadline:
+            batch = [httpx.Client(base_url=url, timeout=30) for _ in range(16)]
+            tags = pool.map(lambda c: c.get("/livez").headers["x-worker"], batch)
+            for client, tag in zip(batch, tags, strict=True):
+                if tag in found:
+                    spare.append(client)
+                else:
+                    found[tag] = client
+    for client in spare:
+        client.close()
+    return found
 
 
 class RedisServer:

@@ -10,7 +10,6 @@ import re
 import subprocess
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 import httpx
 import pytest
@@ -19,7 +18,7 @@ from fastapi.testclient import TestClient
 from service.app import create_app
 from service.logs import JsonFormatter, RequestIdFilter
 from service.schemas import RANK_EXAMPLES
-from tests.live import ROOT, free_port, make_settings
+from tests.live import ROOT, clients_per_worker, free_port, make_settings, stop_server
 
 RANK = RANK_EXAMPLES["xyxy"]["value"]  # a cluster of two fruit that /rank takes
 
@@ -169,21 +168,6 @@ def test_fruits_per_request_counts_rank_session_opens_and_harvests(client):
 # ------------------------------------------------------------------- a live server, 2 workers
 
 
-def by_worker(url: str, want: int = 2, deadline_s: float = 60) -> dict[str, httpx.Client]:
-    """One keep-alive client per worker (a connection stays with the worker that took it)."""
-    found, spare = {}, []
-    deadline = time.monotonic() + deadline_s
-    with ThreadPoolExecutor(8) as pool:
-        while len(found) < want and time.monotonic() < deadline:
-            batch = [httpx.Client(base_url=url, timeout=30) for _ in range(8)]
-            tags = pool.map(lambda c: c.get("/livez").headers["x-worker"], batch)
-            for c, tag in zip(batch, tags, strict=True):
-                (spare.append(c) if tag in found else found.__setitem__(tag, c))
-    for c in spare:
-        c.close()
-    return found
-
-
 @pytest.fixture(scope="module")
 def workers(tmp_path_factory):
     """`python -m service --workers 2` with JSON logs and the access log, its stderr in a file."""
@@ -205,17 +189,12 @@ def workers(tmp_path_factory):
             pass
         assert proc.poll() is None and time.monotonic() < deadline, log.read_text()[-2000:]
         time.sleep(0.1)
-    clients = by_worker(url)
+    clients = clients_per_worker(url)
     assert len(clients) == 2, "did not reach two workers"
     yield clients, log
     for c in clients.values():
         c.close()
-    proc.terminate()
-    try:
-        proc.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait(timeout=10)
+    stop_server(proc)
 
 
 def test_metrics_add_up_over_two_workers(workers):

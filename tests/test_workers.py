@@ -3,32 +3,9 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import time
-from concurrent.futures import ThreadPoolExecutor
-
-import httpx
 
 from export.synth import SynthParams, generate
-from tests.live import free_port, start_server
-
-
-def clients_per_worker(url: str, want: int = 2, deadline_s: float = 60) -> dict:
-    """Keep-alive connections stay with the worker that accepted them: collect one per worker."""
-    found, spare = {}, []
-    deadline = time.monotonic() + deadline_s
-    with ThreadPoolExecutor(16) as pool:
-        while len(found) < want and time.monotonic() < deadline:
-            batch = [httpx.Client(base_url=url, timeout=30) for _ in range(16)]
-            tags = pool.map(lambda c: c.get("/healthz").headers["x-worker"], batch)
-            for client, tag in zip(batch, tags, strict=True):
-                if tag not in found:
-                    found[tag] = client
-                else:
-                    spare.append(client)
-    for client in spare:
-        client.close()
-    return found
+from tests.live import clients_per_worker, free_port, start_server, stop_server
 
 
 def test_session_continues_through_another_worker(tmp_path):
@@ -63,10 +40,4 @@ def test_session_continues_through_another_worker(tmp_path):
         for c in (c1, c2):
             c.close()
     finally:
-        # SIGTERM: the supervisor stops its workers; SIGKILL would leave them running.
-        server.terminate()
-        try:
-            server.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            server.kill()
-            server.wait(timeout=10)
+        stop_server(server)  # SIGTERM: the supervisor stops its workers
