@@ -37,7 +37,8 @@ serve: $(VENV)/.serve
 	$(BIN)/python -m service --host $(HOST) --port $(PORT)
 
 # The habits run after the tests; a lint or type error fails `make test` (and .ci/run) too.
-test: $(VENV)/.all
+# The Redis store's tests need a real redis-server: installed here when missing.
+test: $(VENV)/.all redis-server
 	$(BIN)/python -m pytest
 	$(MAKE) --no-print-directory lint typecheck
 
