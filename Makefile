@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 train3 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -58,6 +58,8 @@ data: $(VENV)/.all
 	$(BIN)/python -m export.synth --out data/gh-train2 --clusters $(GH_CLUSTERS) --seed 24
 	$(BIN)/python -m export.dataset inpaint --from data/gh-inpaint-src --out data/gh-inpainted
 	$(BIN)/python -m export.dataset inpaint --from data/gh-train2 --out data/gh-train2-inpainted
+	$(BIN)/python -m export.synth --out data/gh-train3 --clusters $(GH_CLUSTERS) --seed 25
+	$(BIN)/python -m export.dataset inpaint --from data/gh-train3 --out data/gh-train3-inpainted
 
 # The weights shipped before this recipe (the paper's architecture), from git history.
 runs/shipped/glseqnet.pt:
@@ -105,6 +107,23 @@ train3: $(VENV)/.all
 		data/gh-inpainted data/gh-train2-inpainted --data-weight 3 3 1 1 2 --val data/gh-val \
 		--out $(RUN)-3 --epochs 3 --lr 5e-4 --color-jitter 0.3 --local-mask --geometry \
 		--attention 1 --init $(RUN)-2/best.pt $(if $(wildcard $(RUN)-3/last.pt),--resume)
+
+# Phase 4, from phase 3's best (the weights shipped on 2026-12-14, weights/glseqnet.pt at
+# commit d216986): a third greenhouse seed and its harvests, and RankNet's (blocked, free)
+# pairs, the picks a gripper cannot make, weighted 3 against 1 for the other pairs.
+INIT4 ?= runs/shipped-3/glseqnet.pt
+runs/shipped-3/glseqnet.pt:
+	mkdir -p $(dir $@)
+	git show d216986:weights/glseqnet.pt > $@
+	git show d216986:weights/glseqnet.onnx > $(dir $@)glseqnet.onnx
+	git show d216986:weights/model.json > $(dir $@)model.json
+
+train4: $(VENV)/.all $(INIT4)
+	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/gh-train3 \
+		data/classic-train data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
+		--data-weight 3 3 3 1 1 2 2 --val data/gh-val --out $(RUN)-4 --epochs 3 --lr 5e-4 \
+		--blocked-weight 3 --color-jitter 0.3 --local-mask --geometry --attention 1 \
+		--init $(INIT4) $(if $(wildcard $(RUN)-4/last.pt),--resume)
 
 # The phase-2 weights shipped before phase 3, from git history.
 runs/shipped-2/glseqnet.onnx:

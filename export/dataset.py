@@ -37,6 +37,9 @@ class State:
     ids: tuple[str, ...]
     boxes: np.ndarray  # [N, 4] float32, x1 y1 x2 y2 in the image's pixels
     ranks: np.ndarray  # [N] int64, 1 = pick first
+    # [N] bool, whether each fruit is blocked by the picking rule: exact for synthetic data
+    # (written by the generator), None where a dataset does not say (imported annotations).
+    blocked: np.ndarray | None = None
 
 
 def read_manifest(root: Path) -> dict:
@@ -65,9 +68,18 @@ def load_states(root: str | Path) -> list[State]:
                     ids=tuple(f["id"] for f in fruits),
                     boxes=np.array([f["box"] for f in fruits], np.float32).reshape(-1, 4),
                     ranks=np.array([f["rank"] for f in fruits], np.int64),
+                    blocked=_blocked_flags(fruits),
                 )
             )
     return states
+
+
+def _blocked_flags(fruits: list[dict]) -> np.ndarray | None:
+    """Every fruit's ``blocked`` flag, or None unless all of them have one."""
+    flags = [f.get("blocked") for f in fruits]
+    if not flags or not all(isinstance(b, bool) for b in flags):
+        return None
+    return np.array(flags, bool)
 
 
 # ------------------------------------------------------------------------------- checking
@@ -288,7 +300,9 @@ def build_states(root: str | Path) -> dict:
     State k+1 is state k with its rank-1 fruit painted out (``service.inpaint``, the service's
     own removal: the fruit's polygon where given, else the ellipse in its box, dilated). The
     remaining fruit keep their annotated order, unless ``ranks_override.json`` in the cluster
-    folder gives ``{"<state>": {"<fruit id>": rank, ...}}`` for that state."""
+    folder gives ``{"<state>": {"<fruit id>": rank, ...}}`` for that state. A fruit's
+    ``blocked`` flag is kept only where ``blocked_override.json`` gives it for that state
+    (``{"<state>": {"<fruit id>": bool}}``): a harvest can free the fruit behind."""
     import cv2
 
     from export.images import read_bgr
@@ -312,6 +326,8 @@ def build_states(root: str | Path) -> dict:
                 stale.unlink()
         overrides_path = root / cid / "ranks_override.json"
         overrides = json.loads(overrides_path.read_text()) if overrides_path.is_file() else {}
+        blocked_path = root / cid / "blocked_override.json"
+        blocked = json.loads(blocked_path.read_text()) if blocked_path.is_file() else {}
         image = read_bgr(root / cid / first["image"])
         fruits = sorted(first["fruits"], key=lambda f: f["rank"])
         states = [first]
@@ -333,7 +349,10 @@ def build_states(root: str | Path) -> dict:
                     "width": first.get("width"),
                     "height": first.get("height"),
                     "harvested": None,
-                    "fruits": [{**f, "rank": r + 1} for r, f in enumerate(fruits)],
+                    "fruits": [
+                        _harvested_fruit(f, r + 1, blocked.get(str(k), {}))
+                        for r, f in enumerate(fruits)
+                    ],
                 }
             )
         states[-1]["harvested"] = fruits[0]["id"]
@@ -341,6 +360,14 @@ def build_states(root: str | Path) -> dict:
         path.write_text(json.dumps(ann, indent=1))
         built += 1
     return {"clusters_built": built, "clusters_skipped": skipped}
+
+
+def _harvested_fruit(f: dict, rank: int, blocked: dict) -> dict:
+    out = {k: v for k, v in f.items() if k != "blocked"}
+    out["rank"] = rank
+    if f["id"] in blocked:
+        out["blocked"] = bool(blocked[f["id"]])
+    return out
 
 
 def inpainted_copy(src: Path, dst: Path) -> Path:
@@ -362,6 +389,12 @@ def inpainted_copy(src: Path, dst: Path) -> Path:
             str(st["state"]): {f["id"]: f["rank"] for f in st["fruits"]} for st in ann["states"][1:]
         }
         (dst / cid / "ranks_override.json").write_text(json.dumps(overrides))
+        flags = {
+            str(st["state"]): {f["id"]: f["blocked"] for f in st["fruits"] if "blocked" in f}
+            for st in ann["states"][1:]
+        }
+        if any(flags.values()):
+            (dst / cid / "blocked_override.json").write_text(json.dumps(flags))
         ann["states"] = ann["states"][:1]
         ann.pop("scene", None)
         (dst / cid / "annotations.json").write_text(json.dumps(ann))

@@ -24,8 +24,23 @@ def gains_from_ranks(ranks: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     return torch.where(valid, (n_real - ranks).to(torch.float32), torch.zeros_like(ranks).float())
 
 
-def ranknet_loss(scores: torch.Tensor, ranks: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-    """Mean of log(1 + exp(-y_ij (s_i - s_j))) over pairs i < j of real fruit with g_i != g_j."""
+def blocked_pair_weights(blocked: torch.Tensor, weight: float) -> torch.Tensor:
+    """[B, N, N] pair weights: ``weight`` for a (blocked, free) pair, 1 for any other.
+
+    ``blocked`` [B, N]: 1 blocked, 0 free, -1 not known (such a fruit's pairs weigh 1)."""
+    b, f = blocked == 1, blocked == 0
+    mixed = (b.unsqueeze(2) & f.unsqueeze(1)) | (f.unsqueeze(2) & b.unsqueeze(1))
+    return 1.0 + (weight - 1.0) * mixed.float()
+
+
+def ranknet_loss(
+    scores: torch.Tensor,
+    ranks: torch.Tensor,
+    mask: torch.Tensor,
+    pair_weight: torch.Tensor | None = None,
+) -> torch.Tensor:
+    """Mean of log(1 + exp(-y_ij (s_i - s_j))) over pairs i < j of real fruit with g_i != g_j;
+    weighted by ``pair_weight`` [B, N, N] where given (see ``blocked_pair_weights``)."""
     g = gains_from_ranks(ranks, mask)
     s = scores.float()
     valid = mask > 0
@@ -36,7 +51,11 @@ def ranknet_loss(scores: torch.Tensor, ranks: torch.Tensor, mask: torch.Tensor) 
     if not pairs.any():
         return s.sum() * 0.0
     ds = s.unsqueeze(2) - s.unsqueeze(1)
-    return F.softplus(-torch.sign(dg) * ds)[pairs].mean()
+    per_pair = F.softplus(-torch.sign(dg) * ds)
+    if pair_weight is None:
+        return per_pair[pairs].mean()
+    w = pair_weight[pairs]
+    return (per_pair[pairs] * w).sum() / w.sum()
 
 
 def listnet_loss(scores: torch.Tensor, ranks: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:

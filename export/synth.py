@@ -983,7 +983,12 @@ def _noisy_annotations(states, params: SynthParams, rng) -> list[dict]:
                 wh = np.tile(box[2:] - box[:2], 2)
                 box = box + rng.uniform(-params.box_noise, params.box_noise, 4) * wh
             fruits.append(
-                {"id": fid, "box": [round(float(v), 1) for v in box], "rank": order.index(fid) + 1}
+                {
+                    "id": fid,
+                    "box": [round(float(v), 1) for v in box],
+                    "rank": order.index(fid) + 1,
+                    "blocked": bool(st["priorities"][fid]["blocked"]),  # exact, by the rule
+                }
             )
         out.append(
             {

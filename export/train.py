@@ -30,7 +30,7 @@ from tqdm import tqdm
 from export.checkpoint import load_checkpoint, read_checkpoint, save_checkpoint, transfer_weights
 from export.dataset import State, load_states, read_manifest
 from export.images import decode_bgr
-from export.losses import LOSSES
+from export.losses import LOSSES, blocked_pair_weights, ranknet_loss
 from export.metrics import ranking_metrics
 from export.model import GLSeqNet, GLSeqNetConfig
 from service.preprocess import PreprocessConfig, crop_all, global_boxes, normalize
@@ -50,6 +50,9 @@ class TrainConfig:
     val: Path | None = None  # validation dataset (None: val_fraction of each data's clusters)
     val_fraction: float = 0.2  # share of each dataset's clusters held out when val is None
     loss: str = "ranknet"  # a name of export.losses.LOSSES
+    # RankNet weight of a (blocked, free) pair, the pick a gripper cannot make, against 1 for
+    # the others; it needs datasets with exact blocked flags (the generator writes them).
+    blocked_weight: float = 1.0
     global_size: int = 112  # side of the global view, px
     local_size: int = 56  # side of each fruit's crop, px
     streams: str = "both"  # "both", "global" or "local" (the paper's ablation)
@@ -157,6 +160,16 @@ def collate(samples, pcfg: PreprocessConfig):
         ranks[k, :m] = torch.from_numpy(r)
         boxes[k, :m] = torch.from_numpy(gbox)
     return g, loc, mask, ranks, boxes
+
+
+def blocked_tensor(states: list[State], n: int) -> torch.Tensor:
+    """[len(states), n] blocked flags of the states' fruit, padded like ``collate`` pads:
+    1 blocked, 0 free, -1 padding or a state without flags."""
+    out = torch.full((len(states), n), -1, dtype=torch.long)
+    for k, st in enumerate(states):
+        if st.blocked is not None:
+            out[k, : len(st.blocked)] = torch.from_numpy(st.blocked.astype(np.int64))
+    return out
 
 
 def bf16_autocast(enabled: bool):
@@ -322,6 +335,7 @@ def run_meta(config: TrainConfig, sources: list[dict], val_states: list[State], 
     val_path = config.val or config.data[0]
     return {
         "loss": config.loss,
+        "blocked_weight": config.blocked_weight,
         "train_data": sources[0] if len(sources) == 1 else sources,
         "val_data": {
             "path": str(val_path),
@@ -350,6 +364,13 @@ def setup(config: TrainConfig) -> Run:
     train_states, probs, val_states, sources = split_datasets(
         config.data, config.data_weight, config.val, config.val_fraction, config.seed
     )
+    if config.blocked_weight != 1.0:
+        if config.loss != "ranknet":
+            raise SystemExit("--blocked-weight weighs RankNet's pairs: it needs --loss ranknet")
+        flagged = sum(s.blocked is not None for s in train_states)
+        if not flagged:
+            raise SystemExit("--blocked-weight: no training state has blocked flags")
+        log.info("blocked flags on %d of %d training states", flagged, len(train_states))
     train_set = StateSet(train_states, pcfg)
     val_set = StateSet(val_states, pcfg)
     aug = Augment(box_jitter=config.box_jitter, color_jitter=config.color_jitter)
@@ -399,7 +420,12 @@ def train_epoch(run: Run, epoch: int, progress: Progress) -> float:
         g, loc, mask, ranks, boxes = collate(samples, run.pcfg)
         with bf16_autocast(run.bf16):
             scores = model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
-        loss = run.loss_fn(scores.float(), ranks, mask)
+        if config.blocked_weight != 1.0:
+            flags = blocked_tensor([run.train_set.states[int(i)] for i in idx], mask.shape[1])
+            weight = blocked_pair_weights(flags, config.blocked_weight)
+            loss = ranknet_loss(scores.float(), ranks, mask, weight)
+        else:
+            loss = run.loss_fn(scores.float(), ranks, mask)
         run.opt.zero_grad(set_to_none=True)
         loss.backward()
         run.opt.step()
@@ -537,6 +563,11 @@ def parse_args(argv: list[str] | None = None) -> TrainConfig:
     ap.add_argument("--val-fraction", type=float)
     ap.add_argument("--out", type=Path, required=True, help="run folder")
     ap.add_argument("--loss", choices=sorted(LOSSES))
+    ap.add_argument(
+        "--blocked-weight",
+        type=float,
+        help="RankNet weight of each (blocked, free) fruit pair against 1 for other pairs",
+    )
     ap.add_argument("--global-size", type=int)
     ap.add_argument("--local-size", type=int)
     ap.add_argument("--streams", choices=["both", "global", "local"])
