@@ -121,7 +121,7 @@ runs/shipped-3/glseqnet.pt:
 train4: $(VENV)/.all $(INIT4)
 	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/gh-train3 \
 		data/classic-train data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
-		--data-weight 3 3 3 1 1 2 2 --val data/gh-val --out $(RUN)-4 --epochs 3 --lr 5e-4 \
+		--data-weight 3 3 3 1 1 2 2 --val data/gh-val --out $(RUN)-4 --epochs 2 --lr 5e-4 \
 		--blocked-weight 3 --color-jitter 0.3 --local-mask --geometry --attention 1 \
 		--init $(INIT4) $(if $(wildcard $(RUN)-4/last.pt),--resume)
 
