@@ -42,7 +42,7 @@ from service import loadgen
 from service.backends import Backend, OnnxRuntimeBackend
 from service.card import ModelCard
 from service.config import REPO_WEIGHTS
-from service.selection import int8_path, load_backend
+from service.selection import int8_path, load_backend, openvino_int8_path
 from service.timing import time_backend
 
 HARVEST_KINDS = ("harvest", "harvest_image")
@@ -92,6 +92,8 @@ def installed_backends(weights: Path) -> dict[str, Path]:
         found["onnxruntime-int8"] = found["onnxruntime"]
     if importlib.util.find_spec("openvino") is not None:
         found["openvino"] = found["openvino-bf16"] = weights / "glseqnet.onnx"
+        if openvino_int8_path(found["onnxruntime"]).is_file():  # export.quantize --runtime openvino
+            found["openvino-int8"] = found["onnxruntime"]
     return {k: p for k, p in found.items() if p.is_file()}
 
 

@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from service.bench import write_plot
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -57,3 +59,13 @@ def test_bench_without_matplotlib_skips_the_plot_with_a_note(tmp_path, monkeypat
     note = write_plot({"model onnxruntime": [1.0, 2.0]}, tmp_path / "cdf.png")
     assert note == "no plot: matplotlib is not installed (the train extra has it)"
     assert not (tmp_path / "cdf.png").exists()
+
+
+def test_the_openvino_int8_model_is_timed_when_it_was_built(tmp_path):
+    pytest.importorskip("openvino")
+    from service.bench import installed_backends
+
+    (tmp_path / "glseqnet.onnx").write_bytes(b"onnx")
+    assert "openvino-int8" not in installed_backends(tmp_path)
+    (tmp_path / "glseqnet-int8.xml").write_text("<net/>")
+    assert installed_backends(tmp_path)["openvino-int8"] == tmp_path / "glseqnet.onnx"
