@@ -81,8 +81,10 @@ def quantize_openvino(model: Path, out: Path, inputs: list[dict]) -> None:
     """NNCF post-training int8 of the ONNX ``model`` as an OpenVINO IR (``out``, an .xml,
     with its .bin beside it): int8 convolutions, activations calibrated on ``inputs`` (named
     model inputs, as ``state_inputs`` makes them); the rest stays fp32."""
+    from service.backends import import_openvino
+
+    ov = import_openvino()  # before nncf, which imports openvino too
     import nncf
-    import openvino as ov
 
     quantized = nncf.quantize(
         ov.Core().read_model(str(model)),

@@ -11,6 +11,7 @@ small CPU, two requests that overlap each take one core instead of queueing for 
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Protocol
@@ -133,6 +134,17 @@ class TorchScriptBackend:
         return []
 
 
+def import_openvino():
+    """The ``openvino`` module, its usage telemetry off: importing it otherwise starts
+    threads that send usage data to Google Analytics and writes a client id under
+    ``~/intel``, which a robot's offline network should never see.
+    ``OPENVINO_TELEMETRY_OPTOUT=0`` in the environment keeps OpenVINO's own default."""
+    os.environ.setdefault("OPENVINO_TELEMETRY_OPTOUT", "1")
+    import openvino
+
+    return openvino
+
+
 class OpenVinoBackend:
     """OpenVINO on the CPU, from an ONNX file or an OpenVINO IR (.xml); ``precision="bf16"``
     runs on AMX / AVX512-BF16 where present. An int8 IR (``export.quantize``) runs its
@@ -142,7 +154,7 @@ class OpenVinoBackend:
         self, path: str | Path, precision: str = "f32", threads: int = 0, name: str | None = None
     ):
         try:
-            import openvino as ov
+            ov = import_openvino()
         except ImportError as exc:
             raise BackendError(
                 "the openvino backend needs openvino (pip install '.[openvino]')"
