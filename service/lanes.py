@@ -15,6 +15,11 @@ arrival, which has usually passed while it waited for the runner. A request that
 runner free never queues. If a batched run fails (a runtime error, or one caller's inputs
 that do not stack), each of its requests is run alone, so that a failure reaches only the
 caller it belongs to.
+
+Every waiting request sleeps on a condition of its own (all share one lock) and is woken
+only when it can go on: the head of the queue when a runner frees, or when a request joins
+while it gathers a batch; a request scored in another's batch when that batch ends. At
+concurrency 8 a condition shared by all woke every waiter at each of these events.
 """
 
 from __future__ import annotations
@@ -36,10 +41,11 @@ log = logging.getLogger(__name__)
 class _Request:
     """One caller's inputs waiting in the queue, and what its inference gave."""
 
-    __slots__ = ("done", "error", "inputs", "scores", "t0")
+    __slots__ = ("done", "error", "inputs", "scores", "t0", "wake")
 
-    def __init__(self, inputs: Mapping[str, np.ndarray], t0: float):
+    def __init__(self, inputs: Mapping[str, np.ndarray], t0: float, lock: threading.Lock):
         self.inputs, self.t0 = inputs, t0
+        self.wake = threading.Condition(lock)  # this request's own wake-up, on the shared lock
         self.scores: np.ndarray | None = None
         self.error: BaseException | None = None
         self.done = False
@@ -65,7 +71,7 @@ class LaneScheduler:
         self._running = 0
         self._limit = max(1, len(self.lanes))
         self._queue: deque[_Request] = deque()
-        self._turn = threading.Condition()
+        self._lock = threading.Lock()
         self.queued = 0  # requests that waited in the queue, since the start
         self.batched = 0  # inferences that scored more than one request, since the start
         self.on_wait: Callable[[float], None] | None = None  # told each inference's wait, s
@@ -84,15 +90,16 @@ class LaneScheduler:
         else runs, else on a free lane, else (none free) queued and scored with the requests
         queued beside it."""
         t0 = time.perf_counter()
-        with self._turn:
+        with self._lock:
             if not self._queue and self._can_start():
                 runner = self._take()
                 request = None
             else:
-                request = _Request(inputs, t0)
+                request = _Request(inputs, t0, self._lock)
                 self._queue.append(request)
                 self.queued += 1
-                self._turn.notify_all()  # a leader gathering a batch may be waiting for it
+                if self.policy.max_batch > 1:  # the head may be gathering a batch
+                    self._wake_head()
                 batch, runner = self._await_turn(request)
         if request is None:
             return self._run_alone(inputs, runner, t0)
@@ -114,7 +121,12 @@ class LaneScheduler:
         self._running -= 1
         if runner is not None:
             self._free.append(runner)
-        self._turn.notify_all()
+        self._wake_head()
+
+    def _wake_head(self) -> None:
+        """Under the lock: the head of the queue checks whether it can go on."""
+        if self._queue:
+            self._queue[0].wake.notify()
 
     def _await_turn(self, request: _Request) -> tuple[list[_Request], Backend | None]:
         """Under the lock, until ``request`` heads the queue and a runner is free (then: the
@@ -127,11 +139,11 @@ class LaneScheduler:
                     left = deadline - time.perf_counter()
                     if left <= 0:
                         break
-                    self._turn.wait(left)
+                    request.wake.wait(left)
                 batch = self._gather()
-                self._turn.notify_all()  # the next in the queue may start on another runner
+                self._wake_head()  # the next in the queue may start on another runner
                 return batch, runner
-            self._turn.wait()
+            request.wake.wait()
         return [], None
 
     def _gather(self) -> list[_Request]:
@@ -153,7 +165,7 @@ class LaneScheduler:
         try:
             return (runner or self.backend).run(inputs)
         finally:
-            with self._turn:
+            with self._lock:
                 self._give_back(runner)
 
     def _run_batch(self, batch: list[_Request], runner: Backend | None) -> None:
@@ -169,11 +181,12 @@ class LaneScheduler:
                 except Exception as exc:  # the caller's own failure, raised in its thread
                     r.error = exc
         finally:
-            with self._turn:
+            with self._lock:
                 for r in batch:
                     if r.scores is None and r.error is None:  # interrupted before its run
                         r.error = RuntimeError("the batch was interrupted before this run")
                     r.done = True
+                    r.wake.notify()  # the leader's own wake-up finds no one waiting
                 self.batched += together
                 self._give_back(runner)
 

@@ -120,3 +120,33 @@ def test_openvino_lanes_give_the_full_backends_scores():
         got = list(pool.map(lambda lane: lane.run(x), lanes))
     for r in got:
         np.testing.assert_allclose(r, expected, rtol=1e-4, atol=1e-4)
+
+
+@pytest.mark.parametrize("max_batch", [1, 4])
+def test_many_callers_all_finish_with_their_own_scores(max_batch):
+    """Each waiter is woken only when it can go on: none may be left asleep."""
+    from service.batching import BatchPolicy
+    from service.lanes import LaneScheduler
+
+    log, lock, running = [], threading.Lock(), [0]
+    full = Recorder("full", log, lock, running, 0.002)
+    sched = LaneScheduler(full, full.lanes(3), BatchPolicy(max_batch=max_batch, max_wait_s=0.001))
+    results: dict[int, float] = {}
+
+    def caller(first: int) -> None:
+        for k in range(first, 400, 24):
+            results[k] = float(sched.run(inputs(k))[0, 0])
+
+    # Daemon threads: a caller left asleep fails the test instead of hanging it.
+    threads = [threading.Thread(target=caller, args=(i,), daemon=True) for i in range(24)]
+    for t in threads:
+        t.start()
+    deadline = time.monotonic() + 60
+    for t in threads:
+        t.join(max(0.0, deadline - time.monotonic()))
+    assert not any(t.is_alive() for t in threads), "a caller was never woken"
+    assert results == {k: float(k) for k in range(400)}
+    assert sched.running == 0 and sched.idle_lanes == 3
+    assert sched.queued > 0  # the queue was exercised
+    if max_batch > 1:
+        assert sched.batched > 0
