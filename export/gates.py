@@ -133,6 +133,19 @@ def state_inputs(states, pcfg: PreprocessConfig, with_boxes: bool = False) -> li
     ]
 
 
+def _not_reduced(kind: str, backend) -> str | None:
+    """Why ``backend`` would not run ``kind``'s reduced precision on this CPU, or None: a
+    gate measured on full-precision arithmetic says nothing about the reduced one."""
+    want = {"openvino-bf16": "bf16"}.get(kind)
+    got = getattr(backend, "computes_in", None)
+    if want is None or got is None or got == want:
+        return None
+    return (
+        f"this CPU runs {kind} in {got} (no AVX512-BF16 or AMX): gate it on a CPU with native "
+        f"{want}"
+    )
+
+
 def precision_gates(
     onnx_path: Path, pcfg: PreprocessConfig, data: Path, kinds=REDUCED_PRECISION
 ) -> dict[str, PrecisionGate]:
@@ -148,6 +161,11 @@ def precision_gates(
             backend = load_backend(kind, onnx_path)
         except BackendError as exc:
             out[kind] = PrecisionGate(installed=False, passed=False, reason=str(exc))
+            continue
+        reason = _not_reduced(kind, backend)
+        if reason:
+            log.warning("gate %s not run: %s", kind, reason)
+            out[kind] = PrecisionGate(installed=True, passed=False, reason=reason)
             continue
         got = [backend.run(x)[0] for x in inputs]
         m = ranking_metrics((s, st.ranks) for s, st in zip(got, states, strict=True))

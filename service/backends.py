@@ -178,6 +178,12 @@ class OpenVinoBackend:
         self.request = self.compiled.create_infer_request()
         self.output = self.compiled.output(OUTPUT_NAMES[0])
 
+    @property
+    def computes_in(self) -> str:
+        """The precision OpenVINO compiled the model to run in on this CPU ("bf16", "f32",
+        ...): a bf16 request runs in f32 on a CPU without AVX512-BF16 or AMX."""
+        return self.compiled.get_property("INFERENCE_PRECISION_HINT").get_type_name()
+
     def _compile(self, config: dict):
         try:
             return self.core.compile_model(self.model, "CPU", config)
