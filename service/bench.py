@@ -268,6 +268,9 @@ class Worker:
             self.k += 1
             return lambda: self.load.rank(client, self.k)
         if self.session is None or self.session["state"]["next"] is None:
+            if self.session is not None:  # done: its place goes back (a client may hold
+                # GLSEQ_MAX_SESSIONS_PER_CLIENT, and a full run opens more than that)
+                client.delete(f"/sessions/{self.session['state']['session_id']}")
             self._open(client)
         s = self.session
         state, c = s["state"], s["cluster"]

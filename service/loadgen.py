@@ -96,6 +96,9 @@ class Client:
     def get(self, path: str) -> Response:
         return self._request("GET", path, b"", {})
 
+    def delete(self, path: str) -> Response:
+        return self._request("DELETE", path, b"", {})
+
     def post(self, path: str, files=None, data=None, json=None) -> Response:
         if json is not None:
             body, ctype = jsonlib.dumps(json).encode(), "application/json"

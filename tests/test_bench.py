@@ -69,3 +69,19 @@ def test_the_openvino_int8_model_is_timed_when_it_was_built(tmp_path):
     assert "openvino-int8" not in installed_backends(tmp_path)
     (tmp_path / "glseqnet-int8.xml").write_text("<net/>")
     assert installed_backends(tmp_path)["openvino-int8"] == tmp_path / "glseqnet.onnx"
+
+
+def test_harvest_rows_give_back_each_finished_session(tmp_path, repo_env):
+    """A full run opens more sessions than a client may hold: each done one is deleted."""
+    from service import bench, loadgen
+
+    clusters = bench.load_clusters(bench.make_clusters(tmp_path / "clusters", 3))
+    port = loadgen.free_port()
+    env = {"GLSEQ_MAX_SESSIONS_PER_CLIENT": "2", "OMP_NUM_THREADS": "1"}
+    proc = loadgen.start_server(port, tmp_path / "s.db", env)
+    try:
+        load = bench.Load(f"http://127.0.0.1:{port}", clusters, "harvest_image")
+        row = bench.run_closed(load, 1, 40)  # about eight sessions, one after another
+    finally:
+        loadgen.stop_server(proc)
+    assert row["errors"] == 0 and len(row["_samples"]) == 40
