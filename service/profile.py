@@ -117,10 +117,12 @@ def by_stage(samples: dict[int, Counter], cpu: dict[int, float], requests: int) 
     return {k: {"ms_per_request": round(v, 3), "share": round(v / grand, 4)} for k, v in ordered}
 
 
-def drive(url: str, clusters: list[dict], concurrency: int, stop: threading.Event) -> list[int]:
-    """``/rank`` from ``concurrency`` senders until ``stop``: [answered, errors]."""
+def drive(
+    url: str, clusters: list[dict], concurrency: int, stop: threading.Event, counts: list[int]
+) -> None:
+    """``/rank`` from ``concurrency`` senders until ``stop``, counted in ``counts``
+    ([answered, errors]) as they come."""
     load = bench.Load(url, clusters, "rank")
-    counts = [0, 0]
     lock = threading.Lock()
 
     def loop(seed: int) -> None:
@@ -133,7 +135,6 @@ def drive(url: str, clusters: list[dict], concurrency: int, stop: threading.Even
                     counts[0 if r.status_code == 200 else 1] += 1
 
     bench.run_threads(loop, concurrency)
-    return counts
 
 
 def profile(
@@ -148,19 +149,19 @@ def profile(
 ) -> dict:
     bench.run_closed(bench.Load(url, clusters, "rank"), 1, 20)  # warm-up, not counted
     stop = threading.Event()
-    result: list[list[int]] = []
-    sender = threading.Thread(target=lambda: result.append(drive(url, clusters, concurrency, stop)))
+    counts = [0, 0]
+    sender = threading.Thread(target=drive, args=(url, clusters, concurrency, stop, counts))
     with tempfile.TemporaryDirectory() as tmp:
         raw = Path(tmp) / "raw.txt"
         sender.start()
         time.sleep(0.5)  # the senders are connected and the lanes busy
-        cpu0 = thread_cpu_s(pid)
+        cpu0, before = thread_cpu_s(pid), list(counts)
         cmd = [py_spy, "record", "--pid", str(pid), "--format", "raw", "--threads"]
         cmd += ["--nonblocking", "--rate", str(int(rate)), "--duration", str(int(seconds))]
         t0 = time.perf_counter()
         done = subprocess.run([*cmd, "-o", str(raw)], capture_output=True, text=True, check=False)
         elapsed = time.perf_counter() - t0
-        cpu1 = thread_cpu_s(pid)
+        cpu1, after = thread_cpu_s(pid), list(counts)
         stop.set()
         sender.join()
         if done.returncode != 0 or not raw.is_file():
@@ -168,9 +169,8 @@ def profile(
         samples = parse_raw(raw.read_text())
         if raw_out:
             shutil.copy(raw, raw_out)
-    answered, errors = result[0]
-    # The senders ran a little before and after the sampled window: scale to its length.
-    requests = max(1, round(answered * min(1.0, elapsed / (elapsed + 0.5))))
+    requests = max(1, after[0] - before[0])  # answered within the window
+    errors = after[1] - before[1]
     cpu = {tid: cpu1[tid] - cpu0.get(tid, 0.0) for tid in cpu1}
     return {
         "concurrency": concurrency,
