@@ -1,0 +1,95 @@
+"""Weight averaging: one checkpoint whose tensors are a weighted mean of several.
+
+Checkpoints fine-tuned from one another (each phase of ``make train2 train3 train4`` starts
+from the previous one's best) usually lie in one basin of the loss, so the mean of their
+weights is itself a working model and often keeps what each learnt ("model soups",
+Wortsman et al. 2022). Usage::
+
+    python -m export.average --checkpoint a.pt b.pt --weight 0.5 0.5 --out soup.pt
+
+Every checkpoint must have the same model config and preprocessing; floating-point tensors
+are averaged (batch-norm running statistics included), integer ones (batch counters) are
+taken from the first checkpoint. The output is an ordinary checkpoint that
+``export.export --checkpoint`` and ``export.proxy`` read.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import torch
+
+from export.checkpoint import read_checkpoint
+
+
+def average_states(states: list[dict], weights: list[float]) -> dict:
+    """The weighted mean of state dicts with the same keys and shapes (weights sum to 1)."""
+    if len(states) != len(weights) or not states:
+        raise ValueError("give one weight per checkpoint")
+    total = float(sum(weights))
+    if total <= 0 or any(w < 0 for w in weights):
+        raise ValueError("weights must be non-negative with a positive sum")
+    keys = list(states[0])
+    for s in states[1:]:
+        if list(s) != keys:
+            raise ValueError("checkpoints have different tensors")
+    out = {}
+    for k in keys:
+        first = states[0][k]
+        if any(s[k].shape != first.shape for s in states[1:]):
+            raise ValueError(f"tensor {k} has different shapes")
+        if not first.is_floating_point():
+            out[k] = first.clone()
+            continue
+        acc = torch.zeros_like(first, dtype=torch.float64)
+        for s, w in zip(states, weights, strict=True):
+            acc += s[k].to(torch.float64) * (w / total)
+        out[k] = acc.to(first.dtype)
+    return out
+
+
+def average_checkpoints(paths: list[Path], weights: list[float], out: Path) -> dict:
+    """Writes the averaged checkpoint to ``out`` and returns it."""
+    ckpts = [read_checkpoint(p) for p in paths]
+    for p, c in zip(paths[1:], ckpts[1:], strict=True):
+        for field in ("config", "preprocess"):
+            if c[field] != ckpts[0][field]:
+                raise ValueError(f"{p}: its {field} differs from {paths[0]}'s")
+    state = average_states([c["model"] for c in ckpts], weights)
+    total = float(sum(weights))
+    averaged = {
+        "model": state,
+        "config": ckpts[0]["config"],
+        "preprocess": ckpts[0]["preprocess"],
+        "loss": ckpts[0].get("loss"),
+        "averaged_from": [
+            {"checkpoint": str(p), "weight": w / total} for p, w in zip(paths, weights, strict=True)
+        ],
+    }
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp")
+    torch.save(averaged, tmp)
+    tmp.replace(out)
+    return averaged
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--checkpoint", type=Path, nargs="+", required=True)
+    ap.add_argument("--weight", type=float, nargs="+", help="one per checkpoint (default equal)")
+    ap.add_argument("--out", type=Path, required=True)
+    args = ap.parse_args(argv)
+    weights = args.weight or [1.0] * len(args.checkpoint)
+    try:
+        average_checkpoints(args.checkpoint, weights, args.out)
+    except ValueError as e:
+        ap.error(str(e))
+    shares = ", ".join(
+        f"{p} x {w / sum(weights):.3f}" for p, w in zip(args.checkpoint, weights, strict=True)
+    )
+    print(f"wrote {args.out}: {shares}")
+
+
+if __name__ == "__main__":
+    main()
