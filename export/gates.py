@@ -6,10 +6,19 @@ names and shapes, scores within ``atol`` and identical orders; any miss raises o
 reduced-precision backend against fp32 onnxruntime on every state of a validation set; the
 card records the result and ``GLSEQ_BACKEND=auto`` uses only a backend that passed.
 ``export.export`` and ``export.quantize`` both run them from here.
+
+A gate can only be measured where the reduced precision runs: weights exported on a CPU
+without bf16 record the bf16 gate as not run. Gate them again on the machine that will
+serve them, which rewrites only the gates it measured::
+
+    python -m export.gates --weights weights --data data/gh-val
 """
 
 from __future__ import annotations
 
+import argparse
+import dataclasses
+import json
 import logging
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,9 +38,9 @@ from service.backends import (
     TorchScriptBackend,
     input_names,
 )
-from service.card import Parity, PrecisionGate, dummy_inputs
+from service.card import ModelCard, Parity, PrecisionGate, dummy_inputs, file_sha256
 from service.preprocess import PreprocessConfig, model_inputs
-from service.selection import REDUCED_PRECISION, load_backend
+from service.selection import OPENVINO_INT8, REDUCED_PRECISION, load_backend
 
 log = logging.getLogger(__name__)
 
@@ -190,3 +199,57 @@ def precision_gates(
         )
         log.info("gate %s: %s", kind, out[kind])
     return out
+
+
+def regate(weights: Path, data: Path, kinds=None) -> tuple[ModelCard, dict[str, str]]:
+    """Runs the precision gates of the card in ``weights`` on ``data`` on this machine and
+    writes the card back. A gate this machine cannot measure (``_not_reduced``, backend not
+    installed) keeps the card's earlier result when that one was measured. ``kinds``: the
+    card's gates (default), plus ``openvino-int8`` only where its model exists. Returns the
+    card and, per gate, what happened ("measured", "kept" or "not run")."""
+    card_path = weights / "model.json"
+    card = ModelCard.load(card_path)
+    onnx_path = weights / card.artifacts.onnx
+    want = card.sha256.get(onnx_path.name)
+    if want is not None and file_sha256(onnx_path) != want:
+        raise ValueError(f"{onnx_path} is not the model its card describes (sha256 differs)")
+    if kinds is None:
+        kinds = [k for k in (*REDUCED_PRECISION, OPENVINO_INT8) if k in card.precision_gates]
+        kinds = kinds or list(REDUCED_PRECISION)
+    fresh = precision_gates(onnx_path, card.preprocess, data, tuple(kinds))
+    gates = dict(card.precision_gates)
+    what = {}
+    for kind, gate in fresh.items():
+        old = gates.get(kind)
+        if gate.states is None and old is not None and old.states is not None:
+            what[kind] = "kept"
+        else:
+            gates[kind] = gate
+            what[kind] = "measured" if gate.states is not None else "not run"
+    card = dataclasses.replace(card, precision_gates=gates)
+    card.save(card_path)
+    return card, what
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--weights", type=Path, default=Path("weights"), help="folder of model.json")
+    ap.add_argument("--data", type=Path, required=True, help="states the gates run on")
+    ap.add_argument(
+        "--kind",
+        action="append",
+        choices=[*REDUCED_PRECISION, OPENVINO_INT8],
+        help="a backend to gate, repeatable (default: the card's gates)",
+    )
+    args = ap.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    try:
+        card, what = regate(args.weights, args.data, args.kind)
+    except ValueError as exc:  # ModelCardError included
+        ap.error(str(exc))
+    for kind, done in what.items():
+        print(json.dumps({"gate": kind, "result": done, **card.precision_gates[kind].to_dict()}))
+
+
+if __name__ == "__main__":
+    main()
