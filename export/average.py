@@ -10,7 +10,10 @@ Wortsman et al. 2022). Usage::
 Every checkpoint must have the same model config and preprocessing; floating-point tensors
 are averaged (batch-norm running statistics included), integer ones (batch counters) are
 taken from the first checkpoint. The output is an ordinary checkpoint that
-``export.export --checkpoint`` and ``export.proxy`` read.
+``export.export --checkpoint`` reads: its training facts (datasets, augmentation, seed)
+are those of the heaviest-weighted checkpoint that has them, so the export calibrates int8
+on that run's training data, and ``averaged_from`` names every part. With ``--val DATA``
+it is scored on those states (Top-1, PMR), as a training run scores its best epoch.
 """
 
 from __future__ import annotations
@@ -21,6 +24,14 @@ from pathlib import Path
 import torch
 
 from export.checkpoint import read_checkpoint
+from export.dataset import load_states
+from export.losses import LOSSES
+from export.model import GLSeqNet, GLSeqNetConfig
+from export.train import StateSet, evaluate_set
+from service.preprocess import PreprocessConfig
+
+# A run's facts that the export puts on the model card (export.export.build_card).
+TRAINING_FIELDS = ("loss", "train_data", "val_data", "augment", "seed", "bf16")
 
 
 def average_states(states: list[dict], weights: list[float]) -> dict:
@@ -49,7 +60,19 @@ def average_states(states: list[dict], weights: list[float]) -> dict:
     return out
 
 
-def average_checkpoints(paths: list[Path], weights: list[float], out: Path) -> dict:
+def score(ckpt: dict, val: Path) -> dict:
+    """{"top1", "pmr", "n", "data"} of a checkpoint dict on the states of ``val``, in fp32."""
+    model = GLSeqNet(GLSeqNetConfig.from_dict(ckpt["config"]))
+    model.load_state_dict(ckpt["model"])
+    pcfg = PreprocessConfig.from_dict(ckpt["preprocess"])
+    loss_fn = LOSSES[ckpt.get("loss") or "ranknet"]
+    m = evaluate_set(model, StateSet(load_states(val), pcfg), loss_fn, bf16=False)
+    return {"top1": m["top1"], "pmr": m["pmr"], "n": m["n"], "data": str(val)}
+
+
+def average_checkpoints(
+    paths: list[Path], weights: list[float], out: Path, val: Path | None = None
+) -> dict:
     """Writes the averaged checkpoint to ``out`` and returns it."""
     ckpts = [read_checkpoint(p) for p in paths]
     for p, c in zip(paths[1:], ckpts[1:], strict=True):
@@ -58,16 +81,20 @@ def average_checkpoints(paths: list[Path], weights: list[float], out: Path) -> d
                 raise ValueError(f"{p}: its {field} differs from {paths[0]}'s")
     state = average_states([c["model"] for c in ckpts], weights)
     total = float(sum(weights))
+    by_weight = sorted(zip(weights, range(len(ckpts)), strict=True), reverse=True)
+    facts = next((ckpts[i] for _, i in by_weight if ckpts[i].get("train_data")), ckpts[0])
     averaged = {
         "model": state,
         "config": ckpts[0]["config"],
         "preprocess": ckpts[0]["preprocess"],
-        "loss": ckpts[0].get("loss"),
+        **{k: facts[k] for k in TRAINING_FIELDS if k in facts},
         "averaged_from": [
             {"checkpoint": str(p), "weight": w / total} for p, w in zip(paths, weights, strict=True)
         ],
     }
     out.parent.mkdir(parents=True, exist_ok=True)
+    if val is not None:
+        averaged["val"] = score(averaged, val)
     tmp = out.with_name(out.name + ".tmp")
     torch.save(averaged, tmp)
     tmp.replace(out)
@@ -79,16 +106,20 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--checkpoint", type=Path, nargs="+", required=True)
     ap.add_argument("--weight", type=float, nargs="+", help="one per checkpoint (default equal)")
     ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--val", type=Path, help="score the average on these states")
     args = ap.parse_args(argv)
     weights = args.weight or [1.0] * len(args.checkpoint)
     try:
-        average_checkpoints(args.checkpoint, weights, args.out)
+        averaged = average_checkpoints(args.checkpoint, weights, args.out, args.val)
     except ValueError as e:
         ap.error(str(e))
     shares = ", ".join(
         f"{p} x {w / sum(weights):.3f}" for p, w in zip(args.checkpoint, weights, strict=True)
     )
     print(f"wrote {args.out}: {shares}")
+    if "val" in averaged:
+        v = averaged["val"]
+        print(f"on {args.val}: top1 {v['top1']:.4f} pmr {v['pmr']:.4f} ({v['n']} states)")
 
 
 if __name__ == "__main__":

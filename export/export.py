@@ -158,6 +158,8 @@ def build_card(
             epoch=ckpt.get("epoch"),
             seed=ckpt.get("seed"),
             bf16=ckpt.get("bf16"),
+            # export.average's parts, where the weights are a mean of several checkpoints
+            extra={"averaged_from": ckpt["averaged_from"]} if "averaged_from" in ckpt else {},
         ),
         validation=Validation(val["top1"], val["pmr"], val["n"]) if val is not None else None,
         flops_gmac={"one_global_five_local": round(gmacs(model.cfg, g, loc, 5), 4)},

@@ -92,3 +92,17 @@ def test_refuses_checkpoints_of_different_models(tmp_path, capsys):
                 str(tmp_path / "m.pt"),
             ]
         )
+
+
+def test_carries_the_training_facts_and_scores_on_val(tmp_path, tiny_dataset):
+    _checkpoint(tmp_path / "a.pt", 1)  # weights only, as an exported glseqnet.pt
+    model = _checkpoint(tmp_path / "b.pt", 2)
+    facts = {"loss": "ranknet", "train_data": [{"path": "data/x"}], "seed": 5}
+    save_checkpoint(tmp_path / "b.pt", model, PCFG, facts)
+    averaged = average_checkpoints(
+        [tmp_path / "a.pt", tmp_path / "b.pt"], [2, 1], tmp_path / "m.pt", val=tiny_dataset
+    )
+    assert averaged["train_data"] == facts["train_data"] and averaged["seed"] == 5
+    v = averaged["val"]
+    assert v["n"] > 0 and 0 <= v["pmr"] <= 1 and 0 <= v["top1"] <= 1
+    assert torch.load(tmp_path / "m.pt", weights_only=False)["val"] == v

@@ -59,8 +59,10 @@ def test_a_fresh_card_has_the_keys_of_the_shipped_one(exported_weights):
     """The service, the tests and the robots' tooling read model.json by key."""
     card, shipped = _card(exported_weights), _card(REPO_WEIGHTS)
     assert list(card) == list(shipped)
+    optional = {"averaged_from"}  # training: only where export.average made the weights
     for section in ("preprocess", "training", "validation", "artifacts", "quantization", "parity"):
-        assert list(card[section]) == list(shipped[section]), section
+        want = [k for k in shipped[section] if k not in optional]
+        assert list(card[section]) == want, section
     # The tiny model takes no boxes: its three inputs against the shipped card's first three.
     pairs = [*zip(card["inputs"], shipped["inputs"][:3], strict=True)]
     for new, old in [*pairs, *zip(card["outputs"], shipped["outputs"], strict=True)]:
