@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 train3 train4 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -131,14 +131,22 @@ runs/shipped-2/glseqnet.onnx:
 	git show 5af9bb8:weights/glseqnet.onnx > $@
 	git show 5af9bb8:weights/model.json > $(dir $@)model.json
 
-proxy: $(VENV)/.all runs/shipped/glseqnet.pt runs/shipped-2/glseqnet.onnx
+# Phase 5, the shipped weights: the mean of phase 3's weights (x 0.65) and phase 4's best
+# epoch (x 0.35, committed as weights/candidates/sim2real-4.pt), scored on data/gh-val.
+PHASE4 ?= weights/candidates/sim2real-4.pt
+average: $(VENV)/.all $(INIT4)
+	$(BIN)/python -m export.average --checkpoint $(INIT4) $(PHASE4) --weight 0.65 0.35 \
+		--val data/gh-val --out $(RUN)-5/average.pt
+
+proxy: $(VENV)/.all runs/shipped/glseqnet.pt runs/shipped-2/glseqnet.onnx $(INIT4)
 	$(BIN)/python -m export.proxy --model new=weights/glseqnet.onnx \
+		--model phase3-2026-12-14=$(dir $(INIT4))glseqnet.onnx \
 		--model phase2-2026-12-14=runs/shipped-2/glseqnet.onnx \
 		--model shipped-2026-12-12=runs/shipped/glseqnet.onnx \
 		--json docs/results/proxy.json --markdown docs/results/proxy.md
 
 export: $(VENV)/.all
-	$(BIN)/python -m export.export --checkpoint $(RUN)-3/best.pt --out weights/
+	$(BIN)/python -m export.export --checkpoint $(RUN)-5/average.pt --out weights/
 
 evaluate: $(VENV)/.all
 	$(BIN)/python -m export.synth --style classic --out data/heldout --clusters 150 --seed 4242
