@@ -30,6 +30,7 @@ import numpy as np
 from export.synth import (
     FORMAT_NAME,
     FORMAT_VERSION,
+    RULE_VERSION,
     SceneGeometry,
     SynthParams,
     band_polygon,
@@ -244,6 +245,7 @@ def generate(out: Path, per_family: int, seed: int, families=FAMILIES) -> dict:
             "source": "synthetic",
             "generator": {
                 "name": "export.hardcases",
+                "rule": RULE_VERSION,
                 "family": family,
                 "seed": seed,
                 "clusters": per_family,

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -34,7 +35,7 @@ from export.dataset import inpainted_copy, load_states
 from export.evaluate import score_encoded, service_inpaint_scores
 from export.images import decode_bgr
 from export.metrics import ranking_metrics
-from export.synth import SceneGeometry, SynthParams, generate, priorities
+from export.synth import SceneGeometry, SynthParams, current_rule, generate, priorities
 from service.ranker import Ranker
 
 SETS = {  # name: (style, seed, clusters)
@@ -46,15 +47,19 @@ HARD_SEED, HARD_PER_FAMILY = 7, 60
 
 
 def build_sets(root: Path, clusters: int | None = None, per_family: int | None = None) -> dict:
-    """{set name: dataset folder}, generating what is missing under ``root``."""
+    """{set name: dataset folder}, generating what is missing under ``root``, or labelled by
+    an older picking rule (``synth.RULE_VERSION``), which is replaced."""
     out = {}
     for name, (style, seed, n) in SETS.items():
         path = root / name
-        if not (path / "dataset.json").is_file():
+        if not current_rule(path):
+            shutil.rmtree(path, ignore_errors=True)
             generate(path, clusters or n, seed, SynthParams(style=style))
         out[name] = path
     hard = root / "hard"
-    missing = [f for f in hardcases.FAMILIES if not (hard / f / "dataset.json").is_file()]
+    missing = [f for f in hardcases.FAMILIES if not current_rule(hard / f)]
+    for family in missing:
+        shutil.rmtree(hard / family, ignore_errors=True)
     if missing:
         hardcases.generate(hard, per_family or HARD_PER_FAMILY, HARD_SEED, missing)
     for family in hardcases.FAMILIES:
@@ -132,7 +137,10 @@ def run(models: dict[str, Path], data: Path, holes=(None, 24)) -> dict:
         for name, path in models.items()
     }
     # The same harvests as a training set would hold them (inpainted at full resolution).
-    inpainted = inpainted_copy(sets["greenhouse"], data / "greenhouse-inpainted")
+    inpainted = data / "greenhouse-inpainted"
+    if not current_rule(inpainted):
+        shutil.rmtree(inpainted, ignore_errors=True)
+    inpainted = inpainted_copy(sets["greenhouse"], inpainted)
     out["sets"]["inpainted_full"] = score_set(rankers, inpainted)
     return out
 

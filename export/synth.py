@@ -40,6 +40,10 @@ MIN_SLIVER = 0.06  # other styles: a blocked fruit may show as little as this (a
 MIN_BOX_PX = 6  # and every mature fruit's visible box is at least this many pixels a side
 MIN_TOP_GAP = 0.10  # generated scenes keep the first two priorities this far apart
 W_FREE, W_RIPE, W_VISIBLE = 2.0, 1.0, 1.0  # weights of the priority score
+# The picking rule's version, in each dataset.json. 1: the ripeness term read the scene's
+# ripeness, which the colour spread (tint) hides by up to 0.105 of the term; 2 (2026-12-17):
+# it reads the ripeness the skin shows (skin_ripeness). Classic-style labels are the same.
+RULE_VERSION = 2
 
 
 STYLES = ("greenhouse", "classic", "heldout")
@@ -127,6 +131,13 @@ def ripeness_rgb(t: float, style: str = "classic") -> np.ndarray:
     """Skin colour (RGB, 0..255) along the continuum green -> breaker -> turning -> red."""
     keys, rgb = (_RIPENESS_KEYS, _RIPENESS_RGB) if style == "classic" else (_STAGE_KEYS, _STAGE_RGB)
     return np.array([np.interp(t, keys, rgb[:, c]) for c in range(3)])
+
+
+def skin_ripeness(f: dict) -> float:
+    """The ripeness a fruit's skin shows: its ripeness moved by its fruit-to-fruit colour
+    spread (``tint``, absent in the classic style). The renderer paints it and the picking
+    rule reads it, so the rule's ripeness is the one the image shows."""
+    return float(np.clip(f["ripeness"] + f.get("tint", 0.0) * 0.5, 0, 1))
 
 
 def _grade(rgb: np.ndarray, saturation: float, hue: float) -> np.ndarray:
@@ -606,7 +617,7 @@ def priorities(scene: dict, present: set[str], geometry: SceneGeometry | None = 
     for fid, m in measured.items():
         f = by_id[fid]
         free = 0.0 if m["cover"] >= BLOCK_COVER else 1.0
-        ripe = (f["ripeness"] - MATURE_RIPENESS[0]) / (MATURE_RIPENESS[1] - MATURE_RIPENESS[0])
+        ripe = (skin_ripeness(f) - MATURE_RIPENESS[0]) / (MATURE_RIPENESS[1] - MATURE_RIPENESS[0])
         score = W_FREE * free + W_RIPE * ripe + W_VISIBLE * m["visible"]
         out[fid] = {**m, "blocked": not free, "score": score, "depth": f["depth"]}
     return out
@@ -704,8 +715,8 @@ def _fruit_patch(
         base = ripeness_rgb(f["ripeness"])[::-1].astype(np.float32) * f["shade"]
         rgb = base * ((0.3 + 0.8 * diffuse) * rim)[..., None] + (spec * 170)[..., None]
     else:
-        t = float(np.clip(f["ripeness"] + f.get("tint", 0.0) * 0.5, 0, 1))
-        colour = _grade(ripeness_rgb(t, "greenhouse"), look["saturation"], look["hue"])
+        skin = ripeness_rgb(skin_ripeness(f), "greenhouse")
+        colour = _grade(skin, look["saturation"], look["hue"])
         base = colour[::-1].astype(np.float32) * f["shade"]
         amb = look["ambient"]
         if look["matte"]:  # wrapped diffuse light, no highlight
@@ -1039,6 +1050,16 @@ def write_states(
     }
 
 
+def current_rule(root: Path) -> bool:
+    """Whether the dataset under ``root`` exists and is labelled by this ``RULE_VERSION``
+    (a dataset.json without a ``rule`` was made by rule 1)."""
+    doc_path = root / "dataset.json"
+    if not doc_path.is_file():
+        return False
+    generator = json.loads(doc_path.read_text()).get("generator") or {}
+    return generator.get("rule", 1) == RULE_VERSION
+
+
 def _write_one(args) -> dict:
     return write_cluster(*args)
 
@@ -1059,6 +1080,7 @@ def generate(out: Path, clusters: int, seed: int, params: SynthParams, workers: 
         "source": "synthetic",
         "generator": {
             "name": "export.synth",
+            "rule": RULE_VERSION,
             "seed": seed,
             "clusters": clusters,
             "params": asdict(params),

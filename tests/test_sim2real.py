@@ -14,8 +14,8 @@ import torch
 
 from export import hardcases
 from export.model import GLSeqNet, GLSeqNetConfig, box_geometry, crop_box_mask
-from export.proxy import blocked_flags, pair_accuracy
-from export.synth import MIN_VISIBLE, SynthParams, generate, make_cluster
+from export.proxy import blocked_flags, build_sets, pair_accuracy
+from export.synth import MIN_VISIBLE, SynthParams, current_rule, generate, make_cluster
 
 
 def _first_states(style: str, n: int = 40) -> list[dict]:
@@ -169,3 +169,18 @@ def test_resume_refuses_another_schedule(tiny_dataset, tmp_path):
     train(parse_args(_train_argv(tiny_dataset, out, "--epochs", "1")))
     with pytest.raises(SystemExit, match="give the same --epochs"):
         train(parse_args(_train_argv(tiny_dataset, out, "--epochs", "5", "--resume")))
+
+
+def test_the_proxy_replaces_sets_labelled_by_an_older_rule(tmp_path):
+    sets = build_sets(tmp_path, clusters=2, per_family=1)
+    assert all(current_rule(p) for p in sets.values())
+    doc_path = sets["greenhouse"] / "dataset.json"
+    doc = json.loads(doc_path.read_text())
+    doc["generator"].pop("rule")  # as rule 1 wrote it
+    doc_path.write_text(json.dumps(doc))
+    (sets["greenhouse"] / "stale.txt").write_text("from the old set")
+    kept = (sets["classic"] / "dataset.json").stat().st_mtime_ns
+    again = build_sets(tmp_path, clusters=2, per_family=1)
+    assert current_rule(again["greenhouse"])
+    assert not (again["greenhouse"] / "stale.txt").exists()
+    assert (again["classic"] / "dataset.json").stat().st_mtime_ns == kept  # current: reused

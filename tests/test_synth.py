@@ -13,10 +13,12 @@ import pytest
 from export.synth import (
     FORMAT_NAME,
     FORMAT_VERSION,
+    Renderer,
     SynthParams,
     generate,
     make_cluster,
     picking_order,
+    skin_ripeness,
 )
 
 
@@ -230,3 +232,28 @@ def test_box_noise_moves_boxes_but_keeps_ranks(tiny_dataset, tmp_path):
         for a, b in zip(clean["states"], dirty["states"], strict=True):
             assert [f["rank"] for f in a["fruits"]] == [f["rank"] for f in b["fruits"]]
             assert [f["box"] for f in a["fruits"]] != [f["box"] for f in b["fruits"]]
+
+
+def test_the_rule_reads_the_ripeness_the_skin_shows():
+    """Two free fruit whose drawn ripeness and colour spread (tint) disagree: the one that looks
+    riper is picked first, and it is drawn redder (its red share of the skin is larger)."""
+    scene, *_ = make_cluster(3, 0, SynthParams())
+    scene = copy.deepcopy(scene)
+    template = next(f for f in scene["fruits"] if f["kind"] == "m")
+    cy = float(scene["height"]) / 2
+    scene["fruits"] = []
+    for fid, cx, ripeness, tint in (("f0", 60.0, 0.80, -0.08), ("f1", 160.0, 0.78, 0.08)):
+        f = {**template, "id": fid, "cx": cx, "cy": cy, "r": 30.0, "ripeness": ripeness}
+        f.update(tint=tint, shade=1.0, ribs=0, rib_depth=0.0, pedicel=[cx, cy - 60])
+        scene["fruits"].append(f)
+    scene["leaves"] = []
+    assert skin_ripeness(scene["fruits"][0]) < skin_ripeness(scene["fruits"][1])
+    assert picking_order(scene, {"f0", "f1"}) == ["f1", "f0"]
+    image = Renderer(scene).render({"f0", "f1"}).astype(float)
+
+    def red_share(cx: int) -> float:
+        y = int(cy)
+        b, g, r = image[y - 8 : y + 8, cx - 8 : cx + 8].reshape(-1, 3).mean(0)
+        return r / (b + g + r)
+
+    assert red_share(160) > red_share(60)
