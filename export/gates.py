@@ -205,14 +205,16 @@ def regate(weights: Path, data: Path, kinds=None) -> tuple[ModelCard, dict[str, 
     """Runs the precision gates of the card in ``weights`` on ``data`` on this machine and
     writes the card back. A gate this machine cannot measure (``_not_reduced``, backend not
     installed) keeps the card's earlier result when that one was measured. ``kinds``: the
-    card's gates (default), plus ``openvino-int8`` only where its model exists. Returns the
-    card and, per gate, what happened ("measured", "kept" or "not run")."""
+    gates the card records (default; ``REDUCED_PRECISION`` when it records none). Every file
+    the card has a digest for must match it. Returns the card and, per gate, what happened
+    ("measured", "kept" or "not run")."""
     card_path = weights / "model.json"
     card = ModelCard.load(card_path)
+    for name, want in card.sha256.items():
+        path = weights / name
+        if path.is_file() and file_sha256(path) != want:
+            raise ValueError(f"{path} is not the file its card describes (sha256 differs)")
     onnx_path = weights / card.artifacts.onnx
-    want = card.sha256.get(onnx_path.name)
-    if want is not None and file_sha256(onnx_path) != want:
-        raise ValueError(f"{onnx_path} is not the model its card describes (sha256 differs)")
     if kinds is None:
         kinds = [k for k in (*REDUCED_PRECISION, OPENVINO_INT8) if k in card.precision_gates]
         kinds = kinds or list(REDUCED_PRECISION)
