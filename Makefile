@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 train3 train4 average export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -131,7 +131,16 @@ runs/shipped-2/glseqnet.onnx:
 	git show 5af9bb8:weights/glseqnet.onnx > $@
 	git show 5af9bb8:weights/model.json > $(dir $@)model.json
 
-# Phase 5, the shipped weights: the mean of phase 3's weights (x 0.65) and phase 4's best
+# Phase 6, from phase 5 on data labelled by picking rule 2 (make data since 2026-12-17):
+# one epoch, (blocked, free) pairs weighted 2.
+train6: $(VENV)/.all
+	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/gh-train3 \
+		data/classic-train data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
+		--data-weight 3 3 3 1 1 2 2 --val data/gh-val --out $(RUN)-6 --epochs 1 --lr 3e-4 \
+		--blocked-weight 2 --color-jitter 0.3 --local-mask --geometry --attention 1 \
+		--init $(RUN)-5/average.pt $(if $(wildcard $(RUN)-6/last.pt),--resume)
+
+# Phase 5: the mean of phase 3's weights (x 0.65) and phase 4's best
 # epoch (x 0.35, committed as weights/candidates/sim2real-4.pt), scored on data/gh-val.
 PHASE4 ?= weights/candidates/sim2real-4.pt
 average: $(VENV)/.all $(INIT4)
