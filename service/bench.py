@@ -12,8 +12,9 @@ generator, closed loops at concurrency 1, 2, 4, 8 and one open loop at a fixed r
 PASS or FAIL against the paper's 22.6 ms. ``--quick`` runs the same shape with fewer runs.
 
 Session stores: the first ``--store`` (default ``sqlite``) serves every row; each further
-one gets a server of its own for the harvest rows again, so the report (``stores``) holds
-the harvest step's p50 and p99 with each store from one run. ``/rank`` touches no store.
+one gets a server of its own for the ``/rank`` and harvest rows again, so the report
+(``stores``) holds each store's p50 and p99 from one run: the harvest step's cost, and
+``/rank``, which touches no store, as the run's own noise.
 """
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ from service.selection import int8_path, load_backend, openvino_int8_path
 from service.timing import time_backend
 
 HARVEST_KINDS = ("harvest", "harvest_image")
+STORE_KINDS = ("rank", *HARVEST_KINDS)  # timed again with each further --store
 
 TARGET_MS = 22.6  # the paper's time per inference on a desktop GPU
 ROOT = Path(__file__).resolve().parent.parent
@@ -656,11 +658,11 @@ def main(argv: list[str] | None = None) -> int:
             card = c.get("/model").json()
             served, lanes = card.get("backend"), card.get("lanes")
         http = bench_http(url, clusters, plan, args.client, proc.pid if proc else None)
-        by_store = {store_label(stores[0]): {k: http[k] for k in HARVEST_KINDS}}
+        by_store = {store_label(stores[0]): {k: http[k] for k in STORE_KINDS}}
         for k, store in enumerate(stores[1:]):
             folder = Path(tmp) / f"store{k}"
             with local_server(args.weights, store, folder) as (other, other_proc, _):
-                rows = bench_http(other, clusters, plan, args.client, other_proc.pid, HARVEST_KINDS)
+                rows = bench_http(other, clusters, plan, args.client, other_proc.pid, STORE_KINDS)
             by_store[store_label(store)] = rows
     rep = {
         "target_ms": TARGET_MS,

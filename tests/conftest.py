@@ -83,7 +83,7 @@ def _redis_server_exe() -> str:
     if exe is None:
         pytest.fail(
             "redis-server not found: install it (Debian: apt-get install -y redis-server; "
-            "`make redis` does it), or set GLSEQ_SKIP_REDIS=1 to skip the Redis tests"
+            "`make redis-server` does it), or set GLSEQ_SKIP_REDIS=1 to skip the Redis tests"
         )
     if importlib.util.find_spec("redis") is None:
         pytest.fail("the redis client is missing: pip install -e '.[redis]' (dev has it)")

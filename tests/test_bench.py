@@ -45,10 +45,10 @@ def test_bench_quick_reports_full_schema(tmp_path, repo_env, redis_url):
     assert rep["environment"]["cores"] >= 1 and "onnxruntime" in rep["environment"]["versions"]
     assert out.with_suffix(".png").stat().st_size > 1000
     assert "PASS" in p.stdout or "FAIL" in p.stdout
-    # The harvest step with each store, from the one run; /rank has no store.
+    # The harvest step with each store from the one run, and /rank (no store) beside it.
     assert list(rep["stores"]) == ["sqlite", "redis"] and rep["store_urls"]["redis"] == redis_url
     for store in ("sqlite", "redis"):
-        for kind in ("harvest", "harvest_image"):
+        for kind in ("rank", "harvest", "harvest_image"):
             row = rep["stores"][store][kind]["c1"]
             assert row["errors"] == 0 and row["p99_ms"] >= row["p50_ms"] > 0
     assert "store redis" in p.stdout

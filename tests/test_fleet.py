@@ -93,6 +93,42 @@ def test_replicas_share_steps_retries_caps_and_deletes(replicas, clusters):
     assert a.post("/sessions", **open_body(clusters[2])).status_code == 201
 
 
+def test_a_step_sent_while_redis_is_down_is_a_503_to_retry_and_lands_once_it_is_back(
+    own_redis, clusters
+):
+    settings = make_settings(session_store=own_redis.url, warmup_runs=1)
+    with TestClient(create_app(settings)) as c:
+        r = c.post("/sessions", **open_body(clusters[0]))
+        sid, first = r.json()["session_id"], r.json()["next"]
+        step = {"fruit_id": first, "step": 0, "outcome": "picked"}
+        own_redis.kill()
+        for down in (
+            c.post(f"/sessions/{sid}/harvest", json=step),
+            c.get(f"/sessions/{sid}"),
+            c.post("/sessions", **open_body(clusters[1])),
+        ):
+            assert (down.status_code, down.json()) == (503, {"detail": "session store unavailable"})
+            assert down.headers["retry-after"] == "1"
+        own_redis.start()  # the same port and append-only file
+        back = c.post(f"/sessions/{sid}/harvest", json=step)
+        assert back.status_code == 200 and back.json()["step"] == 1
+        assert [h["fruit_id"] for h in c.get(f"/sessions/{sid}").json()["history"]] == [first]
+
+
+def test_the_redis_store_warns_at_start_up_when_redis_keeps_no_append_only_file(own_redis, caplog):
+    import redis
+
+    from service.store_redis import RedisStore
+
+    caplog.set_level("WARNING", logger="service.store")
+    RedisStore(own_redis.url, ttl_s=60, max_sessions=10).close()
+    assert "append-only" not in caplog.text  # the fixture runs Redis as deploy/ does
+    with redis.Redis.from_url(own_redis.url) as r:
+        r.config_set("appendonly", "no")
+    RedisStore(own_redis.url, ttl_s=60, max_sessions=10).close()
+    assert "has no append-only file" in caplog.text
+
+
 # ---------------------------------------------------------- a fleet of real processes
 
 
