@@ -1,4 +1,6 @@
-"""The package layout's rules: no import cycles, and the runtime never imports training code.
+"""The package layout's rules: no import cycles, the runtime never imports training code,
+and the core (domain, ranking, the harvest state machine, the use cases, the stores) never
+reaches an HTTP framework.
 
 Every import statement counts, function-local ones too, since a cycle hidden inside a
 function still ties two modules together."""
@@ -11,24 +13,46 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def import_graph() -> dict[str, set[str]]:
-    """{module: project modules it imports} over service/ and export/."""
+HTTP = {"fastapi", "starlette", "uvicorn", "httpx", "h11", "multipart", "python_multipart"}
+CORE = ("domain", "ranking", "harvest", "picking", "sessions", "store_redis", "errors", "card")
+
+
+def module_files() -> dict[str, Path]:
     files = {}
     for pkg in ("service", "export"):
         for path in (ROOT / pkg).rglob("*.py"):
             name = ".".join(path.relative_to(ROOT).with_suffix("").parts)
             files[name.removesuffix(".__init__")] = path
-    graph: dict[str, set[str]] = {name: set() for name in files}
-    for name, path in files.items():
-        for node in ast.walk(ast.parse(path.read_text())):
-            if isinstance(node, ast.Import):
-                targets = [a.name for a in node.names]
-            elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-                targets = [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
-            else:
-                continue
-            graph[name] |= {t for t in targets if t in files and t != name}
-    return graph
+    return files
+
+
+def imports(path: Path) -> set[str]:
+    """Every module an import statement of the file names (``from a import b``: a and a.b)."""
+    out: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            out |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            out |= {node.module, *(f"{node.module}.{a.name}" for a in node.names)}
+    return out
+
+
+def import_graph() -> dict[str, set[str]]:
+    """{module: project modules it imports} over service/ and export/."""
+    files = module_files()
+    return {
+        name: {t for t in imports(path) if t in files and t != name} for name, path in files.items()
+    }
+
+
+def reached(graph: dict[str, set[str]], start: str) -> set[str]:
+    """The project modules importing ``start`` loads, itself included."""
+    seen, todo = set(), [start]
+    while todo:
+        if (m := todo.pop()) not in seen:
+            seen.add(m)
+            todo += graph[m]
+    return seen
 
 
 def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
@@ -73,3 +97,17 @@ def test_service_never_imports_export():
         if m.startswith("service") and t.startswith("export")
     ]
     assert backwards == []
+
+
+def test_the_core_never_reaches_an_http_framework():
+    graph, files = import_graph(), module_files()
+    found = {
+        f"service.{core} -> {m} -> {t}"
+        for core in CORE
+        for m in reached(graph, f"service.{core}")
+        for t in imports(files[m])
+        if t.split(".")[0] in HTTP
+    }
+    assert reached(graph, "service.picking") >= {"service.harvest", "service.sessions"}
+    assert "fastapi" in {t.split(".")[0] for t in imports(files["service.app"])}  # it can see
+    assert found == set()
