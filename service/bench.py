@@ -617,7 +617,7 @@ def write_plot(samples: dict, plot: Path) -> str:
     return f"wrote {plot}"
 
 
-def main(argv: list[str] | None = None) -> int:
+def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--json", type=Path, default=Path("bench.json"))
     ap.add_argument("--plot", type=Path, default=None, help="CDF PNG (default: beside --json)")
@@ -637,12 +637,18 @@ def main(argv: list[str] | None = None) -> int:
         action="append",
         default=None,
         help="session store of a server: sqlite or redis://host:port/db; again for another "
-        "store, whose harvest rows are run on a server of its own (default: sqlite)",
+        "store, whose /rank and harvest rows are run on a server of its own (default: sqlite)",
     )
     args = ap.parse_args(argv)
-    stores = args.store or ["sqlite"]
-    if args.url is not None and len(stores) > 1:
+    args.store = args.store or ["sqlite"]
+    if args.url is not None and len(args.store) > 1:
         ap.error("--url serves one store: give --store once, or no --url")
+    return args
+
+
+def measure(args: argparse.Namespace) -> dict:
+    """One whole run: the model alone, then each server's rows; the report's dict."""
+    stores = args.store
     plan = QUICK if args.quick else FULL
     model, floor = bench_model(args.weights, plan, args.threads)
     with tempfile.TemporaryDirectory() as tmp, contextlib.ExitStack() as servers:
@@ -664,7 +670,7 @@ def main(argv: list[str] | None = None) -> int:
             with local_server(args.weights, store, folder) as (other, other_proc, _):
                 rows = bench_http(other, clusters, plan, args.client, other_proc.pid, STORE_KINDS)
             by_store[store_label(store)] = rows
-    rep = {
+    return {
         "target_ms": TARGET_MS,
         "quick": args.quick,
         "environment": environment(args.threads, args.client),
@@ -678,6 +684,11 @@ def main(argv: list[str] | None = None) -> int:
         "served_backend": served,
         "served_lanes": lanes,
     }
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    rep = measure(args)
     samples = pop_samples(rep)
     args.json.write_text(json.dumps(rep, indent=1))  # the report first, whatever the plot does
     print(format_report(rep))
