@@ -12,6 +12,10 @@ dropped connection is applied at most once: the service answers a repeated step 
 answer it gave the first time. Likewise ``open_session`` sends an ``Idempotency-Key``, so a
 retried opening opens one session.
 
+Fruit dicts go to the service as given: ``box`` in the call's ``box_format`` (default ``xyxy``
+pixels; ``xywh``, ``cxcywh`` and their normalized ``n`` forms too), or a ROS 2 Detection2D
+``bbox``; the service checks them and names a bad field in its 422.
+
 ``fruits_from_ultralytics``, ``fruits_from_supervision`` and ``fruits_from_coco`` turn a
 detector's output into the ``fruits`` list, without importing the detector's package. The
 client needs ``httpx``: ``pip install 'glseqnet[client]'`` (the serving install lacks it).
@@ -41,21 +45,42 @@ class ServiceError(RuntimeError):
         self.detail = detail
 
 
-def _body(image: bytes | None, fruits: Sequence[dict] | None, cluster_box=None, **fields) -> dict:
+def _plain(value):
+    """``value`` as JSON can write it: arrays, tensors and NumPy numbers as Python lists and
+    numbers, inside dicts and lists too (no numpy import)."""
+    if isinstance(value, Mapping):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    if hasattr(value, "tolist"):  # numpy arrays and scalars, torch tensors
+        return _plain(value.tolist())
+    return value
+
+
+def _body(
+    image: bytes | None,
+    fruits: Sequence[Mapping] | None,
+    cluster_box=None,
+    box_format: str | None = None,
+    **fields,
+) -> dict:
     """httpx keyword arguments of a request: multipart when it carries an image (the raw bytes,
-    a third smaller than base64 and parsed off the event loop), else JSON."""
-    listed = None
-    if fruits is not None:
-        listed = [{"id": f.get("id"), "box": list(map(float, f["box"]))} for f in fruits]
-    box = None if cluster_box is None else list(map(float, cluster_box))
+    a third smaller than base64 and parsed off the event loop), else JSON. ``box_format``
+    None leaves the service's default, ``xyxy`` pixels."""
+    # Each fruit goes as given, ``box`` or ``bbox`` (and ``id``, and any other field, which
+    # the service ignores): the service reads and checks it, and names a bad field in a 422.
+    listed = None if fruits is None else [_plain(f) for f in fruits]
+    box = _plain(cluster_box)
     if image is None:
-        body = {**fields, "fruits": listed, "cluster_box": box}
+        body = {**fields, "fruits": listed, "cluster_box": box, "box_format": box_format}
         return {"json": {k: v for k, v in body.items() if v is not None}}
     data = {k: str(v) for k, v in fields.items()}
     if listed is not None:
         data["fruits"] = json.dumps(listed)
     if box is not None:
         data["cluster_box"] = json.dumps(box)
+    if box_format is not None:
+        data["box_format"] = box_format
     return {"files": {"image": ("image", image, "application/octet-stream")}, "data": data}
 
 
@@ -114,14 +139,27 @@ class Client:
             raise ValueError(f"{method} {path}: expected a JSON object, got {doc!r}")
         return doc
 
-    def rank(self, image: bytes, fruits: Sequence[dict], cluster_box=None) -> dict:
-        """Scores and order for one cluster image and its fruit boxes."""
-        return self.document("POST", "/rank", **_body(image, fruits, cluster_box))
+    def rank(
+        self,
+        image: bytes,
+        fruits: Sequence[Mapping],
+        cluster_box=None,
+        box_format: str | None = None,
+    ) -> dict:
+        """Scores and order for one cluster image and its fruit: each a ``box`` in
+        ``box_format`` (default ``xyxy`` pixels) or a Detection2D ``bbox``."""
+        return self.document("POST", "/rank", **_body(image, fruits, cluster_box, box_format))
 
-    def open_session(self, image: bytes, fruits: Sequence[dict], cluster_box=None) -> Session:
+    def open_session(
+        self,
+        image: bytes,
+        fruits: Sequence[Mapping],
+        cluster_box=None,
+        box_format: str | None = None,
+    ) -> Session:
         """A new session; its retries carry one Idempotency-Key, so they open it only once."""
         headers = {"Idempotency-Key": secrets.token_urlsafe(16)}
-        body = _body(image, fruits, cluster_box)
+        body = _body(image, fruits, cluster_box, box_format)
         return Session(self, self.document("POST", "/sessions", headers=headers, **body))
 
     def resume(self, session_id: str) -> Session:
@@ -153,11 +191,14 @@ class Session:
         fruit_id: str,
         outcome: str = "picked",
         image: bytes | None = None,
-        fruits: Sequence[dict] | None = None,
+        fruits: Sequence[Mapping] | None = None,
         cluster_box=None,
+        box_format: str | None = None,
     ) -> dict:
-        """Report the pick of ``fruit_id`` at the current step; retries reuse the step."""
-        body = _body(image, fruits, cluster_box, fruit_id=fruit_id, step=self.step, outcome=outcome)
+        """Report the pick of ``fruit_id`` at the current step; retries reuse the step. A new
+        photo's ``fruits`` and ``cluster_box`` are in ``box_format`` (default ``xyxy``)."""
+        fields = {"fruit_id": fruit_id, "step": self.step, "outcome": outcome}
+        body = _body(image, fruits, cluster_box, box_format, **fields)
         self.state = self.client.document("POST", f"/sessions/{self.id}/harvest", **body)
         return self.state
 
@@ -173,17 +214,19 @@ def pick_all(
     session: Session,
     pick: Callable[[str, dict], tuple[str, bytes | None, list | None]],
     max_steps: int = 100,
+    box_format: str | None = None,
 ) -> dict:
     """Runs rank -> pick -> report -> re-rank until nothing remains.
 
     ``pick(fruit_id, state)`` does the physical pick and returns ``(outcome, new_image,
     new_boxes)``; ``new_image`` None lets the service remove the fruit from its own image.
+    ``new_boxes`` are in ``box_format`` (default ``xyxy``), or Detection2D ``bbox`` fruit.
     """
     for _ in range(max_steps):
         if session.next is None:
             break
         outcome, image, fruits = pick(session.next, session.state)
-        session.report(session.next, outcome, image, fruits)
+        session.report(session.next, outcome, image, fruits, box_format=box_format)
     return session.state
 
 

@@ -16,6 +16,7 @@ from fastapi.testclient import TestClient
 from service.app import create_app
 from service.client import (
     Client,
+    ServiceError,
     fruits_from_coco,
     fruits_from_supervision,
     fruits_from_ultralytics,
@@ -130,6 +131,72 @@ def test_helper_fruits_are_a_request_the_service_ranks():
     ):
         answer = client.rank(image, fruits)
     assert sorted(answer["order"]) == sorted(str(t) for t in TRACKS)
+
+
+def xywh_of(fruits):
+    """The fruits' boxes as COCO writes them, NumPy arrays (the client sends them as lists)."""
+    return [{"id": f["id"], "box": np.array(box_xywh(f["box"]), np.float32)} for f in fruits]
+
+
+def box_xywh(box):
+    x1, y1, x2, y2 = box
+    return [x1, y1, x2 - x1, y2 - y1]
+
+
+def detection2d_of(fruits):
+    """The fruits as ROS 2 vision_msgs/Detection2D JSON (with the fields the API ignores)."""
+    out = []
+    for f in fruits:
+        x1, y1, x2, y2 = f["box"]
+        center = {"position": {"x": (x1 + x2) / 2, "y": (y1 + y2) / 2}, "theta": 0.0}
+        bbox = {"center": center, "size_x": x2 - x1, "size_y": y2 - y1}
+        out.append({"header": {"frame_id": "camera"}, "results": [], "id": f["id"], "bbox": bbox})
+    return out
+
+
+def scores(answer):
+    return {f["id"]: f["score"] for f in answer["fruits"]}
+
+
+def test_client_sends_detection2d_fruit_and_box_formats_as_xyxy_ranks_them():
+    """Through the Client: a Detection2D ``bbox`` fruit, and ``box_format="xywh"`` boxes given
+    as NumPy arrays, rank, open a session and report a new photo as the xyxy boxes do."""
+    image = (EXAMPLES / "cluster.jpg").read_bytes()
+    xyxy = SAMPLE["fruits"]
+    forms = [(xywh_of(xyxy), "xywh"), (detection2d_of(xyxy), None)]
+    with (
+        TestClient(create_app(make_settings())) as app,
+        Client("http://testserver", transport=app._transport) as client,
+    ):
+        base = client.rank(image, xyxy)
+        assert sorted(base["order"]) == sorted(f["id"] for f in xyxy)
+        for fruits, box_format in forms:
+            answer = client.rank(image, fruits, box_format=box_format)
+            assert answer["order"] == base["order"], box_format
+            assert scores(answer) == pytest.approx(scores(base), abs=1e-6)
+
+        # A session's opening, then a harvest with a new photo (the same picture, its boxes
+        # without the picked fruit), each form against the xyxy session.
+        sessions = [client.open_session(image, xyxy)]
+        sessions += [client.open_session(image, f, box_format=fmt) for f, fmt in forms]
+        assert [s.state["order"] for s in sessions] == [base["order"]] * 3
+        first = base["order"][0]
+        rest = [f for f in xyxy if f["id"] != first]
+        after = [sessions[0].report(first, "picked", image, rest)]
+        after.append(sessions[1].report(first, "picked", image, xywh_of(rest), box_format="xywh"))
+        after.append(sessions[2].report(first, "picked", image, detection2d_of(rest)))
+        assert after[0]["harvested"] == [first]
+        assert sorted(after[0]["order"]) == sorted(f["id"] for f in rest)
+        for state in after[1:]:
+            assert state["order"] == after[0]["order"]
+            assert state["harvested"] == [first]
+            assert scores(state) == pytest.approx(scores(after[0]), abs=1e-6)
+
+        # box_format goes in the JSON body of a report without an image too: the service
+        # checks it there, and names it.
+        with pytest.raises(ServiceError, match="box_format") as refused:
+            sessions[0].report(after[0]["next"], "failed", fruits=rest, box_format="yxyx")
+        assert refused.value.status == 422
 
 
 def test_client_import_without_httpx_names_the_extra():

@@ -1,9 +1,14 @@
 """examples/ run as written against a live server, with only what the serving install and the
 ``client`` extra provide: any other installed package (torch, supervision, ...) is hidden from
-the example, so a stray import fails here as it would on the robot's install."""
+the example, so a stray import fails here as it would on the robot's install. The README's
+detector block is handed ``detections`` that supervision made before the guard went up.
+
+This install is emulated: the tests run in the dev venv with an import guard (GUARD), not in
+a venv built from ``.[client]``."""
 
 from __future__ import annotations
 
+import ast
 import importlib.metadata as md
 import json
 import os
@@ -19,22 +24,43 @@ from tests.live import ROOT, free_port, start_server, stop_server
 EXAMPLES = ROOT / "examples"
 
 # Runs argv[1] as __main__ with every top-level module of a distribution outside
-# GLSEQ_ALLOWED_DISTS refused, as if that distribution were not installed.
+# GLSEQ_ALLOWED_DISTS refused, as if that distribution were not installed; such modules that
+# code run before it (``given`` of run_guarded) imported are dropped from sys.modules, so
+# that an import of them meets the guard too. GIVEN, if that code set it: the script's globals.
 GUARD = """
 import importlib.metadata as md, json, os, runpy, sys
 allowed = set(json.loads(os.environ["GLSEQ_ALLOWED_DISTS"]))
 owners = md.packages_distributions()
 norm = lambda name: name.lower().replace("_", "-").replace(".", "-")
+def refused(name):
+    dists = owners.get(name.partition(".")[0])
+    return bool(dists) and not any(norm(d) in allowed for d in dists)
 class Refuse:
     def find_spec(self, name, path=None, target=None):
-        top = name.partition(".")[0]
-        dists = owners.get(top)
-        if dists and not any(norm(d) in allowed for d in dists):
+        if refused(name):
+            top = name.partition(".")[0]
             raise ModuleNotFoundError(f"No module named {top!r} (not in the serving install)")
         return None
+for name in [m for m in sys.modules if refused(m)]:
+    del sys.modules[name]
 sys.meta_path.insert(0, Refuse())
 sys.argv = sys.argv[1:]
-runpy.run_path(sys.argv[0], run_name="__main__")
+runpy.run_path(sys.argv[0], globals().get("GIVEN"), run_name="__main__")
+"""
+
+# What a detector stack hands the README's detector block: ``detections``, made by supervision
+# itself from the sample cluster's boxes, with a tracker's ids and one fruit of another class.
+# It runs before GUARD, as the robot's own perception code would: supervision is the dev
+# extra's, not the serving install's.
+DETECTIONS = """
+import json, numpy as np, supervision as sv
+sample = json.load(open("examples/cluster.json"))
+GIVEN = {"detections": sv.Detections(
+    xyxy=np.array([f["box"] for f in sample["fruits"]], np.float32),
+    class_id=np.array([0, 1, 0, 0, 0]),  # fruit f1 is of class 1, which the block leaves out
+    tracker_id=np.array([7, 3, 12, 5, 9]),
+)}
+del json, np, sv, sample
 """
 
 
@@ -60,14 +86,16 @@ def serving_dists(extras: tuple[str, ...] = ("client",)) -> set[str]:
     return seen
 
 
-def run_guarded(script, *args, timeout=120) -> subprocess.CompletedProcess:
+def run_guarded(script, *args, timeout=120, given: str = "") -> subprocess.CompletedProcess:
+    """``script`` run under GUARD; ``given`` is code run before the guard that may set
+    ``GIVEN``, a dict of the script's starting globals."""
     env = {
         **os.environ,
         "GLSEQ_ALLOWED_DISTS": json.dumps(sorted(serving_dists())),
         "PYTHONPATH": str(ROOT),
     }
     return subprocess.run(
-        [sys.executable, "-c", GUARD, str(script), *args],
+        [sys.executable, "-c", given + GUARD, str(script), *args],
         capture_output=True,
         text=True,
         cwd=ROOT,
@@ -82,6 +110,10 @@ def test_guard_hides_what_the_serving_install_lacks(tmp_path):
     p = run_guarded(probe)
     assert p.returncode == 1
     assert "No module named 'torch' (not in the serving install)" in p.stderr
+    probe.write_text("print(type(detections).__name__)\nimport supervision\n")
+    p = run_guarded(probe, given=DETECTIONS)
+    assert p.returncode == 1 and p.stdout == "Detections\n"
+    assert "No module named 'supervision' (not in the serving install)" in p.stderr
 
 
 def test_robot_loop_harvests_the_sample_cluster_in_the_serving_install(tmp_path):
@@ -112,8 +144,14 @@ def readme_blocks() -> list[str]:
 
 
 def test_readme_examples_run_as_written_in_the_serving_install(tmp_path):
-    shell, answer, python = readme_blocks()[:3]
+    """The README's "Try it" blocks against a live server: the shell block (export.synth and
+    curl, unguarded), the session block under GUARD, and the detector-to-service block under
+    GUARD too, given ``detections`` that supervision built (DETECTIONS) before the guard went
+    up, since supervision is in the dev extra only: the block's own code (service.client,
+    httpx) gets nothing beyond the serving install and the client extra."""
+    shell, answer, python, detector = readme_blocks()[:4]
     assert python.startswith("python\n") and "curl" in shell
+    assert detector.startswith("python\n") and "fruits_from_supervision(detections" in detector
     port = free_port()
     url = f"http://127.0.0.1:{port}"
     demo = str(tmp_path / "demo")
@@ -133,9 +171,17 @@ def test_readme_examples_run_as_written_in_the_serving_install(tmp_path):
         script = tmp_path / "readme.py"
         script.write_text(python.replace("http://127.0.0.1:8000", url))
         q = run_guarded(script)
+        script = tmp_path / "readme_detector.py"
+        script.write_text(detector.removeprefix("python\n").replace("http://127.0.0.1:8000", url))
+        d = run_guarded(script, given=DETECTIONS)
     finally:
         stop_server(server)
     # The answers the README shows.
     assert '"order":["b","a","c"]' in answer and ranked["order"] == ["b", "a", "c"]
     assert q.returncode == 0, q.stderr
     assert q.stdout.splitlines() == ["['b', 'a']"]
+    assert d.returncode == 0, d.stderr
+    # Every fruit of class 0, by its tracker id, in the README's order; f1 (class 1, tracker
+    # id 3) is left out.
+    assert "# ['5', '7', '12', '9']" in detector
+    assert ast.literal_eval(d.stdout.strip()) == ["5", "7", "12", "9"]
