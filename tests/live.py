@@ -1,23 +1,31 @@
 """The tests' one helper module: settings for an app in the test process, and for tests
 against the real server `python -m service` on a free loopback port, its memory as Linux
 reports it, raw HTTP over a socket, a /healthz poller in a process of its own (so the
-test's own work cannot delay what it measures), and a real redis-server."""
+test's own work cannot delay what it measures), and a real redis-server. For issue 12's
+hostile clients, the live server they share (``HostileServer``) and the hostile inputs that
+the in-process tests and the live replay both send (EXIF orientations, cut and padded
+files, base64 forms), so that no test module imports another."""
 
 from __future__ import annotations
 
+import base64
 import contextlib
 import http.client
+import json
 import multiprocessing
 import socket
+import sqlite3
+import struct
 import subprocess
 import time
+import zlib
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import httpx
 
 from service.config import Settings
-from service.loadgen import free_port, start_server, stop_server  # noqa: F401 (tests use them)
+from service.loadgen import free_port, start_server, stop_server
 
 ROOT = Path(__file__).resolve().parent.parent
 WEIGHTS = ROOT / "weights"
@@ -159,8 +167,9 @@ def read_until_closed(sock: socket.socket, timeout: float) -> tuple[bytes, bool]
     return data, True
 
 
-def _poll(port: int, server_pid: int, stop, conn, every_s: float) -> None:
-    """Child process: GET /healthz every ``every_s`` on one keep-alive connection."""
+def _poll(port: int, server_pid: int, stop, started, conn, every_s: float) -> None:
+    """Child process: GET /healthz every ``every_s`` on one keep-alive connection; sets
+    ``started`` once its first poll is done."""
     latencies, failures, rss, slow = [], [], [], []
     http_conn = http.client.HTTPConnection("127.0.0.1", port, timeout=5)
     while not stop.is_set():
@@ -178,16 +187,18 @@ def _poll(port: int, server_pid: int, stop, conn, every_s: float) -> None:
         latencies.append(time.perf_counter() - t0)
         if latencies[-1] > 0.05:
             slow.append((time.time() - latencies[-1], 1e3 * latencies[-1]))
-        if len(latencies) % 5 == 0:
+        if len(latencies) % 5 == 1:  # the first poll's too
             rss.append(rss_mb(server_pid))
+        started.set()
         time.sleep(every_s)
     latencies.sort()
+    n = len(latencies)
     conn.send(
         {
-            "polls": len(latencies),
-            "max_ms": 1e3 * latencies[-1],
-            "p50_ms": 1e3 * latencies[len(latencies) // 2],
-            "p99_ms": 1e3 * latencies[int(len(latencies) * 0.99)],
+            "polls": n,
+            "max_ms": 1e3 * latencies[-1] if n else 0.0,
+            "p50_ms": 1e3 * latencies[n // 2] if n else 0.0,
+            "p99_ms": 1e3 * latencies[int(n * 0.99)] if n else 0.0,
             "over_100ms": sum(t > 0.1 for t in latencies),
             "failures": failures[:10],
             "max_rss_mb": max(rss, default=0.0),
@@ -197,19 +208,248 @@ def _poll(port: int, server_pid: int, stop, conn, every_s: float) -> None:
 
 
 class HealthPoller:
-    """Polls /healthz from a process of its own until ``stop()``, which returns the figures."""
+    """Polls /healthz from a process of its own until ``stop()``, which returns the figures.
 
-    def __init__(self, port: int, server_pid: int, every_s: float = 0.02):
+    The constructor returns once the child has made its first poll, so what follows is
+    measured from its start, and a ``stop()`` at once still finds one poll (a child stopped
+    before its first had no figures to send)."""
+
+    def __init__(self, port: int, server_pid: int, every_s: float = 0.02, start_s: float = 60):
         ctx = multiprocessing.get_context("spawn")
-        self._stop = ctx.Event()
+        self._stop, started = ctx.Event(), ctx.Event()
         self._recv, send = ctx.Pipe(duplex=False)
         self._proc = ctx.Process(
-            target=_poll, args=(port, server_pid, self._stop, send, every_s), daemon=True
+            target=_poll, args=(port, server_pid, self._stop, started, send, every_s), daemon=True
         )
         self._proc.start()
+        deadline = time.monotonic() + start_s
+        while not started.wait(0.1):
+            if not self._proc.is_alive() or time.monotonic() > deadline:
+                self._proc.kill()
+                raise RuntimeError(f"/healthz poller did not start (exit {self._proc.exitcode})")
 
-    def stop(self) -> dict:
+    def stop(self, timeout_s: float = 30) -> dict:
         self._stop.set()
+        if not self._recv.poll(timeout_s):
+            self._proc.kill()
+            raise RuntimeError(f"/healthz poller sent no figures (exit {self._proc.exitcode})")
         figures = self._recv.recv()
         self._proc.join(timeout=10)
         return figures
+
+
+# ------------------------------------------------------------- hostile clients (issue 12)
+
+RSS_CEILING_MB = 500  # a hostile module's server, children included, at any moment
+HEALTHZ_MS = 100  # the longest /healthz answer its poller may see, at any moment
+HOSTILE_KEY = "hostile-test-key-0123456789"
+HOSTILE_DEADLINE_S = 4  # GLSEQ_REQUEST_TIMEOUT_S there (30 s by default)
+HOSTILE_ENV = {  # a hardened deployment: an API key, a short request deadline (a quick test)
+    "GLSEQ_API_KEY": HOSTILE_KEY,
+    "GLSEQ_REQUEST_TIMEOUT_S": str(HOSTILE_DEADLINE_S),
+    "GLSEQ_BODY_TIMEOUT_S": "3",  # longer than a trickle's 1 s gaps: only the deadline cuts
+    "GLSEQ_MAX_CONNECTIONS": "300",
+}
+
+
+class HostileServer:
+    """`python -m service` for a module of hostile requests (started by ``start_server``,
+    its sessions in ``folder``/sessions.db), with a /healthz poller in a process of its own
+    from the start; ``measured`` records each request's peak server memory (VmHWM, reset
+    before it) and asserts it under RSS_CEILING_MB; ``finish`` stops the poller and gives
+    what it saw."""
+
+    def __init__(self, folder: Path, env: dict[str, str]):
+        self.db = folder / "sessions.db"
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        self.proc = start_server(self.port, self.db, env)
+        try:
+            self.poller = HealthPoller(self.port, self.proc.pid)
+        except BaseException:
+            stop_server(self.proc)
+            raise
+        self.peaks: dict[str, dict] = {}  # case -> memory figures of its request
+        self.figures: dict[str, object] = {}
+        self.windows: dict[str, tuple[float, float]] = {}  # test -> time.time() at start, end
+
+    @property
+    def pid(self) -> int:
+        return self.proc.pid
+
+    @contextlib.contextmanager
+    def window(self, name: str):
+        """When a test ran, to tell which one a slow /healthz answer fell in."""
+        t0 = time.time()
+        try:
+            yield
+        finally:
+            self.windows[name] = (t0, time.time())
+
+    def measured(self, case: str, request):
+        """``request()``, with the server's peak memory during it recorded under ``case``."""
+        reset_peak(self.pid)
+        before = rss_mb(self.pid)
+        t0 = time.perf_counter()
+        result = request()
+        seconds = time.perf_counter() - t0
+        peak = peak_mb(self.pid)
+        self.peaks[case] = {"rss_before_mb": before, "peak_mb": peak, "added_mb": peak - before}
+        self.peaks[case]["seconds"] = seconds
+        assert peak < RSS_CEILING_MB, (case, self.peaks[case])
+        return result
+
+    def finish(self) -> dict:
+        """Stops the poller: its figures (each slow poll named by the test it fell in), the
+        largest single request and every request's memory, under figures["healthz"] etc."""
+        self.figures["healthz"] = figures = self.poller.stop()
+        figures["slow"] = [
+            (round(ms, 1), next((n for n, (a, b) in self.windows.items() if a <= t <= b), "-"))
+            for t, ms in figures["slow"]
+        ]
+        worst = max(self.peaks.items(), key=lambda kv: kv[1]["added_mb"], default=("none", {}))
+        self.figures["largest_single_request"] = {"input": worst[0], **worst[1]}
+        self.figures["per_request"] = self.peaks
+        return figures
+
+    def close(self) -> None:
+        if "healthz" not in self.figures:
+            self.figures["healthz"] = self.poller.stop()
+        stop_server(self.proc)
+
+
+def multipart_body(fields: dict[str, str | bytes]) -> tuple[str, bytes]:
+    """(content type, body) of a multipart/form-data request; a bytes value is a JPEG file."""
+    out = b""
+    for name, value in fields.items():
+        out += f'--x\r\nContent-Disposition: form-data; name="{name}"'.encode()
+        if isinstance(value, bytes):
+            out += b'; filename="c.jpg"\r\nContent-Type: image/jpeg\r\n\r\n' + value + b"\r\n"
+        else:
+            out += b"\r\n\r\n" + value.encode() + b"\r\n"
+    return "multipart/form-data; boundary=x", out + b"--x--\r\n"
+
+
+def session_footprint(db: Path, sid: str) -> dict[str, int]:
+    """What SqliteStore.footprint gives, read from the live server's store file."""
+    with contextlib.closing(sqlite3.connect(db, timeout=10)) as con:
+        doc, image = con.execute(
+            "SELECT length(doc), length(image) FROM sessions WHERE id = ?", (sid,)
+        ).fetchone()
+        answers, n = con.execute(
+            "SELECT COALESCE(SUM(length(answer)), 0), COUNT(*) FROM answers WHERE id = ?", (sid,)
+        ).fetchone()
+    return {"doc": doc, "image": image, "answers": answers, "answer_rows": n}
+
+
+def live_sessions(db: Path) -> int:
+    """Live sessions in the live server's store file."""
+    with contextlib.closing(sqlite3.connect(db, timeout=10)) as con:
+        query = "SELECT COUNT(*) FROM sessions WHERE expires >= ?"
+        return con.execute(query, (time.time(),)).fetchone()[0]
+
+
+def stored_image(db: Path, sid: str) -> bytes:
+    """A session's stored working image, read from the live server's store file."""
+    with contextlib.closing(sqlite3.connect(db, timeout=10)) as con:
+        return con.execute("SELECT image FROM sessions WHERE id = ?", (sid,)).fetchone()[0]
+
+
+# ----------------------------------------------- hostile inputs, in-process and live alike
+
+
+def synth_clusters(root: Path, clusters: int, seed: int, mature: tuple[int, int]) -> list[dict]:
+    """Synthetic clusters' first states: [{"jpeg": bytes, "fruits": [{id, box}]}]."""
+    from export.synth import SynthParams, generate
+
+    generate(root, clusters=clusters, seed=seed, params=SynthParams(mature=mature), workers=1)
+    out = []
+    for cid in json.loads((root / "dataset.json").read_text())["clusters"]:
+        st = json.loads((root / cid / "annotations.json").read_text())["states"][0]
+        jpeg = (root / cid / st["image"]).read_bytes()
+        fruits = [{"id": f["id"], "box": f["box"]} for f in st["fruits"]]
+        out.append({"jpeg": jpeg, "fruits": fruits})
+    return out
+
+
+def tiff_orientation(o: int) -> bytes:
+    """A big-endian TIFF block whose IFD0 holds one entry: Orientation (SHORT) = o."""
+    entry = struct.pack(">HHIHH", 0x0112, 3, 1, o, 0)
+    return b"MM\x00\x2a" + struct.pack(">IH", 8, 1) + entry + struct.pack(">I", 0)
+
+
+def with_exif(data: bytes, o: int) -> bytes:
+    """``data`` (JPEG or PNG) carrying EXIF orientation ``o``: an APP1 segment after SOI, or
+    an eXIf chunk after IHDR."""
+    if data.startswith(b"\xff\xd8"):
+        payload = b"Exif\x00\x00" + tiff_orientation(o)
+        return data[:2] + b"\xff\xe1" + struct.pack(">H", len(payload) + 2) + payload + data[2:]
+    tiff = tiff_orientation(o)
+    chunk = struct.pack(">I", len(tiff)) + b"eXIf" + tiff
+    chunk += struct.pack(">I", zlib.crc32(b"eXIf" + tiff))
+    return data[:33] + chunk + data[33:]
+
+
+def stored_for(displayed, o: int):
+    """The pixels (an H x W x 3 array) a camera stores with orientation ``o`` for a picture
+    that shows as ``displayed``: the inverse of what EXIF orientation ``o`` does on display."""
+    t = displayed.transpose(1, 0, 2)
+    return {
+        1: displayed,
+        2: displayed[:, ::-1],
+        3: displayed[::-1, ::-1],
+        4: displayed[::-1],
+        5: t,
+        6: t[::-1],  # displayed = stored turned 90 degrees clockwise
+        7: t[::-1, ::-1],
+        8: t[:, ::-1],  # displayed = stored turned 90 degrees counter-clockwise
+    }[o]
+
+
+def cut_with_end(data: bytes, at: int) -> bytes:
+    """A JPEG cut at ``at`` with an end marker appended."""
+    return data[:at] + b"\xff\xd9"
+
+
+def png_chunks(data: bytes) -> list[bytes]:
+    i, out = 8, []
+    while i < len(data):
+        (n,) = struct.unpack(">I", data[i : i + 4])
+        out.append(data[i : i + 12 + n])
+        i += 12 + n
+    return out
+
+
+def png_cut_in_idat(data: bytes) -> bytes:
+    """A PNG cut inside its image data, with its IEND chunk appended."""
+    return data[: len(data) // 2] + png_chunks(data)[-1]
+
+
+def png_missing_idat(data: bytes) -> bytes:
+    """A PNG of whole chunks with too little image data: its IDAT stream in 4 KiB chunks,
+    the last half of them left out (the chunk walk passes, libpng refuses)."""
+    chunks = png_chunks(data)
+    idat = b"".join(c[8:-4] for c in chunks if c[4:8] == b"IDAT")
+    parts = [idat[k : k + 4096] for k in range(0, len(idat), 4096)]
+    kept = [struct.pack(">I", len(p)) + b"IDAT" + p + struct.pack(">I", zlib.crc32(b"IDAT" + p))
+            for p in parts[: len(parts) // 2]]  # fmt: skip
+    return PNG_SIGNATURE + chunks[0] + b"".join(kept) + chunks[-1]
+
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+MOTION_VIDEO = b"\x00\x00\x00\x18ftypmp42" + bytes(range(256)) * 64 + b"moov"  # after EOI
+BASE64_FORMS = {  # the common ways a client writes base64
+    "wrapped-lf": lambda b: base64.encodebytes(b).decode(),  # MIME: 76 columns, \n
+    "wrapped-crlf": lambda b: base64.encodebytes(b).decode().replace("\n", "\r\n"),
+    "unpadded": lambda b: base64.b64encode(b).decode().rstrip("="),
+    "urlsafe": lambda b: base64.urlsafe_b64encode(b).decode(),
+    "urlsafe-unpadded": lambda b: base64.urlsafe_b64encode(b).decode().rstrip("="),
+    "data-url": lambda b: "data:image/png;base64," + base64.encodebytes(b).decode(),
+}
+BASE64_GARBAGE = ["not base64 !!", "abcde", "ab=cd", "Zm9v\u00e9"]
+
+
+def base64_ready(data: bytes) -> bytes:
+    """A PNG that base64 pads with "==" and whose urlsafe form holds "-" and "_": zero
+    bytes after IEND, which a decoder ignores."""
+    return data + b"\x00" * ((1 - len(data)) % 3)

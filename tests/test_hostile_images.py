@@ -7,10 +7,8 @@ from __future__ import annotations
 
 import base64
 import json
-import struct
 import subprocess
 import sys
-import zlib
 from pathlib import Path
 
 import cv2
@@ -18,27 +16,35 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from export.synth import SynthParams, generate
 from service.app import create_app
 from service.imageio import decode_image
 from service.preprocess import crop_global
-from tests.live import make_settings
+from tests.live import (
+    BASE64_FORMS,
+    BASE64_GARBAGE,
+    MOTION_VIDEO,
+    base64_ready,
+    cut_with_end,
+    make_settings,
+    png_cut_in_idat,
+    png_missing_idat,
+    stored_for,
+    synth_clusters,
+    with_exif,
+)
 
 ROOT = Path(__file__).resolve().parent.parent
 WEIGHTS = ROOT / "weights"
 CORRUPT = "image is corrupt or truncated"
-TALL_RSS_CEILING_MB = 300  # one request with the 512 x 32768 black PNG (3.1 GB before)
+TALL_RSS_CEILING_MB = 300  # one request with the 512 x 32768 black PNG (3.45 GB before)
 
 
 @pytest.fixture(scope="module")
 def scene(tmp_path_factory):
     """One synthetic cluster: (BGR image as displayed, fruits [{id, box}])."""
-    root = tmp_path_factory.mktemp("hostile_scene")
-    generate(root, clusters=1, seed=7, params=SynthParams(mature=(4, 6)), workers=1)
-    cid = json.loads((root / "dataset.json").read_text())["clusters"][0]
-    st = json.loads((root / cid / "annotations.json").read_text())["states"][0]
-    image = cv2.imread(str(root / cid / st["image"]), cv2.IMREAD_COLOR)
-    return image, [{"id": f["id"], "box": f["box"]} for f in st["fruits"]]
+    (cluster,) = synth_clusters(tmp_path_factory.mktemp("hostile_scene"), 1, 7, (4, 6))
+    image = cv2.imdecode(np.frombuffer(cluster["jpeg"], np.uint8), cv2.IMREAD_COLOR)
+    return image, cluster["fruits"]
 
 
 @pytest.fixture(scope="module")
@@ -74,40 +80,6 @@ def refused(r) -> tuple[int, str]:
 
 
 # --------------------------------------------------------------------------- EXIF orientation
-
-
-def tiff_orientation(o: int) -> bytes:
-    """A big-endian TIFF block whose IFD0 holds one entry: Orientation (SHORT) = o."""
-    entry = struct.pack(">HHIHH", 0x0112, 3, 1, o, 0)
-    return b"MM\x00\x2a" + struct.pack(">IH", 8, 1) + entry + struct.pack(">I", 0)
-
-
-def with_exif(data: bytes, o: int) -> bytes:
-    """``data`` (JPEG or PNG) carrying EXIF orientation ``o``: an APP1 segment after SOI, or
-    an eXIf chunk after IHDR."""
-    if data.startswith(b"\xff\xd8"):
-        payload = b"Exif\x00\x00" + tiff_orientation(o)
-        return data[:2] + b"\xff\xe1" + struct.pack(">H", len(payload) + 2) + payload + data[2:]
-    tiff = tiff_orientation(o)
-    chunk = struct.pack(">I", len(tiff)) + b"eXIf" + tiff
-    chunk += struct.pack(">I", zlib.crc32(b"eXIf" + tiff))
-    return data[:33] + chunk + data[33:]
-
-
-def stored_for(displayed: np.ndarray, o: int) -> np.ndarray:
-    """The pixels a camera stores with orientation ``o`` for a picture that shows as
-    ``displayed``: the inverse of what EXIF orientation ``o`` does on display."""
-    t = displayed.transpose(1, 0, 2)
-    return {
-        1: displayed,
-        2: displayed[:, ::-1],
-        3: displayed[::-1, ::-1],
-        4: displayed[::-1],
-        5: t,
-        6: t[::-1],  # displayed = stored turned 90 degrees clockwise
-        7: t[::-1, ::-1],
-        8: t[:, ::-1],  # displayed = stored turned 90 degrees counter-clockwise
-    }[o]
 
 
 @pytest.mark.parametrize("encode", [png, jpeg], ids=["png", "jpeg"])
@@ -162,10 +134,6 @@ def test_dataset_check_flags_a_size_turned_by_exif(tiny_dataset, tmp_path):
 # ----------------------------------------------------------------- truncated and padded files
 
 
-def cut_with_end(data: bytes, at: int) -> bytes:
-    return data[:at] + b"\xff\xd9"
-
-
 @pytest.mark.parametrize(
     "params",
     [(), (cv2.IMWRITE_JPEG_PROGRESSIVE, 1), (cv2.IMWRITE_JPEG_RST_INTERVAL, 4)],
@@ -188,37 +156,19 @@ def test_jpeg_cut_at_a_restart_marker_is_422(client, scene):
 def test_jpeg_with_data_after_its_end_marker_is_ranked(client, scene):
     """Motion photos append a video after the JPEG's end marker."""
     data = jpeg(scene[0])
-    video = b"\x00\x00\x00\x18ftypmp42" + bytes(range(256)) * 64 + b"moov"
-    plain, padded = rank(client, data, scene[1]), rank(client, data + video, scene[1])
+    plain, padded = rank(client, data, scene[1]), rank(client, data + MOTION_VIDEO, scene[1])
     assert padded.status_code == 200
     assert padded.json()["fruits"] == plain.json()["fruits"]
 
 
-def png_chunks(data: bytes) -> list[bytes]:
-    i, out = 8, []
-    while i < len(data):
-        (n,) = struct.unpack(">I", data[i : i + 4])
-        out.append(data[i : i + 12 + n])
-        i += 12 + n
-    return out
-
-
 def test_png_cut_inside_idat_with_iend_appended_is_422(client, scene):
-    data = png(scene[0])
-    iend = png_chunks(data)[-1]
-    r = rank(client, data[: len(data) // 2] + iend, scene[1])
+    r = rank(client, png_cut_in_idat(png(scene[0])), scene[1])
     assert refused(r) == (422, CORRUPT)
 
 
 def test_png_missing_its_last_idat_chunks_is_422(client, scene):
     """Whole chunks, too little image data: the chunk walk passes, libpng refuses."""
-    head = b"\x89PNG\r\n\x1a\n"
-    chunks = png_chunks(png(scene[0]))
-    idat = b"".join(c[8:-4] for c in chunks if c[4:8] == b"IDAT")
-    parts = [idat[k : k + 4096] for k in range(0, len(idat), 4096)]
-    kept = [struct.pack(">I", len(p)) + b"IDAT" + p + struct.pack(">I", zlib.crc32(b"IDAT" + p))
-            for p in parts[: len(parts) // 2]]  # fmt: skip
-    data = head + chunks[0] + b"".join(kept) + chunks[-1]
+    data = png_missing_idat(png(scene[0]))
     assert refused(rank(client, data, scene[1])) == (422, CORRUPT)
 
 
@@ -232,21 +182,9 @@ def test_png_with_data_after_iend_is_ranked(client, scene):
 # ---------------------------------------------------------------------------------- base64
 
 
-@pytest.mark.parametrize(
-    "form",
-    [
-        lambda b: base64.encodebytes(b).decode(),  # MIME: 76 columns, \n
-        lambda b: base64.encodebytes(b).decode().replace("\n", "\r\n"),
-        lambda b: base64.b64encode(b).decode().rstrip("="),
-        lambda b: base64.urlsafe_b64encode(b).decode(),
-        lambda b: base64.urlsafe_b64encode(b).decode().rstrip("="),
-        lambda b: "data:image/png;base64," + base64.encodebytes(b).decode(),
-    ],
-    ids=["wrapped-lf", "wrapped-crlf", "unpadded", "urlsafe", "urlsafe-unpadded", "data-url"],
-)
+@pytest.mark.parametrize("form", list(BASE64_FORMS.values()), ids=list(BASE64_FORMS))
 def test_common_base64_forms_are_accepted(client, scene, form):
-    data = png(scene[0])
-    data += b"\x00" * ((1 - len(data)) % 3)  # after IEND: ignored; base64 pads with "=="
+    data = base64_ready(png(scene[0]))
     assert b"-" in base64.urlsafe_b64encode(data) and b"_" in base64.urlsafe_b64encode(data)
     plain = rank(client, data, scene[1])
     r = rank_b64(client, form(data), scene[1])
@@ -254,7 +192,7 @@ def test_common_base64_forms_are_accepted(client, scene, form):
     assert r.json()["fruits"] == plain.json()["fruits"]
 
 
-@pytest.mark.parametrize("text", ["not base64 !!", "abcde", "ab=cd", "Zm9v\u00e9"])
+@pytest.mark.parametrize("text", BASE64_GARBAGE)
 def test_base64_garbage_is_422(client, scene, text):
     assert refused(rank_b64(client, text, scene[1])) == (422, "image is not valid base64")
 

@@ -19,29 +19,20 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from export.synth import SynthParams, generate
 from service.api.answers import session_response
 from service.app import create_app
 from service.client import Client
 from service.domain import Report
 from service.imageio import PNG_MAGIC
 from service.sessions import decode_working_image
-from tests.live import make_settings
+from tests.live import make_settings, synth_clusters
 
 WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
 
 
 @pytest.fixture(scope="module")
 def clusters(tmp_path_factory):
-    root = tmp_path_factory.mktemp("hostile_sessions")
-    generate(root, clusters=3, seed=41, params=SynthParams(mature=(3, 5)), workers=1)
-    out = []
-    for cid in json.loads((root / "dataset.json").read_text())["clusters"]:
-        st = json.loads((root / cid / "annotations.json").read_text())["states"][0]
-        jpeg = (root / cid / st["image"]).read_bytes()
-        fruits = [{"id": f["id"], "box": f["box"]} for f in st["fruits"]]
-        out.append({"jpeg": jpeg, "fruits": fruits})
-    return out
+    return synth_clusters(tmp_path_factory.mktemp("hostile_sessions"), 3, 41, (3, 5))
 
 
 @pytest.fixture(scope="module")
