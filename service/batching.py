@@ -5,7 +5,7 @@ global [b, 3, G, G], local [b, N, 3, L, L], mask [b, N] (and boxes [b, N, 4]). C
 different N are padded to the largest N with black crops, zero boxes and mask 0. The model
 never lets a padded slot reach a real one (its attention and box geometry skip mask-0 slots,
 each crop is encoded alone, batch norm is frozen), so a cluster's scores in a batch are its
-scores alone, within float rounding (tests/test_batching.py: 1e-5 on fp32 onnxruntime).
+scores alone, within float rounding (tests/service/test_batching.py: 1e-5 on fp32 onnxruntime).
 
 Padded crops are still encoded, so a batch only takes clusters whose padding costs little
 (``BatchPolicy.max_padding``): a cluster of 1 fruit does not join one of 8.

@@ -33,7 +33,7 @@ from tests.live import (
     with_exif,
 )
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 WEIGHTS = ROOT / "weights"
 CORRUPT = "image is corrupt or truncated"
 TALL_RSS_CEILING_MB = 300  # one request with the 512 x 32768 black PNG (3.45 GB before)

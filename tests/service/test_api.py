@@ -20,7 +20,7 @@ from service.app import create_app
 from service.ranker import Ranker
 from tests.live import make_settings
 
-WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
+WEIGHTS = Path(__file__).resolve().parents[2] / "weights"
 
 
 @pytest.fixture(scope="module")
@@ -440,7 +440,7 @@ def test_missing_model_stops_start_with_one_line(tmp_path):
         capture_output=True,
         text=True,
         env=env,
-        cwd=Path(__file__).resolve().parent.parent,
+        cwd=Path(__file__).resolve().parents[2],
         timeout=60,
     )
     assert p.returncode == 2

@@ -4,8 +4,8 @@ connections), 6 (a 4096-pixel render, 23 MB of JSON), 7 (deep nesting, huge numb
 steps, clients gone mid-body), 8 (EXIF orientation), 10 (cut and padded files), 11 (base64
 forms), 12 (the probes and the Docker HEALTHCHECK with a key) and 14 (messages). Items 2, 3,
 4, 9 and 13 and the cases already handled (API key, CORS, racing and retried steps) are
-replayed by tests/test_hostile_live_sessions.py; item 15 (an XML bomb in a CVAT import) is
-no HTTP request and stays in tests/test_hostile_images.py, whose inputs (tests/live.py) the
+replayed by tests/service/test_hostile_live_sessions.py; item 15 (an XML bomb in a CVAT import) is
+no HTTP request and stays in tests/service/test_hostile_images.py, whose inputs (tests/live.py) the
 cases of items 8, 10 and 11 send.
 
 One server for the module (tests/live.py HostileServer), configured as a hardened deployment
@@ -14,7 +14,7 @@ in a process of its own for the whole module. Each case asserts its status and m
 every request's peak server memory is measured (VmHWM, reset before each) and held under
 RSS_CEILING_MB; the last test but three asserts that /healthz answered within HEALTHZ_MS
 throughout and that the server's RSS never passed RSS_CEILING_MB. The figures are printed
-with ``pytest -s tests/test_hostile_live.py``.
+with ``pytest -s tests/service/test_hostile_live.py``.
 """
 
 from __future__ import annotations
@@ -515,7 +515,7 @@ def test_probes_answer_head_and_the_docker_healthcheck_passes_with_a_key(server,
 
 
 # ------------------------------------------- items 8, 10, 11, 14: images and bodies, live
-# The inputs of tests/test_hostile_images.py (the same scene and builders, tests/live.py),
+# The inputs of tests/service/test_hostile_images.py (the same scene and builders, tests/live.py),
 # sent to the module's server over HTTP.
 
 CORRUPT = "image is corrupt or truncated"

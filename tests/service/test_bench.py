@@ -11,7 +11,7 @@ import pytest
 
 from service.bench import write_plot
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_bench_quick_reports_full_schema(tmp_path, repo_env, redis_url):

@@ -27,7 +27,7 @@ from service.imageio import PNG_MAGIC
 from service.sessions import decode_working_image
 from tests.live import make_settings, synth_clusters
 
-WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
+WEIGHTS = Path(__file__).resolve().parents[2] / "weights"
 
 
 @pytest.fixture(scope="module")

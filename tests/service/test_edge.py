@@ -16,7 +16,7 @@ from service.config import get_settings
 from service.middleware import RouteLabels
 from tests.live import make_settings
 
-WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
+WEIGHTS = Path(__file__).resolve().parents[2] / "weights"
 KEY = "k" * 32
 JSON = b"application/json"
 MULTIPART = b"multipart/form-data; boundary=x"

@@ -2,13 +2,13 @@
 (the API key on every route, CORS, one step reported by racing clients, retried steps),
 replayed over HTTP against `python -m service` on the shipped weights.
 
-The server is started as tests/test_hostile_live.py starts its own (tests/live.py
+The server is started as tests/service/test_hostile_live.py starts its own (tests/live.py
 HostileServer: HOSTILE_ENV, an API key, a /healthz poller in a process of its own from the
 start), with the session limits set where a test can reach them (SESSION_ENV). Each client
 is its own address (X-Forwarded-For, which uvicorn takes from a loopback peer), as robots on
 a network are. Every case asserts its status and exact message; the last test asserts that
 /healthz answered within HEALTHZ_MS throughout and that the server's RSS stayed under
-RSS_CEILING_MB. The inputs are tests/test_hostile_sessions.py's (the same synthetic
+RSS_CEILING_MB. The inputs are tests/service/test_hostile_sessions.py's (the same synthetic
 clusters); ``pytest -s`` prints the figures.
 """
 
@@ -85,7 +85,7 @@ def peer() -> str:
 
 @pytest.fixture(scope="module")
 def clusters(tmp_path_factory):
-    """tests/test_hostile_sessions.py's three synthetic clusters."""
+    """tests/service/test_hostile_sessions.py's three synthetic clusters."""
     return synth_clusters(tmp_path_factory.mktemp("hostile_clusters"), 3, 41, (3, 5))
 
 

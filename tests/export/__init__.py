@@ -1,0 +1,1 @@
+"""Tests of export/: the generator, datasets, training, export and evaluation."""

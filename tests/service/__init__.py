@@ -1,0 +1,1 @@
+"""Tests of service/: the runtime, its HTTP API and the live server."""
