@@ -150,12 +150,16 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
         backend = make()
         samples = time_backend(backend, inputs, plan.model_runs, plan.model_warmup)
         stats = {**summarize(samples), "_samples": samples}
-        # No int8 floor: the matrix-multiply rate is measured for fp32 and bf16 only.
+        # No int8 floor: the matrix-multiply rate is measured for fp32 and bf16 only. The
+        # floor is the precision the backend computes in: OpenVINO runs a bf16 request in f32
+        # on a CPU without native bf16, where torch's bf16 matmul rate is an emulation's.
         precision = name.rsplit("-", 1)[-1] if name.endswith(("bf16", "int8")) else "fp32"
-        if gmac and precision in rates:
-            stats["floor_ms"] = 2 * gmac / rates[precision] * 1e3  # 2 FLOP per MAC
+        emulated = precision == "bf16" and getattr(backend, "computes_in", "bf16") == "f32"
+        computes = "fp32" if emulated else precision
+        if gmac and computes in rates:
+            stats["floor_ms"] = 2 * gmac / rates[computes] * 1e3  # 2 FLOP per MAC
             stats["floor_ratio"] = stats["p50_ms"] / stats["floor_ms"]
-            stats["floor_precision"] = precision
+            stats["floor_precision"] = computes
         results[name] = stats
     floor = {"gmac": gmac, "matmul_gflops": rates}
     return results, floor
@@ -506,7 +510,9 @@ def format_report(rep: dict) -> str:
     ]
     for name, s in rep["model"].items():
         extra = (
-            f"  floor {s['floor_ms']:.2f} ms, x{s['floor_ratio']:.1f}" if "floor_ms" in s else ""
+            f"  floor {s['floor_ms']:.2f} ms ({s['floor_precision']}), x{s['floor_ratio']:.1f}"
+            if "floor_ms" in s
+            else ""
         )
         lines.append(
             f"{'model ' + name:<28}{s['p50_ms']:>8.2f}{s['p90_ms']:>8.2f}"

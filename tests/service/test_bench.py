@@ -29,6 +29,10 @@ def test_bench_quick_reports_full_schema(tmp_path, repo_env, redis_url):
     rep = json.loads(out.read_text())
     assert rep["model"]["onnxruntime"]["p50_ms"] > 0
     assert rep["model"]["onnxruntime"]["floor_ms"] > 0
+    if "openvino-bf16" in rep["model"]:  # its floor is at the precision it computes in
+        flags = Path("/proc/cpuinfo").read_text().split()
+        native = "avx512_bf16" in flags or "amx_bf16" in flags
+        assert rep["model"]["openvino-bf16"]["floor_precision"] == ("bf16" if native else "fp32")
     for kind in ("rank", "harvest", "harvest_image"):
         for level in ("c1", "c2", "c4", "c8", "open"):
             row = rep["http"][kind][level]
