@@ -129,6 +129,20 @@ def _fastest(product: Callable[[], object], repeats: int) -> float:
     return best
 
 
+def gate_status(card: ModelCard, backend: str) -> str:
+    """What the card says of a reduced-precision backend's gate, which ``auto`` obeys:
+    passed, failed (measured), not run (measured nowhere, e.g. bf16 without native bf16) or
+    none; ``fp32`` for the full-precision ones, which need none."""
+    if not backend.endswith(("bf16", "int8")):
+        return "fp32"
+    gate = card.gate(backend)
+    if gate is None:
+        return "none"
+    if gate.passed:
+        return "passed"
+    return "failed" if gate.top1_agreement is not None else "not run"
+
+
 def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     card = ModelCard.load(weights / "model.json")
     inputs = card.dummy_inputs()  # the paper's: 1 global, 5 local
@@ -149,7 +163,7 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     for name, make in backends.items():
         backend = make()
         samples = time_backend(backend, inputs, plan.model_runs, plan.model_warmup)
-        stats = {**summarize(samples), "_samples": samples}
+        stats = {**summarize(samples), "gate": gate_status(card, name), "_samples": samples}
         # No int8 floor: the matrix-multiply rate is measured for fp32 and bf16 only. The
         # floor is the precision the backend computes in: OpenVINO runs a bf16 request in f32
         # on a CPU without native bf16, where torch's bf16 matmul rate is an emulation's.
@@ -513,7 +527,7 @@ def format_report(rep: dict) -> str:
             f"  floor {s['floor_ms']:.2f} ms ({s['floor_precision']}), x{s['floor_ratio']:.1f}"
             if "floor_ms" in s
             else ""
-        )
+        ) + (f"  gate {s['gate']}" if s.get("gate", "fp32") != "fp32" else "")
         lines.append(
             f"{'model ' + name:<28}{s['p50_ms']:>8.2f}{s['p90_ms']:>8.2f}"
             f"{s['p99_ms']:>8.2f}{s['max_ms']:>8.2f}{'':>8}{'':>5}  "

@@ -29,6 +29,10 @@ def test_bench_quick_reports_full_schema(tmp_path, repo_env, redis_url):
     rep = json.loads(out.read_text())
     assert rep["model"]["onnxruntime"]["p50_ms"] > 0
     assert rep["model"]["onnxruntime"]["floor_ms"] > 0
+    card = json.loads((ROOT / "weights" / "model.json").read_text())["precision_gates"]
+    int8 = card["onnxruntime-int8"]
+    assert rep["model"]["onnxruntime-int8"]["gate"] == ("passed" if int8["passed"] else "failed")
+    assert rep["model"]["onnxruntime"]["gate"] == "fp32"
     if "openvino-bf16" in rep["model"]:  # its floor is at the precision it computes in
         flags = Path("/proc/cpuinfo").read_text().split()
         native = "avx512_bf16" in flags or "amx_bf16" in flags
