@@ -227,6 +227,30 @@ def plot_curves(history: list[dict], path: Path) -> None:
     plt.close(fig)
 
 
+def picking_rules(paths: list[Path]) -> dict[str, int]:
+    """{dataset: the picking rule that labelled it} for the generator's datasets among
+    ``paths`` (a manifest of export.synth or export.hardcases without a rule is rule 1's); an
+    imported dataset's order is its annotators', so it has none."""
+    rules = {}
+    for path in paths:
+        generator = read_manifest(path).get("generator") or {}
+        if generator.get("name") in ("export.synth", "export.hardcases"):
+            rules[str(path)] = int(generator.get("rule", 1))
+    return rules
+
+
+def check_one_rule(paths: list[Path]) -> None:
+    """Refuses synthetic datasets labelled by different picking rules: training would learn
+    two orders for one look, and validation would score against the wrong one."""
+    rules = picking_rules(paths)
+    if len(set(rules.values())) > 1:
+        listed = ", ".join(f"{path} (rule {rule})" for path, rule in rules.items())
+        raise SystemExit(
+            f"datasets labelled by different picking rules: {listed}; make them again with "
+            "export.synth (make data) so one rule labels them all"
+        )
+
+
 def split_datasets(
     paths: list[Path], weights: list[float] | None, val: Path | None, val_fraction: float, seed: int
 ):
@@ -361,6 +385,7 @@ def setup(config: TrainConfig) -> Run:
     pcfg = PreprocessConfig(
         global_size=config.global_size, local_size=config.local_size, box_margin=config.box_margin
     )
+    check_one_rule([*map(Path, config.data), *([Path(config.val)] if config.val else [])])
     train_states, probs, val_states, sources = split_datasets(
         config.data, config.data_weight, config.val, config.val_fraction, config.seed
     )

@@ -99,3 +99,23 @@ def test_a_validation_split_of_one_cluster_is_warned(tiny_dataset, caplog):
     with caplog.at_level("WARNING", logger="export.train"):
         split_datasets([tiny_dataset], None, tiny_dataset, 0.2, 0)
     assert "holds out" not in caplog.text
+
+
+def test_training_refuses_datasets_labelled_by_two_picking_rules(tiny_dataset, tmp_path):
+    import shutil
+
+    from export.synth import RULE_VERSION
+    from export.train import TrainConfig, train
+
+    old = tmp_path / "rule1"
+    shutil.copytree(tiny_dataset, old)
+    doc = json.loads((old / "dataset.json").read_text())
+    del doc["generator"]["rule"]  # as export.synth wrote it before rule 2
+    (old / "dataset.json").write_text(json.dumps(doc))
+    config = TrainConfig(
+        data=[tiny_dataset, old], val=tiny_dataset, out=tmp_path / "run", epochs=1, max_steps=1
+    )
+    with pytest.raises(SystemExit, match="labelled by different picking rules") as err:
+        train(config)
+    assert f"{old} (rule 1)" in str(err.value) and f"(rule {RULE_VERSION})" in str(err.value)
+    assert not (tmp_path / "run").exists()  # refused before anything was written
