@@ -246,8 +246,9 @@ def check_one_rule(paths: list[Path]) -> None:
     if len(set(rules.values())) > 1:
         listed = ", ".join(f"{path} (rule {rule})" for path, rule in rules.items())
         raise SystemExit(
-            f"datasets labelled by different picking rules: {listed}; make them again with "
-            "export.synth (make data) so one rule labels them all"
+            f"datasets labelled by different picking rules: {listed}; make the older ones "
+            "again with the generator that made them (export.synth: make data; "
+            "export.hardcases) so one rule labels them all"
         )
 
 

@@ -54,7 +54,12 @@ def _plain(value):
         return [_plain(v) for v in value]
     if hasattr(value, "tolist"):  # numpy arrays and scalars, torch tensors
         return _plain(value.tolist())
-    return value
+    if value is None or isinstance(value, str | int | float):
+        return value
+    raise TypeError(
+        f"cannot send a {type(value).__name__} in a fruit or box: give numbers, strings, "
+        "lists, dicts or arrays"
+    )
 
 
 def _body(

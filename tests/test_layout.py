@@ -14,7 +14,17 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 HTTP = {"fastapi", "starlette", "uvicorn", "httpx", "h11", "multipart", "python_multipart"}
-CORE = ("domain", "ranking", "harvest", "picking", "sessions", "store_redis", "errors", "card")
+CORE = (
+    "domain",
+    "ranking",
+    "harvest",
+    "picking",
+    "sessions",
+    "stores",
+    "store_redis",
+    "errors",
+    "card",
+)
 
 
 def module_files() -> dict[str, Path]:

@@ -2,11 +2,11 @@
 items 1 (tall and wide images, and fruit boxes), 5 (slow clients, huge headers, too many
 connections), 6 (a 4096-pixel render, 23 MB of JSON), 7 (deep nesting, huge numbers, odd
 steps, clients gone mid-body), 8 (EXIF orientation), 10 (cut and padded files), 11 (base64
-forms), 12 (the probes and the Docker HEALTHCHECK with a key) and 14 (messages). Items 2, 3,
-4, 9 and 13 and the cases already handled (API key, CORS, racing and retried steps) are
-replayed by tests/service/test_hostile_live_sessions.py; item 15 (an XML bomb in a CVAT import) is
-no HTTP request and stays in tests/service/test_hostile_images.py, whose inputs (tests/live.py) the
-cases of items 8, 10 and 11 send.
+forms), 12 (the probes and the Docker HEALTHCHECK on a server with an API key) and 14
+(messages). Items 2, 3, 4, 9 and 13 and the cases already handled (API key, CORS, racing and
+retried steps) are replayed by tests/service/test_hostile_live_sessions.py; item 15 (an XML
+bomb in a CVAT import) is no HTTP request and stays in tests/service/test_hostile_images.py,
+whose inputs (tests/live.py) the cases of items 8, 10 and 11 send.
 
 One server for the module (tests/live.py HostileServer), configured as a hardened deployment
 would be (an API key, a short request deadline so the test is quick), and a /healthz poller
