@@ -132,7 +132,8 @@ runs/shipped-2/glseqnet.onnx:
 	git show 5af9bb8:weights/model.json > $(dir $@)model.json
 
 # Phase 6, from phase 5 on data labelled by picking rule 2 (make data since 2026-12-17):
-# one epoch, (blocked, free) pairs weighted 2.
+# one epoch, (blocked, free) pairs weighted 2. Tried and not shipped (docs/training.md); its
+# checkpoint is weights/candidates/sim2real-6.pt.
 train6: $(VENV)/.all
 	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/gh-train3 \
 		data/classic-train data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
