@@ -453,3 +453,18 @@ def base64_ready(data: bytes) -> bytes:
     """A PNG that base64 pads with "==" and whose urlsafe form holds "-" and "_": zero
     bytes after IEND, which a decoder ignores."""
     return data + b"\x00" * ((1 - len(data)) % 3)
+
+
+class LoseFirstAnswer(httpx.BaseTransport):
+    """The request reaches the service, its answer never reaches the robot (once)."""
+
+    def __init__(self, inner: httpx.BaseTransport):
+        self.inner, self.lost = inner, 0
+
+    def handle_request(self, request):
+        response = self.inner.handle_request(request)
+        if not self.lost:
+            self.lost += 1
+            response.read()
+            raise httpx.ReadTimeout("answer lost", request=request)
+        return response

@@ -36,6 +36,7 @@ from tests.live import (
     HOSTILE_KEY,
     RSS_CEILING_MB,
     HostileServer,
+    LoseFirstAnswer,
     live_sessions,
     raw_answer,
     read_until_closed,
@@ -344,21 +345,6 @@ def test_idempotency_key_with_a_control_character_never_reaches_the_app(server, 
     status, head, _ = raw_answer(data)
     assert (status, head["connection"], closed) == (400, "close", True)
     assert live_sessions(server.db) == live
-
-
-class LoseFirstAnswer(httpx.BaseTransport):
-    """The request reaches the service, its answer never reaches the robot (once)."""
-
-    def __init__(self, inner: httpx.BaseTransport):
-        self.inner, self.lost = inner, 0
-
-    def handle_request(self, request):
-        response = self.inner.handle_request(request)
-        if not self.lost:
-            self.lost += 1
-            response.read()
-            raise httpx.ReadTimeout("answer lost", request=request)
-        return response
 
 
 def test_client_retrying_a_lost_opening_opens_one_session(server, peer, clusters):

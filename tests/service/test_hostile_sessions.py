@@ -14,7 +14,6 @@ import time
 from pathlib import Path
 
 import cv2
-import httpx
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
@@ -25,7 +24,7 @@ from service.client import Client
 from service.domain import Report
 from service.imageio import PNG_MAGIC
 from service.sessions import decode_working_image
-from tests.live import make_settings, synth_clusters
+from tests.live import LoseFirstAnswer, make_settings, synth_clusters
 
 WEIGHTS = Path(__file__).resolve().parents[2] / "weights"
 
@@ -343,21 +342,6 @@ def test_idempotency_key_lives_as_long_as_its_session(tmp_path, clusters):
         assert (replay.status_code, replay.json()["session_id"]) == (201, sid)
         time.sleep(0.6)
         assert open_json(one, c["jpeg"], c["fruits"], key).json()["session_id"] != sid
-
-
-class LoseFirstAnswer(httpx.BaseTransport):
-    """The request reaches the service, its answer never reaches the robot (once)."""
-
-    def __init__(self, inner: httpx.BaseTransport):
-        self.inner, self.lost = inner, 0
-
-    def handle_request(self, request):
-        response = self.inner.handle_request(request)
-        if not self.lost:
-            self.lost += 1
-            response.read()
-            raise httpx.ReadTimeout("answer lost", request=request)
-        return response
 
 
 def test_client_retrying_a_lost_opening_opens_one_session(client, clusters):
