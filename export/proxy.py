@@ -46,20 +46,26 @@ SETS = {  # name: (style, seed, clusters)
 HARD_SEED, HARD_PER_FAMILY = 7, 60
 
 
+def _stale(path: Path) -> bool:
+    """Whether the set at ``path`` must be made (again): missing, or labelled by an older
+    picking rule, whose files are removed."""
+    if current_rule(path):
+        return False
+    shutil.rmtree(path, ignore_errors=True)
+    return True
+
+
 def build_sets(root: Path, clusters: int | None = None, per_family: int | None = None) -> dict:
     """{set name: dataset folder}, generating what is missing under ``root``, or labelled by
     an older picking rule (``synth.RULE_VERSION``), which is replaced."""
     out = {}
     for name, (style, seed, n) in SETS.items():
         path = root / name
-        if not current_rule(path):
-            shutil.rmtree(path, ignore_errors=True)
+        if _stale(path):
             generate(path, clusters or n, seed, SynthParams(style=style))
         out[name] = path
     hard = root / "hard"
-    missing = [f for f in hardcases.FAMILIES if not current_rule(hard / f)]
-    for family in missing:
-        shutil.rmtree(hard / family, ignore_errors=True)
+    missing = [f for f in hardcases.FAMILIES if _stale(hard / f)]
     if missing:
         hardcases.generate(hard, per_family or HARD_PER_FAMILY, HARD_SEED, missing)
     for family in hardcases.FAMILIES:
@@ -138,8 +144,7 @@ def run(models: dict[str, Path], data: Path, holes=(None, 24)) -> dict:
     }
     # The same harvests as a training set would hold them (inpainted at full resolution).
     inpainted = data / "greenhouse-inpainted"
-    if not current_rule(inpainted):
-        shutil.rmtree(inpainted, ignore_errors=True)
+    _stale(inpainted)  # inpainted_copy makes what is missing
     inpainted = inpainted_copy(sets["greenhouse"], inpainted)
     out["sets"]["inpainted_full"] = score_set(rankers, inpainted)
     return out

@@ -1050,14 +1050,22 @@ def write_states(
     }
 
 
-def current_rule(root: Path) -> bool:
-    """Whether the dataset under ``root`` exists and is labelled by this ``RULE_VERSION``
-    (a dataset.json without a ``rule`` was made by rule 1)."""
-    doc_path = root / "dataset.json"
+def dataset_rule(root: Path) -> int | None:
+    """The picking rule that labelled the generator's dataset under ``root`` (a manifest of
+    export.synth or export.hardcases without a ``rule`` is rule 1's); None when there is no
+    dataset, or an imported one, whose order is its annotators'."""
+    doc_path = Path(root) / "dataset.json"
     if not doc_path.is_file():
-        return False
+        return None
     generator = json.loads(doc_path.read_text()).get("generator") or {}
-    return generator.get("rule", 1) == RULE_VERSION
+    if generator.get("name") not in ("export.synth", "export.hardcases"):
+        return None
+    return int(generator.get("rule", 1))
+
+
+def current_rule(root: Path) -> bool:
+    """Whether the dataset under ``root`` exists and is labelled by this ``RULE_VERSION``."""
+    return dataset_rule(root) == RULE_VERSION
 
 
 def _write_one(args) -> dict:

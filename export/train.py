@@ -33,6 +33,7 @@ from export.images import decode_bgr
 from export.losses import LOSSES, blocked_pair_weights, ranknet_loss
 from export.metrics import ranking_metrics
 from export.model import GLSeqNet, GLSeqNetConfig
+from export.synth import dataset_rule
 from service.preprocess import PreprocessConfig, crop_all, global_boxes, normalize
 
 log = logging.getLogger(__name__)
@@ -229,14 +230,9 @@ def plot_curves(history: list[dict], path: Path) -> None:
 
 def picking_rules(paths: list[Path]) -> dict[str, int]:
     """{dataset: the picking rule that labelled it} for the generator's datasets among
-    ``paths`` (a manifest of export.synth or export.hardcases without a rule is rule 1's); an
-    imported dataset's order is its annotators', so it has none."""
-    rules = {}
-    for path in paths:
-        generator = read_manifest(path).get("generator") or {}
-        if generator.get("name") in ("export.synth", "export.hardcases"):
-            rules[str(path)] = int(generator.get("rule", 1))
-    return rules
+    ``paths``; an imported dataset has none (``synth.dataset_rule``)."""
+    rules = {str(path): dataset_rule(path) for path in paths}
+    return {path: rule for path, rule in rules.items() if rule is not None}
 
 
 def check_one_rule(paths: list[Path]) -> None:
