@@ -25,6 +25,7 @@ from service.middleware import (
 from service.picking import Picker
 from service.ranker import Ranker
 from service.stores import open_store
+from service.warmup import freeze_heap, warm_routes
 
 log = logging.getLogger("service")
 
@@ -69,9 +70,17 @@ async def lifespan(app: FastAPI):
     metrics: Metrics = app.state.metrics
     ranker = picker.ranker
     metrics.describe_model(ranker.info, s.replica)
+    app.state.warmup = await warm_routes(app, s.api_key)  # before lane waits are observed
+    frozen = freeze_heap()
     ranker.scheduler.on_wait = metrics.lane_wait.observe
     app.state.ready = True
-    log.info("ready: %s %s on %s", ranker.card.name, ranker.card.version, ranker.backend.name)
+    log.info(
+        "ready: %s %s on %s (%d objects frozen)",
+        ranker.card.name,
+        ranker.card.version,
+        ranker.backend.name,
+        frozen,
+    )
     yield
     app.state.ready = False
     picker.store.close()

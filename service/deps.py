@@ -5,13 +5,14 @@ which cost every request a dozen thread hand-offs on the 2-core box."""
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, cast
 
 from fastapi import Depends, Request
 
 from service.config import Settings
-from service.metrics import Metrics
+from service.metrics import UNRECORDED, Metrics
 from service.picking import Picker
+from service.warmup import is_warmup
 
 
 async def get_picker(request: Request) -> Picker:
@@ -19,6 +20,8 @@ async def get_picker(request: Request) -> Picker:
 
 
 async def get_metrics(request: Request) -> Metrics:
+    if is_warmup(request.scope):  # service.warmup's requests leave the metrics alone
+        return cast(Metrics, UNRECORDED)
     return request.app.state.metrics
 
 

@@ -58,6 +58,20 @@ def multiprocess_dir() -> str | None:
     return os.environ.get(MULTIPROC_ENV) or None
 
 
+class Unrecorded:
+    """Stands in for Metrics on a warm-up request (service.warmup): it takes every metric
+    call and keeps nothing."""
+
+    def __getattr__(self, name: str) -> Unrecorded:
+        return self
+
+    def __call__(self, *args: object, **kwargs: object) -> Unrecorded:
+        return self
+
+
+UNRECORDED = Unrecorded()
+
+
 class Metrics:
     def __init__(self):
         self.multiprocess = multiprocess_dir() is not None

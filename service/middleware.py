@@ -22,6 +22,7 @@ from service.errors import ServiceError, SlowBody, TooLarge
 from service.logs import client_request_id, request_id
 from service.metrics import Metrics
 from service.server import request_start
+from service.warmup import is_warmup
 
 log = logging.getLogger("service")
 access = logging.getLogger("service.access")
@@ -84,41 +85,17 @@ class Observe:
         self.access_log_of = access_log_of or (lambda: False)
 
     async def __call__(self, scope, receive, send):
-        if scope["type"] != "http":
+        if scope["type"] != "http" or is_warmup(scope):  # service.warmup's: not counted
             return await self.app(scope, receive, send)
         t0 = time.perf_counter()
-        status, gone = None, False
+        status, gone, recorded = None, False, False
         rid = client_request_id(dict(scope.get("headers") or []).get(b"x-request-id"))
         token = request_id.set(rid)
         self.metrics.in_flight.inc()
 
-        async def watched_receive():
-            nonlocal gone
-            message = await receive()
-            if message["type"] == "http.disconnect" and status is None:
-                gone = True
-            return message
-
-        async def tagged_send(message):
-            nonlocal status
-            if message["type"] == "http.response.start":
-                status = message["status"]
-                tags = [(b"x-worker", self.worker), (b"x-request-id", rid.encode())]
-                message["headers"] = [*message.get("headers", []), *tags]
-            await send(message)
-
-        try:
-            await self.app(scope, watched_receive, tagged_send)
-        except Exception:
-            if status is not None:
-                raise  # the answer has begun: uvicorn closes the connection
-            if not gone:
-                log.exception("unexpected error on %s", scope["path"])
-                answer = JSONResponse(
-                    {"detail": "internal error"}, 500, headers={"Connection": "close"}
-                )
-                await answer(scope, receive, tagged_send)
-        finally:
+        def record() -> None:
+            nonlocal recorded
+            recorded = True
             label = self.label_of(scope["path"])
             code = "499" if gone else str(status or 500)
             seconds = time.perf_counter() - t0
@@ -137,6 +114,40 @@ class Observe:
                     seconds * 1e3,
                     extra={"method": scope["method"], "route": label, "status": int(code)},
                 )
+
+        async def watched_receive():
+            nonlocal gone
+            message = await receive()
+            if message["type"] == "http.disconnect" and status is None:
+                gone = True
+            return message
+
+        async def tagged_send(message):
+            nonlocal status
+            if message["type"] == "http.response.start":
+                status = message["status"]
+                tags = [(b"x-worker", self.worker), (b"x-request-id", rid.encode())]
+                message["headers"] = [*message.get("headers", []), *tags]
+            elif not message.get("more_body", False) and not recorded:
+                # Counted before its last byte goes: a client that has its answer and
+                # scrapes /metrics at once (any worker) finds it counted.
+                record()
+            await send(message)
+
+        try:
+            await self.app(scope, watched_receive, tagged_send)
+        except Exception:
+            if status is not None:
+                raise  # the answer has begun: uvicorn closes the connection
+            if not gone:
+                log.exception("unexpected error on %s", scope["path"])
+                answer = JSONResponse(
+                    {"detail": "internal error"}, 500, headers={"Connection": "close"}
+                )
+                await answer(scope, receive, tagged_send)
+        finally:
+            if not recorded:
+                record()
             request_id.reset(token)
 
 
@@ -212,7 +223,12 @@ class BodyGuard:
             left = deadline - time.monotonic()
             wait = min(limits.chunk_timeout_s, left)
             try:
-                message = await asyncio.wait_for(receive(), max(wait, 0))
+                if wait <= 0:
+                    raise TimeoutError
+                # A timeout scope, not asyncio.wait_for: on Python 3.11 wait_for makes a task
+                # per call, which 200 trickled bodies made a fifth of the event loop's work.
+                async with asyncio.timeout(wait):
+                    message = await receive()
             except TimeoutError:
                 late = f"request not received within {limits.request_timeout_s:g} s"
                 slow = f"request body not received within {limits.chunk_timeout_s:g} s"

@@ -696,24 +696,13 @@ def test_multipart_body_over_the_limit_is_413_declared_or_streamed(server):
     assert (status, head["connection"], json.loads(body)) == (413, "close", TOO_BIG)
 
 
-# While 200 tricklers, eleven huge headers and /rank requests share the 2 cores with the
-# server and its poller, one /healthz answer in a run took 81 to 162 ms on an AVX2-only AMD
-# EPYC (2026-12-17; within 22 ms on the Intel machine it was first measured on): issue 12's
-# 100 ms is not met there, so that one test has this looser bound, and every other moment
-# keeps HEALTHZ_MS.
-SLOW_CLIENTS_TEST = "test_trickled_bodies_and_huge_headers_leave_real_requests_served"
-SLOW_CLIENTS_HEALTHZ_MS = 250
-
-
 def test_healthz_answered_fast_and_memory_bounded_throughout(server):
     """Last in the module: what the poller saw while every case above ran."""
     figures = server.finish()
     print("\nhostile:", json.dumps(server.figures, indent=1, default=float))
     assert figures["failures"] == []
     assert figures["max_rss_mb"] < RSS_CEILING_MB
-    assert figures["max_ms"] < SLOW_CLIENTS_HEALTHZ_MS, figures
-    elsewhere = [(ms, test) for ms, test in figures["slow"] if test != SLOW_CLIENTS_TEST]
-    assert all(ms < HEALTHZ_MS for ms, _ in elsewhere), figures["slow"]
+    assert figures["max_ms"] < HEALTHZ_MS, figures["slow"]
 
 
 def test_short_api_key_stops_the_start_naming_its_variable(tmp_path):

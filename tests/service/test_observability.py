@@ -165,6 +165,23 @@ def test_fruits_per_request_counts_rank_session_opens_and_harvests(client):
     assert total(after, "glseq_requests_in_flight") == 1.0  # the scrape itself
 
 
+def test_the_start_warms_the_routes_up_and_counts_none_of_it():
+    """service.warmup: the requests made before the first client's (with the API key where one
+    is set) are answered as a client's would be, and leave no trace in /metrics."""
+    key = "warmup-test-key-0123456789"
+    with TestClient(create_app(make_settings(api_key=key))) as c:
+        assert c.app.state.warmup == [200, 200, 200, 422, 404]  # /healthz, /rank x3, a session
+        text = c.get("/metrics", headers={"X-API-Key": key}).text
+    for name in (
+        "glseq_requests_total",
+        "glseq_errors_total",
+        "glseq_stage_seconds_count",
+        "glseq_fruits_per_request_count",
+        "glseq_lane_wait_seconds_count",
+    ):
+        assert total(text, name) == 0, name
+
+
 # ------------------------------------------------------------------- a live server, 2 workers
 
 
