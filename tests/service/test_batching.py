@@ -35,12 +35,14 @@ class Gated:
         self.inner, self.name, self.input_names = inner, name, inner.input_names
         self.release, self.started = threading.Event(), threading.Event()
         self.sizes: list[int] = []
+        self.starts: list[float] = []  # time.perf_counter() as each run began (after the hold)
         self.poison = poison
 
     def run(self, x):
         if not self.started.is_set():
             self.started.set()
             assert self.release.wait(30)
+        self.starts.append(time.perf_counter())
         self.sizes.append(x["mask"].shape[0])
         if self.poison is not None and np.any(x["global"][:, 0, 0, 0] == self.poison):
             raise RuntimeError("runtime failed on this input")
@@ -51,6 +53,7 @@ class Gated:
         out = [Gated(self.inner, f"lane{i}", self.poison) for i in range(n)]
         for lane in out:
             lane.release, lane.started, lane.sizes = self.release, self.started, self.sizes
+            lane.starts = self.starts
         return out
 
 
@@ -167,6 +170,39 @@ def test_inputs_that_do_not_stack_fail_only_their_caller(fp32):
         futures[1].result()
     for k in (0, 2):
         np.testing.assert_allclose(futures[k].result(), fp32.run(xs[k]), rtol=0, atol=ATOL)
+
+
+def test_a_queued_request_waits_for_company_until_max_wait_after_its_arrival(fp32):
+    """Queued alone behind a run, a request that finds the runner free waits for others to
+    join until ``max_wait_s`` after it arrived (an upper bound too: then it goes alone)."""
+    gated = Gated(fp32)
+    ranker = Ranker(CARD, gated, max_batch=8, max_wait_s=0.5)
+    with ThreadPoolExecutor(2) as pool:
+        first = pool.submit(ranker.run, CARD.dummy_inputs(1, 2, seed=99))
+        assert gated.started.wait(30)
+        x = CARD.dummy_inputs(1, 3, seed=5)
+        arrived = time.perf_counter()
+        queued = pool.submit(ranker.run, x)
+        wait_until(lambda: ranker.scheduler.queued == 1)
+        gated.release.set()  # the runner frees at once; the batch has room for 7 more
+        np.testing.assert_allclose(queued.result(30), fp32.run(x), rtol=0, atol=ATOL)
+        first.result(30)
+    waited = gated.starts[1] - arrived
+    assert gated.sizes[:2] == [1, 1]
+    assert 0.5 <= waited < 0.5 + 2.0, waited
+
+
+def test_a_full_batch_goes_without_waiting_out_max_wait(fp32):
+    """With as many queued as ``max_batch``, the batch starts as soon as a runner frees,
+    long before a 30 s ``max_wait_s``."""
+    gated = Gated(fp32)
+    ranker = Ranker(CARD, gated, max_batch=3, max_wait_s=30.0, max_padding=math.inf)
+    xs = clusters([2, 4, 3])
+    t0 = time.perf_counter()
+    _, futures = queue_behind_a_blocked_run(ranker, gated, xs)
+    assert gated.sizes == [1, 3] and gated.starts[1] - t0 < 10.0
+    for x, f in zip(xs, futures, strict=True):
+        np.testing.assert_allclose(f.result(), fp32.run(x), rtol=0, atol=ATOL)
 
 
 def test_a_lone_request_never_queues(fp32):
