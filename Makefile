@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 train3 train4 average train6 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -148,15 +148,33 @@ average: $(VENV)/.all $(INIT4)
 	$(BIN)/python -m export.average --checkpoint $(INIT4) $(PHASE4) --weight 0.65 0.35 \
 		--val data/gh-val --out $(RUN)-5/average.pt
 
-proxy: $(VENV)/.all runs/shipped/glseqnet.pt runs/shipped-2/glseqnet.onnx $(INIT4)
+# Phase 7, the shipped weights: the mean of phase 5 and phase 6 (x 0.5 each).
+PHASE6 ?= weights/candidates/sim2real-6.pt
+average7: $(VENV)/.all
+	[ -f $(RUN)-5/average.pt ] || $(MAKE) average
+	$(BIN)/python -m export.average --checkpoint $(RUN)-5/average.pt $(PHASE6) --weight 0.5 0.5 \
+		--val data/gh-val --out $(RUN)-7/average.pt
+
+# Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
+runs/shipped-5/glseqnet.onnx:
+	mkdir -p $(dir $@)
+	git show 86f2bb7:weights/glseqnet.onnx > $@
+	git show 86f2bb7:weights/model.json > $(dir $@)model.json
+
+proxy: $(VENV)/.all runs/shipped/glseqnet.pt runs/shipped-2/glseqnet.onnx $(INIT4) \
+		runs/shipped-5/glseqnet.onnx
 	$(BIN)/python -m export.proxy --model new=weights/glseqnet.onnx \
+		--model phase5-2026-12-17=runs/shipped-5/glseqnet.onnx \
 		--model phase3-2026-12-14=$(dir $(INIT4))glseqnet.onnx \
 		--model phase2-2026-12-14=runs/shipped-2/glseqnet.onnx \
 		--model shipped-2026-12-12=runs/shipped/glseqnet.onnx \
 		--json docs/results/proxy.json --markdown docs/results/proxy.md
 
+# The export, then the OpenVINO int8 model (NNCF), gated and recorded in weights/model.json.
 export: $(VENV)/.all
-	$(BIN)/python -m export.export --checkpoint $(RUN)-5/average.pt --out weights/
+	$(BIN)/python -m export.export --checkpoint $(RUN)-7/average.pt --out weights/
+	$(BIN)/python -m export.quantize --model weights/glseqnet.onnx --runtime openvino --card \
+		--data data/gh-val --calibration-data data/gh-train --calibration 200
 
 evaluate: $(VENV)/.all
 	$(BIN)/python -m export.synth --style classic --out data/heldout --clusters 150 --seed 4242

@@ -58,8 +58,10 @@ def test_model_card_describes_preprocess_inputs_and_digests(exported_weights):
 def test_a_fresh_card_has_the_keys_of_the_shipped_one(exported_weights):
     """The service, the tests and the robots' tooling read model.json by key."""
     card, shipped = _card(exported_weights), _card(REPO_WEIGHTS)
-    assert list(card) == list(shipped)
-    optional = {"averaged_from"}  # training: only where export.average made the weights
+    # Written by the step after the export (make export): export.quantize --runtime openvino.
+    later = {"openvino_quantization", "openvino_int8"}
+    assert list(card) == [k for k in shipped if k not in later]
+    optional = {"averaged_from", *later}  # averaged_from: where export.average made them
     for section in ("preprocess", "training", "validation", "artifacts", "quantization", "parity"):
         want = [k for k in shipped[section] if k not in optional]
         assert list(card[section]) == want, section

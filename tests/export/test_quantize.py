@@ -85,19 +85,27 @@ def test_quantize_records_the_ir_its_calibration_and_its_gate_in_the_card(quanti
         0.0 <= (gate.top1_agreement or 0.0) <= 1.0
         and gate.rule == shipped.gate("onnxruntime-int8").rule
     )
-    # What was there before is kept: the onnxruntime int8 model, its calibration and gates.
+    # What was there before is kept: the onnxruntime int8 model, its calibration and the
+    # other gates (the shipped card's own openvino-int8 gate is the one rewritten).
     assert card.quantization == shipped.quantization
     for kind, old in shipped.precision_gates.items():
-        assert card.gate(kind) == old
+        if kind != OPENVINO_INT8:
+            assert card.gate(kind) == old
     # The card reads back as it was written.
     text = json.loads((quantized / "model.json").read_text())
     assert ModelCard.from_dict(text).to_dict() == text
 
 
 def test_a_card_without_openvino_int8_writes_none_of_its_keys():
-    card = ModelCard.load(REPO_WEIGHTS / "model.json")
+    shipped = ModelCard.load(REPO_WEIGHTS / "model.json")
+    card = dataclasses.replace(
+        shipped,
+        artifacts=dataclasses.replace(shipped.artifacts, openvino_int8=None),
+        openvino_quantization=None,
+    )
     d = card.to_dict()
     assert "openvino_quantization" not in d and "openvino_int8" not in d["artifacts"]
+    assert ModelCard.from_dict(d) == card
 
 
 def test_auto_considers_openvino_int8_only_when_its_gate_passed(quantized):
