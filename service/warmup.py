@@ -4,8 +4,9 @@ A route's first request pays for what its libraries set up lazily, on the event 
 imports its asyncio backend on the first ``run_in_threadpool`` (about 20 ms), FastAPI reads
 each endpoint's source lines once and builds its included routers' route tables, the
 multipart parser and the error handlers load on their first use. On `python -m service` the
-first ``POST /rank`` after the start held the loop long enough that a ``/healthz`` beside it
-took 80 to 160 ms (the AVX2-only AMD EPYC, 2 cores); the model itself was already warm
+first ``POST /rank`` after the start took 156 to 280 ms against 40 to 60 for the next, and
+held the loop long enough that a ``/healthz`` beside it took up to 80 ms (the AVX2-only AMD
+EPYC, 2 cores); the model itself was already warm
 (``Ranker.warm_up``). Made here, before uvicorn opens its socket, those costs are paid
 before any client comes.
 
