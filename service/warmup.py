@@ -130,7 +130,7 @@ def freeze_heap() -> int:
     session, FastAPI's routes and schemas, the modules) into the collector's permanent
     generation; how many. A full collection scanned them all, 72 to 81 ms with the GIL held
     on the AMD EPYC, and one came along under 200 trickled requests: a /healthz beside them
-    took 90 to 115 ms. What requests make is still collected."""
+    took 90 to 116 ms. What requests make is still collected."""
     gc.collect()
     gc.freeze()
     return gc.get_freeze_count()
