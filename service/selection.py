@@ -24,7 +24,10 @@ from service.timing import median_ms
 REDUCED_PRECISION = ("openvino-bf16", "onnxruntime-int8")
 # Made and gated by ``python -m export.quantize --runtime openvino`` only, not every export.
 OPENVINO_INT8 = "openvino-int8"
-AUTO_RUNS, AUTO_WARMUP = 30, 5  # a start-up cost of well under a second per candidate
+# Medians of 12 runs after 3: about 0.3 s a candidate at the start (35 runs took 0.86 s for
+# fp32 onnxruntime on the AMD EPYC, half a 4.3 s cold start's timing); the gated backends
+# there differ by a third (16.0 against 23.9 ms), far beyond the spread of 12 runs.
+AUTO_RUNS, AUTO_WARMUP = 12, 3
 
 
 def int8_path(onnx_path: str | Path) -> Path:
@@ -84,9 +87,12 @@ def auto_candidates(
 
 
 def auto_backend(card: ModelCard, onnx_path: Path, threads: int, spin: str = "run") -> Backend:
-    """The fastest of ``auto_candidates`` on the paper's input."""
-    x = card.dummy_inputs()
+    """The fastest of ``auto_candidates`` on the paper's input; fp32 onnxruntime untimed
+    when it is the only one (the serving install, or no gate passed)."""
     candidates = auto_candidates(card, onnx_path, threads, spin)
+    if len(candidates) == 1:
+        return candidates[0]
+    x = card.dummy_inputs()
     return min(candidates, key=lambda b: median_ms(b, x, AUTO_RUNS, AUTO_WARMUP))
 
 

@@ -14,10 +14,17 @@ import pytest
 
 from export.dataset import load_states
 from export.quantize import calibration_inputs, main, quantize_openvino
+from service import selection
 from service.backends import BackendError
 from service.card import ModelCard, PrecisionGate, file_sha256
 from service.config import REPO_WEIGHTS
-from service.selection import OPENVINO_INT8, auto_candidates, load_backend, openvino_int8_path
+from service.selection import (
+    OPENVINO_INT8,
+    auto_backend,
+    auto_candidates,
+    load_backend,
+    openvino_int8_path,
+)
 
 pytest.importorskip("openvino")
 pytest.importorskip("nncf")
@@ -122,6 +129,32 @@ def test_auto_considers_openvino_int8_only_when_its_gate_passed(quantized):
         card, precision_gates={k: v for k, v in gates.items() if k != OPENVINO_INT8}
     )
     assert OPENVINO_INT8 not in [b.name for b in auto_candidates(without, onnx, 1)]
+
+
+def test_auto_times_only_when_it_has_a_choice(quantized, monkeypatch):
+    """One candidate (no gate passed) is served untimed; two are timed and the faster kept."""
+    card = ModelCard.load(quantized / "model.json")
+    gates = {
+        k: dataclasses.replace(g, passed=k == OPENVINO_INT8)
+        for k, g in card.precision_gates.items()
+    }
+    card = dataclasses.replace(card, precision_gates=gates)  # candidates: fp32 and int8 IR
+    onnx = quantized / "glseqnet.onnx"
+    timed: list[str] = []
+
+    def fake_median(backend, inputs, runs, warmup):
+        timed.append(backend.name)
+        return 1.0 if backend.name == OPENVINO_INT8 else 2.0
+
+    monkeypatch.setattr(selection, "median_ms", fake_median)
+    assert auto_backend(card, onnx, 1).name == OPENVINO_INT8
+    assert sorted(timed) == sorted(["onnxruntime", OPENVINO_INT8])
+    timed.clear()
+    failed = dataclasses.replace(card.precision_gates[OPENVINO_INT8], passed=False)
+    alone = dataclasses.replace(
+        card, precision_gates={**card.precision_gates, OPENVINO_INT8: failed}
+    )
+    assert auto_backend(alone, onnx, 1).name == "onnxruntime" and timed == []
 
 
 def test_a_passed_gate_without_the_ir_file_is_skipped_by_auto(tmp_path):
