@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import logging
 import secrets
 from contextlib import asynccontextmanager
@@ -83,6 +84,7 @@ async def lifespan(app: FastAPI):
     )
     yield
     app.state.ready = False
+    gc.unfreeze()  # an app made in-process (tests, tools) can be collected once it stops
     picker.store.close()
     metrics.close()
 

@@ -1,7 +1,8 @@
 """Which backend serves: build one by name, or choose the fastest the model card allows.
 
 ``GLSEQ_BACKEND=auto`` times fp32 onnxruntime and every reduced-precision backend that is
-installed and passed its precision gate in the card, and keeps the fastest.
+installed and passed its precision gate in the card, and keeps the fastest (fp32
+onnxruntime alone is served untimed).
 
 Every ONNX kind is named by the fp32 ONNX file; its reduced-precision model lies beside it
 (``int8_path``, ``openvino_int8_path``)."""
@@ -24,9 +25,9 @@ from service.timing import median_ms
 REDUCED_PRECISION = ("openvino-bf16", "onnxruntime-int8")
 # Made and gated by ``python -m export.quantize --runtime openvino`` only, not every export.
 OPENVINO_INT8 = "openvino-int8"
-# Medians of 12 runs after 3: about 0.3 s a candidate at the start (35 runs took 0.86 s for
-# fp32 onnxruntime on the AMD EPYC, half a 4.3 s cold start's timing); the gated backends
-# there differ by a third (16.0 against 23.9 ms), far beyond the spread of 12 runs.
+# Medians of 12 runs after 3: 35 runs took 0.86 s (fp32 onnxruntime) and 0.61 s (OpenVINO
+# int8) of a 4.3 to 4.7 s start on the AMD EPYC; there the two differ by more than a third
+# (22.26 against 13.85 ms p50, docs/latency.md), far beyond the spread of 12 runs.
 AUTO_RUNS, AUTO_WARMUP = 12, 3
 
 

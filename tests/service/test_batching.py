@@ -173,10 +173,12 @@ def test_inputs_that_do_not_stack_fail_only_their_caller(fp32):
 
 
 def test_a_queued_request_waits_for_company_until_max_wait_after_its_arrival(fp32):
-    """Queued alone behind a run, a request that finds the runner free waits for others to
-    join until ``max_wait_s`` after it arrived (an upper bound too: then it goes alone)."""
+    """Queued alone behind a run, a request that then finds the runner free waits for others
+    to join until ``max_wait_s`` after it arrived, not after the runner freed, and then goes
+    alone. The run ahead holds the runner 1.5 s of the 2 s: the request starts about 0.5 s
+    after the release (2 s after it, if the wait counted from the release)."""
     gated = Gated(fp32)
-    ranker = Ranker(CARD, gated, max_batch=8, max_wait_s=0.5)
+    ranker = Ranker(CARD, gated, max_batch=8, max_wait_s=2.0)
     with ThreadPoolExecutor(2) as pool:
         first = pool.submit(ranker.run, CARD.dummy_inputs(1, 2, seed=99))
         assert gated.started.wait(30)
@@ -184,12 +186,14 @@ def test_a_queued_request_waits_for_company_until_max_wait_after_its_arrival(fp3
         arrived = time.perf_counter()
         queued = pool.submit(ranker.run, x)
         wait_until(lambda: ranker.scheduler.queued == 1)
-        gated.release.set()  # the runner frees at once; the batch has room for 7 more
+        time.sleep(max(0.0, arrived + 1.5 - time.perf_counter()))
+        released = time.perf_counter()
+        gated.release.set()  # the runner frees; the batch has room for 7 more
         np.testing.assert_allclose(queued.result(30), fp32.run(x), rtol=0, atol=ATOL)
         first.result(30)
-    waited = gated.starts[1] - arrived
     assert gated.sizes[:2] == [1, 1]
-    assert 0.5 <= waited < 0.5 + 2.0, waited
+    assert gated.starts[1] - arrived >= 2.0
+    assert gated.starts[1] - released < 1.25, gated.starts[1] - released
 
 
 def test_a_full_batch_goes_without_waiting_out_max_wait(fp32):
