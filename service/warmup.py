@@ -22,11 +22,10 @@ import gc
 import json
 import logging
 import time
-
-import cv2
-import numpy as np
+from typing import cast
 
 from service.loadgen import multipart
+from service.schemas import RANK_EXAMPLES
 
 log = logging.getLogger("service")
 
@@ -37,26 +36,17 @@ def is_warmup(scope) -> bool:
     return WARMUP in scope.get("extensions", {})
 
 
-def _cluster() -> tuple[bytes, list[dict]]:
-    """A small JPEG of three red fruit on green, and their boxes."""
-    image = np.full((120, 160, 3), (40, 140, 40), np.uint8)
-    fruits = []
-    for i, (x, y) in enumerate([(40, 60), (80, 60), (120, 60)]):
-        cv2.circle(image, (x, y), 18, (30, 30, 210), -1)
-        fruits.append({"id": f"w{i}", "box": [x - 19, y - 19, x + 19, y + 19]})
-    return cv2.imencode(".jpg", image)[1].tobytes(), fruits
-
-
 def _requests() -> list[tuple[str, str, str, bytes]]:
-    """(method, path, content type, body) of each warm-up request."""
-    image, fruits = _cluster()
-    as_json = json.dumps({"image": base64.b64encode(image).decode(), "fruits": fruits})
+    """(method, path, content type, body) of each warm-up request; the cluster is the
+    OpenAPI example's, a /rank body the service takes as it stands."""
+    example = cast(dict, RANK_EXAMPLES["xyxy"]["value"])
+    image, fruits = base64.b64decode(example["image"]), example["fruits"]
     form, form_type = multipart(
-        {"fruits": json.dumps(fruits)}, {"image": ("c.jpg", image, "image/jpeg")}
+        {"fruits": json.dumps(fruits)}, {"image": ("c.png", image, "image/png")}
     )
     return [
         ("GET", "/healthz", "", b""),
-        ("POST", "/rank", "application/json", as_json.encode()),
+        ("POST", "/rank", "application/json", json.dumps(example).encode()),
         ("POST", "/rank", form_type, form),
         ("POST", "/rank", "application/json", b'{"fruits": []}'),  # a 422
         ("GET", "/sessions/warmup-none", "", b""),  # a 404
