@@ -191,8 +191,11 @@ class OpenVinoBackend:
             raise BackendError(f"cannot compile {self.path} with OpenVINO: {exc}") from exc
 
     def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
-        out = self.request.infer(_feeds(self.input_names, inputs))
-        return np.asarray(out[self.output], dtype=np.float32)
+        # OpenVINO reads the caller's arrays and writes into its own output tensor, which
+        # the next run reuses: the scores are copied out (about 2 % of a run, docs/latency.md).
+        feeds = _feeds(self.input_names, inputs)
+        out = self.request.infer(feeds, share_inputs=True, share_outputs=True)
+        return np.array(out[self.output], dtype=np.float32)
 
     def lanes(self, n: int) -> list[Backend]:
         """n streams of one thread each, from one model compiled for throughput. (n models

@@ -340,12 +340,20 @@ def fingerprint(image: bytes, fruits: list, cluster_box) -> str:
 
 _RAW = struct.Struct(">4sII")  # tag, height, width
 PNG_LEVEL = 1  # a 174x138 working image: 27 KB in 1.1 ms (level 6: 23 KB in 3.6 ms)
+# One filter for every row (SUB: each byte less the one to its left) instead of libpng's
+# choice per row: a third less encoding time for about a tenth more bytes (docs/latency.md).
+PNG_PARAMS = [
+    cv2.IMWRITE_PNG_COMPRESSION,
+    PNG_LEVEL,
+    cv2.IMWRITE_PNG_FILTER,
+    cv2.IMWRITE_PNG_FILTER_SUB,
+]
 
 
 def encode_working_image(image: np.ndarray) -> bytes:
     """The working image as PNG: lossless, so each re-rank reads the very pixels of the last
     step on any worker, and a third of the raw size (README, Picking sessions)."""
-    ok, data = cv2.imencode(".png", image, [cv2.IMWRITE_PNG_COMPRESSION, PNG_LEVEL])
+    ok, data = cv2.imencode(".png", image, PNG_PARAMS)
     if not ok:
         raise ValueError("working image could not be encoded")
     return data.tobytes()
