@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 train3 train4 average train6 average7 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -154,6 +154,23 @@ average7: $(VENV)/.all
 	[ -f $(RUN)-5/average.pt ] || $(MAKE) average
 	$(BIN)/python -m export.average --checkpoint $(RUN)-5/average.pt $(PHASE6) --weight 0.5 0.5 \
 		--val data/gh-val --out $(RUN)-7/average.pt
+
+# Phase 7's weights, shipped from 2026-12-17, from git history.
+runs/shipped-7/glseqnet.pt:
+	mkdir -p $(dir $@)
+	git show 08cd384:weights/glseqnet.pt > $@
+	git show 08cd384:weights/glseqnet.onnx > $(dir $@)glseqnet.onnx
+	git show 08cd384:weights/model.json > $(dir $@)model.json
+
+# Phase 8, from phase 7 on make data's rule-2 datasets: two epochs at a lower learning rate,
+# (blocked, free) pairs weighted 2, bf16 autocast where the CPU has it natively. Tried on
+# 2026-12-18 and not shipped: no better than phase 7 on the proxy (docs/training.md).
+train8: $(VENV)/.all runs/shipped-7/glseqnet.pt
+	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/gh-train3 \
+		data/classic-train data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
+		--data-weight 3 3 3 1 1 2 2 --val data/gh-val --out $(RUN)-8 --epochs 2 --lr 2e-4 \
+		--blocked-weight 2 --color-jitter 0.3 --local-mask --geometry --attention 1 \
+		--init runs/shipped-7/glseqnet.pt $(if $(wildcard $(RUN)-8/last.pt),--resume)
 
 # Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
 runs/shipped-5/glseqnet.onnx:
