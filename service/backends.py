@@ -191,8 +191,9 @@ class OpenVinoBackend:
             raise BackendError(f"cannot compile {self.path} with OpenVINO: {exc}") from exc
 
     def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
-        # OpenVINO reads the caller's arrays and writes into its own output tensor, which
-        # the next run reuses: the scores are copied out (about 2 % of a run, docs/latency.md).
+        # OpenVINO reads the caller's arrays in place and writes into its own output tensor,
+        # which the next run reuses, so the scores are copied out (2 % off a run's p50 against
+        # copying the inputs in, docs/latency.md).
         feeds = _feeds(self.input_names, inputs)
         out = self.request.infer(feeds, share_inputs=True, share_outputs=True)
         return np.array(out[self.output], dtype=np.float32)

@@ -9,6 +9,7 @@ Every ONNX kind is named by the fp32 ONNX file; its reduced-precision model lies
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 
 from service.backends import (
@@ -20,6 +21,8 @@ from service.backends import (
 )
 from service.card import ModelCard
 from service.timing import median_ms
+
+log = logging.getLogger(__name__)
 
 # Used only after passing the export's precision gate against fp32 onnxruntime.
 REDUCED_PRECISION = ("openvino-bf16", "onnxruntime-int8")
@@ -74,16 +77,21 @@ def auto_candidates(
     card: ModelCard, onnx_path: Path, threads: int, spin: str = "run"
 ) -> list[Backend]:
     """fp32 onnxruntime, then each installed reduced-precision backend whose precision gate
-    in the model card passed."""
+    in the model card passed. OpenVINO bf16 is left out on a CPU that computes it in f32 (no
+    AVX512-BF16 or AMX): not what its gate measured, and timing it only delays the start."""
     candidates: list[Backend] = [OnnxRuntimeBackend(onnx_path, intra_threads=threads, spin=spin)]
     for kind in (*REDUCED_PRECISION, OPENVINO_INT8):
         gate = card.gate(kind)
         if gate is None or not gate.passed:
             continue
         try:
-            candidates.append(load_backend(kind, onnx_path, threads, spin))
+            backend = load_backend(kind, onnx_path, threads, spin)
         except BackendError:
             continue  # not installed here
+        if isinstance(backend, OpenVinoBackend) and backend.precision != backend.computes_in:
+            log.info("auto: %s left out, this CPU computes it in %s", kind, backend.computes_in)
+            continue
+        candidates.append(backend)
     return candidates
 
 

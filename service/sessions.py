@@ -341,7 +341,8 @@ def fingerprint(image: bytes, fruits: list, cluster_box) -> str:
 _RAW = struct.Struct(">4sII")  # tag, height, width
 PNG_LEVEL = 1  # a 174x138 working image: 27 KB in 1.1 ms (level 6: 23 KB in 3.6 ms)
 # One filter for every row (SUB: each byte less the one to its left) instead of libpng's
-# choice per row: a third less encoding time for about a tenth more bytes (docs/latency.md).
+# choice per row: gh-val's working images (median 189x180) encode in 1.11 ms, not 1.58, and
+# decode in 0.67, not 0.84, for 41.2 KB, not 38.4 (docs/latency.md).
 PNG_PARAMS = [
     cv2.IMWRITE_PNG_COMPRESSION,
     PNG_LEVEL,

@@ -165,3 +165,23 @@ def test_a_passed_gate_without_the_ir_file_is_skipped_by_auto(tmp_path):
     assert [b.name for b in auto_candidates(card, tmp_path / "glseqnet.onnx", 1)] == ["onnxruntime"]
     with pytest.raises(BackendError, match="no OpenVINO int8 model"):
         load_backend(OPENVINO_INT8, tmp_path / "glseqnet.onnx")
+
+
+@pytest.mark.parametrize("computes_in", ["bf16", "f32"])
+def test_auto_leaves_out_bf16_where_the_cpu_computes_it_in_f32(computes_in, monkeypatch):
+    """The shipped card's bf16 gate passed (on a CPU with AMX); on a CPU without native bf16
+    OpenVINO would run that request in f32, which is neither what the gate measured nor worth
+    timing at every start."""
+    from service.backends import OpenVinoBackend
+
+    card = ModelCard.load(REPO_WEIGHTS / "model.json")
+    gate = card.gate("openvino-bf16")
+    assert gate is not None and gate.passed
+
+    def fake(self):  # what this CPU would make of a bf16 request; f32 stays f32
+        return computes_in if self.precision == "bf16" else self.precision
+
+    monkeypatch.setattr(OpenVinoBackend, "computes_in", property(fake))
+    names = [b.name for b in auto_candidates(card, REPO_WEIGHTS / "glseqnet.onnx", 1)]
+    assert ("openvino-bf16" in names) is (computes_in == "bf16")
+    assert OPENVINO_INT8 in names  # the int8 IR asks for f32 around its int8 layers
