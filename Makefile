@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -148,14 +148,14 @@ average: $(VENV)/.all $(INIT4)
 	$(BIN)/python -m export.average --checkpoint $(INIT4) $(PHASE4) --weight 0.65 0.35 \
 		--val data/gh-val --out $(RUN)-5/average.pt
 
-# Phase 7, the shipped weights: the mean of phase 5 and phase 6 (x 0.5 each).
+# Phase 7, shipped from 2026-12-17 to 2026-12-18: the mean of phase 5 and phase 6 (x 0.5 each).
 PHASE6 ?= weights/candidates/sim2real-6.pt
 average7: $(VENV)/.all
 	[ -f $(RUN)-5/average.pt ] || $(MAKE) average
 	$(BIN)/python -m export.average --checkpoint $(RUN)-5/average.pt $(PHASE6) --weight 0.5 0.5 \
 		--val data/gh-val --out $(RUN)-7/average.pt
 
-# Phase 7's weights, shipped from 2026-12-17, from git history.
+# Phase 7's weights, shipped from 2026-12-17 to 2026-12-18, from git history.
 runs/shipped-7/glseqnet.pt:
 	mkdir -p $(dir $@)
 	git show 08cd384:weights/glseqnet.pt > $@
@@ -172,6 +172,15 @@ train8: $(VENV)/.all runs/shipped-7/glseqnet.pt
 		--blocked-weight 2 --color-jitter 0.3 --local-mask --geometry --attention 1 \
 		--init runs/shipped-7/glseqnet.pt $(if $(wildcard $(RUN)-8/last.pt),--resume)
 
+# Phase 9, the shipped weights: from phase 7 like phase 8, one epoch, every pair of the
+# RankNet loss weighted alike (phase 4 to 8 weighted the (blocked, free) pairs 2 or 3).
+train9: $(VENV)/.all runs/shipped-7/glseqnet.pt
+	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/gh-train3 \
+		data/classic-train data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
+		--data-weight 3 3 3 1 1 2 2 --val data/gh-val --out $(RUN)-9 --epochs 1 --lr 2e-4 \
+		--blocked-weight 1 --color-jitter 0.3 --local-mask --geometry --attention 1 \
+		--init runs/shipped-7/glseqnet.pt $(if $(wildcard $(RUN)-9/last.pt),--resume)
+
 # Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
 runs/shipped-5/glseqnet.onnx:
 	mkdir -p $(dir $@)
@@ -179,8 +188,9 @@ runs/shipped-5/glseqnet.onnx:
 	git show 86f2bb7:weights/model.json > $(dir $@)model.json
 
 proxy: $(VENV)/.all runs/shipped/glseqnet.pt runs/shipped-2/glseqnet.onnx $(INIT4) \
-		runs/shipped-5/glseqnet.onnx
+		runs/shipped-5/glseqnet.onnx runs/shipped-7/glseqnet.pt
 	$(BIN)/python -m export.proxy --model new=weights/glseqnet.onnx \
+		--model phase7-2026-12-17=runs/shipped-7/glseqnet.onnx \
 		--model phase5-2026-12-17=runs/shipped-5/glseqnet.onnx \
 		--model phase3-2026-12-14=$(dir $(INIT4))glseqnet.onnx \
 		--model phase2-2026-12-14=runs/shipped-2/glseqnet.onnx \
@@ -189,7 +199,7 @@ proxy: $(VENV)/.all runs/shipped/glseqnet.pt runs/shipped-2/glseqnet.onnx $(INIT
 
 # The export, then the OpenVINO int8 model (NNCF), gated and recorded in weights/model.json.
 export: $(VENV)/.all
-	$(BIN)/python -m export.export --checkpoint $(RUN)-7/average.pt --out weights/
+	$(BIN)/python -m export.export --checkpoint $(RUN)-9/best.pt --out weights/
 	$(BIN)/python -m export.quantize --model weights/glseqnet.onnx --runtime openvino --card \
 		--data data/gh-val --calibration-data data/gh-train --calibration 200
 

@@ -157,7 +157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="16" name="Constant_32102" type="Const" version="opset1">
+		<layer id="16" name="Constant_31126" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 3, 3, 3" offset="788" size="432" />
 			<output>
 				<port id="0" precision="I8">
@@ -168,7 +168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="17" name="Convert_32103" type="Convert" version="opset1">
+		<layer id="17" name="Convert_31127" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -187,7 +187,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="18" name="Constant_32104" type="Const" version="opset1">
+		<layer id="18" name="Constant_31128" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="1220" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -485,7 +485,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Constant_32106" type="Const" version="opset1">
+		<layer id="39" name="Constant_31130" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="1380" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -496,7 +496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Convert_32107" type="Convert" version="opset1">
+		<layer id="40" name="Convert_31131" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -515,7 +515,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="41" name="Constant_32108" type="Const" version="opset1">
+		<layer id="41" name="Constant_31132" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="3684" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -813,7 +813,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="Constant_32110" type="Const" version="opset1">
+		<layer id="62" name="Constant_31134" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="3820" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -824,7 +824,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="Convert_32111" type="Convert" version="opset1">
+		<layer id="63" name="Convert_31135" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -843,7 +843,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Constant_32112" type="Const" version="opset1">
+		<layer id="64" name="Constant_31136" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="6124" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1166,7 +1166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="86" name="Constant_32114" type="Const" version="opset1">
+		<layer id="86" name="Constant_31138" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="6260" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -1177,7 +1177,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="87" name="Convert_32115" type="Convert" version="opset1">
+		<layer id="87" name="Convert_31139" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1196,7 +1196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="88" name="Constant_32116" type="Const" version="opset1">
+		<layer id="88" name="Constant_31140" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="10868" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1494,7 +1494,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Constant_32118" type="Const" version="opset1">
+		<layer id="109" name="Constant_31142" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="11132" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -1505,7 +1505,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Convert_32119" type="Convert" version="opset1">
+		<layer id="110" name="Convert_31143" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1524,7 +1524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Constant_32120" type="Const" version="opset1">
+		<layer id="111" name="Constant_31144" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="20348" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1746,7 +1746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="125" name="Constant_32122" type="Const" version="opset1">
+		<layer id="125" name="Constant_31146" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="20604" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -1757,7 +1757,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="126" name="Convert_32123" type="Convert" version="opset1">
+		<layer id="126" name="Convert_31147" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1776,7 +1776,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="127" name="Constant_32124" type="Const" version="opset1">
+		<layer id="127" name="Constant_31148" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="21116" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2099,7 +2099,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_32126" type="Const" version="opset1">
+		<layer id="149" name="Constant_31150" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 32, 3, 3" offset="21380" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -2110,7 +2110,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Convert_32127" type="Convert" version="opset1">
+		<layer id="150" name="Convert_31151" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2129,7 +2129,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Constant_32128" type="Const" version="opset1">
+		<layer id="151" name="Constant_31152" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="39812" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2427,7 +2427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_32130" type="Const" version="opset1">
+		<layer id="172" name="Constant_31154" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="40332" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -2438,7 +2438,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="173" name="Convert_32131" type="Convert" version="opset1">
+		<layer id="173" name="Convert_31155" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2457,7 +2457,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="174" name="Constant_32132" type="Const" version="opset1">
+		<layer id="174" name="Constant_31156" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="77196" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2679,7 +2679,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="Constant_32134" type="Const" version="opset1">
+		<layer id="188" name="Constant_31158" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 32, 1, 1" offset="77708" size="2048" />
 			<output>
 				<port id="0" precision="I8">
@@ -2690,7 +2690,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="Convert_32135" type="Convert" version="opset1">
+		<layer id="189" name="Convert_31159" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2709,7 +2709,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="Constant_32136" type="Const" version="opset1">
+		<layer id="190" name="Constant_31160" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="79756" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3032,7 +3032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="212" name="Constant_32138" type="Const" version="opset1">
+		<layer id="212" name="Constant_31162" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="80276" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -3043,7 +3043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="213" name="Convert_32139" type="Convert" version="opset1">
+		<layer id="213" name="Convert_31163" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3062,7 +3062,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Constant_32140" type="Const" version="opset1">
+		<layer id="214" name="Constant_31164" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="117140" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3360,7 +3360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Constant_32142" type="Const" version="opset1">
+		<layer id="235" name="Constant_31166" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="117660" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -3371,7 +3371,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Convert_32143" type="Convert" version="opset1">
+		<layer id="236" name="Convert_31167" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3390,7 +3390,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="237" name="Constant_32144" type="Const" version="opset1">
+		<layer id="237" name="Constant_31168" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="154524" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3612,7 +3612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="251" name="Constant_32146" type="Const" version="opset1">
+		<layer id="251" name="Constant_31170" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 1, 1" offset="155036" size="4096" />
 			<output>
 				<port id="0" precision="I8">
@@ -3623,7 +3623,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="252" name="Convert_32147" type="Convert" version="opset1">
+		<layer id="252" name="Convert_31171" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3642,7 +3642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="253" name="Constant_32148" type="Const" version="opset1">
+		<layer id="253" name="Constant_31172" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="159132" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5386,7 +5386,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="384" name="Constant_32150" type="Const" version="opset1">
+		<layer id="384" name="Constant_31174" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 4, 3, 3" offset="159960" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -5397,7 +5397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="385" name="Convert_32151" type="Convert" version="opset1">
+		<layer id="385" name="Convert_31175" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5416,7 +5416,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="386" name="Constant_32152" type="Const" version="opset1">
+		<layer id="386" name="Constant_31176" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="160536" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5714,7 +5714,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="407" name="Constant_32154" type="Const" version="opset1">
+		<layer id="407" name="Constant_31178" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="160672" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -5725,7 +5725,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="408" name="Convert_32155" type="Convert" version="opset1">
+		<layer id="408" name="Convert_31179" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5744,7 +5744,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="409" name="Constant_32156" type="Const" version="opset1">
+		<layer id="409" name="Constant_31180" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="162976" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6042,7 +6042,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="430" name="Constant_32158" type="Const" version="opset1">
+		<layer id="430" name="Constant_31182" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="163112" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -6053,7 +6053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="431" name="Convert_32159" type="Convert" version="opset1">
+		<layer id="431" name="Convert_31183" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6072,7 +6072,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="432" name="Constant_32160" type="Const" version="opset1">
+		<layer id="432" name="Constant_31184" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="165416" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6395,7 +6395,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="454" name="Constant_32162" type="Const" version="opset1">
+		<layer id="454" name="Constant_31186" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="165552" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -6406,7 +6406,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="455" name="Convert_32163" type="Convert" version="opset1">
+		<layer id="455" name="Convert_31187" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6425,7 +6425,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="456" name="Constant_32164" type="Const" version="opset1">
+		<layer id="456" name="Constant_31188" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="170160" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6723,7 +6723,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="477" name="Constant_32166" type="Const" version="opset1">
+		<layer id="477" name="Constant_31190" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="170424" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -6734,7 +6734,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="478" name="Convert_32167" type="Convert" version="opset1">
+		<layer id="478" name="Convert_31191" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6753,7 +6753,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="479" name="Constant_32168" type="Const" version="opset1">
+		<layer id="479" name="Constant_31192" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="179640" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6975,7 +6975,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="493" name="Constant_32170" type="Const" version="opset1">
+		<layer id="493" name="Constant_31194" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="179896" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -6986,7 +6986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="494" name="Convert_32171" type="Convert" version="opset1">
+		<layer id="494" name="Convert_31195" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7005,7 +7005,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="495" name="Constant_32172" type="Const" version="opset1">
+		<layer id="495" name="Constant_31196" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="180408" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7328,7 +7328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="517" name="Constant_32174" type="Const" version="opset1">
+		<layer id="517" name="Constant_31198" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 32, 3, 3" offset="180672" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -7339,7 +7339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="518" name="Convert_32175" type="Convert" version="opset1">
+		<layer id="518" name="Convert_31199" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7358,7 +7358,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="519" name="Constant_32176" type="Const" version="opset1">
+		<layer id="519" name="Constant_31200" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="199104" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7656,7 +7656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="540" name="Constant_32178" type="Const" version="opset1">
+		<layer id="540" name="Constant_31202" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="199624" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -7667,7 +7667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="541" name="Convert_32179" type="Convert" version="opset1">
+		<layer id="541" name="Convert_31203" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7686,7 +7686,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="542" name="Constant_32180" type="Const" version="opset1">
+		<layer id="542" name="Constant_31204" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="236488" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7908,7 +7908,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="556" name="Constant_32182" type="Const" version="opset1">
+		<layer id="556" name="Constant_31206" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 32, 1, 1" offset="237000" size="2048" />
 			<output>
 				<port id="0" precision="I8">
@@ -7919,7 +7919,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="557" name="Convert_32183" type="Convert" version="opset1">
+		<layer id="557" name="Convert_31207" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7938,7 +7938,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="558" name="Constant_32184" type="Const" version="opset1">
+		<layer id="558" name="Constant_31208" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="239048" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8261,7 +8261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="580" name="Constant_32186" type="Const" version="opset1">
+		<layer id="580" name="Constant_31210" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="239568" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -8272,7 +8272,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="581" name="Convert_32187" type="Convert" version="opset1">
+		<layer id="581" name="Convert_31211" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8291,7 +8291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="582" name="Constant_32188" type="Const" version="opset1">
+		<layer id="582" name="Constant_31212" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="276432" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8589,7 +8589,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="603" name="Constant_32190" type="Const" version="opset1">
+		<layer id="603" name="Constant_31214" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="276952" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -8600,7 +8600,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="604" name="Convert_32191" type="Convert" version="opset1">
+		<layer id="604" name="Convert_31215" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8619,7 +8619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="605" name="Constant_32192" type="Const" version="opset1">
+		<layer id="605" name="Constant_31216" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="313816" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8841,7 +8841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="619" name="Constant_32194" type="Const" version="opset1">
+		<layer id="619" name="Constant_31218" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 1, 1" offset="314328" size="4096" />
 			<output>
 				<port id="0" precision="I8">
@@ -8852,7 +8852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="620" name="Convert_32195" type="Convert" version="opset1">
+		<layer id="620" name="Convert_31219" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8871,7 +8871,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="621" name="Constant_32196" type="Const" version="opset1">
+		<layer id="621" name="Constant_31220" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="318424" size="256" />
 			<output>
 				<port id="0" precision="FP32">
