@@ -61,6 +61,22 @@ def metrics_dir(workers: int) -> str | None:
     return path
 
 
+def pin_auto_backend(settings, workers: int) -> str | None:
+    """With several workers and ``GLSEQ_BACKEND=auto``, the backend is chosen once, here, and
+    named to every worker (``GLSEQ_BACKEND``), so that all of them serve the same one: timing
+    their candidates side by side at start-up, two workers chose OpenVINO bf16 and OpenVINO
+    int8 (2.4 and 3.1 ms). Returns the name, or None where each worker decides alone."""
+    if workers == 1 or settings.backend != "auto":
+        return None
+    from service.card import ModelCard
+    from service.selection import open_backend
+
+    card = ModelCard.load(settings.card_path)
+    backend = open_backend(card, settings.model_path, "auto", settings.intra_threads, settings.spin)
+    os.environ["GLSEQ_BACKEND"] = backend.name
+    return backend.name
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--host", default="127.0.0.1")
@@ -89,6 +105,15 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     logs = log_config(args.log_level, settings.log_format)
     logging.config.dictConfig(logs)
+    from service.backends import BackendError
+
+    try:
+        pinned = pin_auto_backend(settings, args.workers)
+    except BackendError as exc:
+        print(f"glseqnet: configuration error: GLSEQ_MODEL_PATH: {exc}", file=sys.stderr)
+        return 2
+    if pinned is not None:
+        logging.getLogger("service").info("auto chose %s for all %d workers", pinned, args.workers)
 
     import uvicorn
 

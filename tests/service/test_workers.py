@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 
 from export.synth import SynthParams, generate
 from tests.live import clients_per_worker, free_port, start_server, stop_server
@@ -41,3 +42,19 @@ def test_session_continues_through_another_worker(tmp_path):
             c.close()
     finally:
         stop_server(server)  # SIGTERM: the supervisor stops its workers
+
+
+def test_auto_is_chosen_once_for_every_worker(monkeypatch):
+    """Each worker timing its own candidates could serve another backend than its sibling:
+    ``python -m service --workers N`` chooses once and names the choice to every worker."""
+    from service.__main__ import pin_auto_backend
+    from service.config import Settings
+
+    monkeypatch.setenv("GLSEQ_BACKEND", "auto")  # restored after the test
+    assert pin_auto_backend(Settings(), 1) is None  # one worker decides alone
+    assert os.environ["GLSEQ_BACKEND"] == "auto"
+    assert pin_auto_backend(Settings(backend="onnxruntime"), 2) is None  # named: kept
+    chosen = pin_auto_backend(Settings(), 2)
+    assert chosen is not None and chosen != "auto"
+    assert os.environ["GLSEQ_BACKEND"] == chosen
+    assert Settings().backend == chosen  # what each spawned worker's settings read
