@@ -41,6 +41,7 @@ from service.backends import (
 from service.card import ModelCard, Parity, PrecisionGate, dummy_inputs, file_sha256
 from service.preprocess import PreprocessConfig, model_inputs
 from service.selection import OPENVINO_INT8, REDUCED_PRECISION, load_backend
+from service.selection import not_reduced as _not_reduced
 
 log = logging.getLogger(__name__)
 
@@ -140,19 +141,6 @@ def state_inputs(states, pcfg: PreprocessConfig, with_boxes: bool = False) -> li
     return [
         model_inputs(read_bgr(st.image), st.boxes, pcfg, with_boxes=with_boxes) for st in states
     ]
-
-
-def _not_reduced(kind: str, backend) -> str | None:
-    """Why ``backend`` would not run ``kind``'s reduced precision on this CPU, or None: a
-    gate measured on full-precision arithmetic says nothing about the reduced one."""
-    want = {"openvino-bf16": "bf16"}.get(kind)
-    got = getattr(backend, "computes_in", None)
-    if want is None or got is None or got == want:
-        return None
-    return (
-        f"this CPU runs {kind} in {got} (no AVX512-BF16 or AMX): gate it on a CPU with native "
-        f"{want}"
-    )
 
 
 def precision_gates(

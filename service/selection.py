@@ -73,6 +73,20 @@ def load_backend(kind: str, model_path: str | Path, threads: int = 0, spin: str 
     raise ValueError(f"unknown backend {kind!r}")
 
 
+def not_reduced(kind: str, backend) -> str | None:
+    """Why ``backend`` would not run ``kind``'s reduced precision on this CPU, or None: a
+    gate measured on full-precision arithmetic says nothing about the reduced one, and
+    ``auto`` has no reason to time it."""
+    want = {"openvino-bf16": "bf16"}.get(kind)
+    got = getattr(backend, "computes_in", None)
+    if want is None or got is None or got == want:
+        return None
+    return (
+        f"this CPU runs {kind} in {got} (no AVX512-BF16 or AMX): gate it on a CPU with native "
+        f"{want}"
+    )
+
+
 def auto_candidates(
     card: ModelCard, onnx_path: Path, threads: int, spin: str = "run"
 ) -> list[Backend]:
@@ -88,8 +102,9 @@ def auto_candidates(
             backend = load_backend(kind, onnx_path, threads, spin)
         except BackendError:
             continue  # not installed here
-        if isinstance(backend, OpenVinoBackend) and backend.precision != backend.computes_in:
-            log.info("auto: %s left out, this CPU computes it in %s", kind, backend.computes_in)
+        why = not_reduced(kind, backend)
+        if why is not None:
+            log.info("auto: %s left out: %s", kind, why)
             continue
         candidates.append(backend)
     return candidates
