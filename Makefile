@@ -97,7 +97,7 @@ variants: $(VENV)/.all runs/shipped/glseqnet.pt
 train2: $(VENV)/.all
 	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/classic-train \
 		data/gh-inpainted --data-weight 3 3 1 1 --val data/gh-val --out $(RUN)-2 --epochs 4 \
-		--lr 1e-3 --color-jitter 0.3 --local-mask --geometry --attention 1 \
+		--lr 1e-3 $(ARCH) \
 		--init $(RUN)/best.pt $(if $(wildcard $(RUN)-2/last.pt),--resume)
 
 # Phase 3, from phase 2's best: five times the inpainted harvests, a lower learning rate;
@@ -107,6 +107,12 @@ train3: $(VENV)/.all
 		data/gh-inpainted data/gh-train2-inpainted --data-weight 3 3 1 1 2 --val data/gh-val \
 		--out $(RUN)-3 --epochs 3 --lr 5e-4 --color-jitter 0.3 --local-mask --geometry \
 		--attention 1 --init $(RUN)-2/best.pt $(if $(wildcard $(RUN)-3/last.pt),--resume)
+
+# make data's rule-2 datasets and their mix (phases 4, 6, 8 and 9), and the architecture.
+RULE2_MIX := --data data/gh-train data/gh-train2 data/gh-train3 data/classic-train \
+	data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
+	--data-weight 3 3 3 1 1 2 2 --val data/gh-val
+ARCH := --color-jitter 0.3 --local-mask --geometry --attention 1
 
 # Phase 4, from phase 3's best (the weights shipped on 2026-12-14, weights/glseqnet.pt at
 # commit d216986): a third greenhouse seed and its harvests, and RankNet's (blocked, free)
@@ -119,10 +125,8 @@ runs/shipped-3/glseqnet.pt:
 	git show d216986:weights/model.json > $(dir $@)model.json
 
 train4: $(VENV)/.all $(INIT4)
-	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/gh-train3 \
-		data/classic-train data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
-		--data-weight 3 3 3 1 1 2 2 --val data/gh-val --out $(RUN)-4 --epochs 2 --lr 5e-4 \
-		--blocked-weight 3 --color-jitter 0.3 --local-mask --geometry --attention 1 \
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-4 --epochs 2 --lr 5e-4 \
+		--blocked-weight 3 $(ARCH) \
 		--init $(INIT4) $(if $(wildcard $(RUN)-4/last.pt),--resume)
 
 # The phase-2 weights shipped before phase 3, from git history.
@@ -135,10 +139,8 @@ runs/shipped-2/glseqnet.onnx:
 # one epoch, (blocked, free) pairs weighted 2. Tried and not shipped (docs/training.md); its
 # checkpoint is weights/candidates/sim2real-6.pt.
 train6: $(VENV)/.all
-	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/gh-train3 \
-		data/classic-train data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
-		--data-weight 3 3 3 1 1 2 2 --val data/gh-val --out $(RUN)-6 --epochs 1 --lr 3e-4 \
-		--blocked-weight 2 --color-jitter 0.3 --local-mask --geometry --attention 1 \
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-6 --epochs 1 --lr 3e-4 \
+		--blocked-weight 2 $(ARCH) \
 		--init $(RUN)-5/average.pt $(if $(wildcard $(RUN)-6/last.pt),--resume)
 
 # Phase 5: the mean of phase 3's weights (x 0.65) and phase 4's best
@@ -166,19 +168,15 @@ runs/shipped-7/glseqnet.pt:
 # (blocked, free) pairs weighted 2, bf16 autocast where the CPU has it natively. Tried on
 # 2026-12-18 and not shipped: no better than phase 7 on the proxy (docs/training.md).
 train8: $(VENV)/.all runs/shipped-7/glseqnet.pt
-	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/gh-train3 \
-		data/classic-train data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
-		--data-weight 3 3 3 1 1 2 2 --val data/gh-val --out $(RUN)-8 --epochs 2 --lr 2e-4 \
-		--blocked-weight 2 --color-jitter 0.3 --local-mask --geometry --attention 1 \
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-8 --epochs 2 --lr 2e-4 \
+		--blocked-weight 2 $(ARCH) \
 		--init runs/shipped-7/glseqnet.pt $(if $(wildcard $(RUN)-8/last.pt),--resume)
 
 # Phase 9, the shipped weights: from phase 7 like phase 8, one epoch, every pair of the
 # RankNet loss weighted alike (phase 4 to 8 weighted the (blocked, free) pairs 2 or 3).
 train9: $(VENV)/.all runs/shipped-7/glseqnet.pt
-	$(BIN)/python -m export.train --data data/gh-train data/gh-train2 data/gh-train3 \
-		data/classic-train data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
-		--data-weight 3 3 3 1 1 2 2 --val data/gh-val --out $(RUN)-9 --epochs 1 --lr 2e-4 \
-		--blocked-weight 1 --color-jitter 0.3 --local-mask --geometry --attention 1 \
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-9 --epochs 1 --lr 2e-4 \
+		--blocked-weight 1 $(ARCH) \
 		--init runs/shipped-7/glseqnet.pt $(if $(wildcard $(RUN)-9/last.pt),--resume)
 
 # Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
