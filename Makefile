@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -178,6 +178,20 @@ train9: $(VENV)/.all runs/shipped-7/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-9 --epochs 1 --lr 2e-4 \
 		--blocked-weight 1 $(ARCH) \
 		--init runs/shipped-7/glseqnet.pt $(if $(wildcard $(RUN)-9/last.pt),--resume)
+
+# Phase 9's weights, shipped from 2026-12-18, from git history.
+runs/shipped-9/glseqnet.pt:
+	mkdir -p $(dir $@)
+	git show 54baab7:weights/glseqnet.pt > $@
+	git show 54baab7:weights/glseqnet.onnx > $(dir $@)glseqnet.onnx
+	git show 54baab7:weights/model.json > $(dir $@)model.json
+
+# Phase 10, from phase 9: one epoch more, each pair of two blocked fruit weighted 2 (those
+# orders are 52 of the 59 pairs phase 9 gets wrong on the greenhouse proxy seed).
+train10: $(VENV)/.all runs/shipped-9/glseqnet.pt
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-10 --epochs 1 --lr 2e-4 \
+		--both-blocked-weight 2 $(ARCH) \
+		--init runs/shipped-9/glseqnet.pt $(if $(wildcard $(RUN)-10/last.pt),--resume)
 
 # Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
 runs/shipped-5/glseqnet.onnx:

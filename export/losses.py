@@ -24,13 +24,17 @@ def gains_from_ranks(ranks: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     return torch.where(valid, (n_real - ranks).to(torch.float32), torch.zeros_like(ranks).float())
 
 
-def blocked_pair_weights(blocked: torch.Tensor, weight: float) -> torch.Tensor:
-    """[B, N, N] pair weights: ``weight`` for a (blocked, free) pair, 1 for any other.
+def blocked_pair_weights(
+    blocked: torch.Tensor, weight: float, both_blocked: float = 1.0
+) -> torch.Tensor:
+    """[B, N, N] pair weights: ``weight`` for a (blocked, free) pair, ``both_blocked`` for a
+    pair of two blocked fruit, 1 for any other.
 
     ``blocked`` [B, N]: 1 blocked, 0 free, -1 not known (such a fruit's pairs weigh 1)."""
     b, f = blocked == 1, blocked == 0
     mixed = (b.unsqueeze(2) & f.unsqueeze(1)) | (f.unsqueeze(2) & b.unsqueeze(1))
-    return 1.0 + (weight - 1.0) * mixed.float()
+    two = b.unsqueeze(2) & b.unsqueeze(1)
+    return 1.0 + (weight - 1.0) * mixed.float() + (both_blocked - 1.0) * two.float()
 
 
 def ranknet_loss(

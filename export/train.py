@@ -54,6 +54,8 @@ class TrainConfig:
     # RankNet weight of a (blocked, free) pair, the pick a gripper cannot make, against 1 for
     # the others; it needs datasets with exact blocked flags (the generator writes them).
     blocked_weight: float = 1.0
+    # RankNet weight of a pair of two blocked fruit: their order is most of what PMR misses.
+    both_blocked_weight: float = 1.0
     global_size: int = 112  # side of the global view, px
     local_size: int = 56  # side of each fruit's crop, px
     streams: str = "both"  # "both", "global" or "local" (the paper's ablation)
@@ -161,6 +163,11 @@ def collate(samples, pcfg: PreprocessConfig):
         ranks[k, :m] = torch.from_numpy(r)
         boxes[k, :m] = torch.from_numpy(gbox)
     return g, loc, mask, ranks, boxes
+
+
+def pair_weighted(config: TrainConfig) -> bool:
+    """Whether RankNet's pairs are weighted by the fruits' blocked flags."""
+    return config.blocked_weight != 1.0 or config.both_blocked_weight != 1.0
 
 
 def blocked_tensor(states: list[State], n: int) -> torch.Tensor:
@@ -357,6 +364,7 @@ def run_meta(config: TrainConfig, sources: list[dict], val_states: list[State], 
     return {
         "loss": config.loss,
         "blocked_weight": config.blocked_weight,
+        "both_blocked_weight": config.both_blocked_weight,
         "train_data": sources[0] if len(sources) == 1 else sources,
         "val_data": {
             "path": str(val_path),
@@ -386,9 +394,12 @@ def setup(config: TrainConfig) -> Run:
     train_states, probs, val_states, sources = split_datasets(
         config.data, config.data_weight, config.val, config.val_fraction, config.seed
     )
-    if config.blocked_weight != 1.0:
+    if pair_weighted(config):
         if config.loss != "ranknet":
-            raise SystemExit("--blocked-weight weighs RankNet's pairs: it needs --loss ranknet")
+            raise SystemExit(
+                "--blocked-weight and --both-blocked-weight weigh RankNet's pairs: "
+                "they need --loss ranknet"
+            )
         flagged = sum(s.blocked is not None for s in train_states)
         if not flagged:
             raise SystemExit("--blocked-weight: no training state has blocked flags")
@@ -442,9 +453,9 @@ def train_epoch(run: Run, epoch: int, progress: Progress) -> float:
         g, loc, mask, ranks, boxes = collate(samples, run.pcfg)
         with bf16_autocast(run.bf16):
             scores = model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
-        if config.blocked_weight != 1.0:
+        if pair_weighted(config):
             flags = blocked_tensor([run.train_set.states[int(i)] for i in idx], mask.shape[1])
-            weight = blocked_pair_weights(flags, config.blocked_weight)
+            weight = blocked_pair_weights(flags, config.blocked_weight, config.both_blocked_weight)
             loss = ranknet_loss(scores.float(), ranks, mask, weight)
         else:
             loss = run.loss_fn(scores.float(), ranks, mask)
@@ -589,6 +600,11 @@ def parse_args(argv: list[str] | None = None) -> TrainConfig:
         "--blocked-weight",
         type=float,
         help="RankNet weight of each (blocked, free) fruit pair against 1 for other pairs",
+    )
+    ap.add_argument(
+        "--both-blocked-weight",
+        type=float,
+        help="RankNet weight of each pair of two blocked fruit against 1 for other pairs",
     )
     ap.add_argument("--global-size", type=int)
     ap.add_argument("--local-size", type=int)

@@ -60,6 +60,14 @@ def test_pair_weight_scales_only_blocked_free_pairs():
     assert w[1, 3] == w[3, 0] == 1.0  # unknown fruit
 
 
+def test_both_blocked_weight_scales_only_pairs_of_two_blocked_fruit():
+    blocked = torch.tensor([[1, 1, 0, -1]])
+    w = blocked_pair_weights(blocked, 3.0, both_blocked=2.0)[0]
+    assert w[0, 1] == w[1, 0] == 2.0  # blocked, blocked
+    assert w[0, 2] == w[2, 1] == 3.0  # blocked, free
+    assert w[0, 3] == w[3, 1] == w[2, 3] == 1.0  # an unknown fruit
+
+
 def test_weighted_ranknet_leans_on_the_blocked_pair():
     ranks = torch.tensor([[1, 2, 3]])  # fruit 0 and 1 free, fruit 2 blocked
     mask = torch.ones(1, 3)
@@ -90,10 +98,12 @@ def test_a_run_with_blocked_weight_trains_and_records_it(tiny_dataset, tmp_path)
         threads=1,
         quiet=True,
         blocked_weight=3.0,
+        both_blocked_weight=2.0,
     )
     train(config)
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["blocked_weight"] == 3.0
+    assert metrics["both_blocked_weight"] == 2.0
     assert np.isfinite(metrics["history"][0]["train_loss"])
 
 
