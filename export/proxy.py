@@ -103,18 +103,45 @@ def pair_accuracy(samples: list[tuple[np.ndarray, list[bool]]]) -> tuple[float, 
     return (right / total if total else float("nan")), total
 
 
+def blocked_order_accuracy(
+    samples: list[tuple[np.ndarray, list[bool], np.ndarray]],
+) -> tuple[float, int]:
+    """(fraction of pairs of two blocked fruit of different ranks that the scores order as
+    the ranks do, pairs). Neither fruit can be picked yet; their order is most of what PMR
+    misses once the (blocked, free) pairs are right (docs/training.md)."""
+    right = total = 0
+    for scores, blocked, ranks in samples:
+        b = np.asarray(blocked, bool)
+        s = np.asarray(scores, np.float64)[b]
+        r = np.asarray(ranks)[b]
+        first = r[:, None] < r[None, :]  # the row fruit is ranked before the column fruit
+        right += int((s[:, None] > s[None, :])[first].sum())
+        total += int(first.sum())
+    return (right / total if total else float("nan")), total
+
+
 def _summary(pairs, blocked_pairs) -> dict:
     m = ranking_metrics(pairs)
-    acc, n_pairs = pair_accuracy(blocked_pairs)
-    return {"top1": m["top1"], "pmr": m["pmr"], "pair_acc": acc, "states": m["n"], "pairs": n_pairs}
+    acc, n_pairs = pair_accuracy([(s, b) for s, b, _ in blocked_pairs])
+    bb, n_bb = blocked_order_accuracy(blocked_pairs)
+    return {
+        "top1": m["top1"],
+        "pmr": m["pmr"],
+        "pair_acc": acc,
+        "states": m["n"],
+        "pairs": n_pairs,
+        "blocked_order_acc": bb,
+        "blocked_order_pairs": n_bb,
+    }
 
 
 def score_set(rankers: dict[str, Ranker], root: Path) -> dict:
-    """{method: {"top1", "pmr", "pair_acc", "states", "pairs"}} on one dataset folder."""
+    """{method: {"top1", "pmr", "pair_acc", "states", "pairs", "blocked_order_acc",
+    "blocked_order_pairs"}} on one dataset folder."""
     flags = blocked_flags(root)
     methods = [*rankers, *BASELINES]
     pairs: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {m: [] for m in methods}
-    bpairs: dict[str, list[tuple[np.ndarray, list[bool]]]] = {m: [] for m in methods}
+    bpairs: dict[str, list[tuple[np.ndarray, list[bool], np.ndarray]]] = {m: [] for m in methods}
     for st in load_states(root):
         blob = st.image.read_bytes()
         image = decode_bgr(blob)
@@ -128,7 +155,7 @@ def score_set(rankers: dict[str, Ranker], root: Path) -> dict:
         for name in methods:
             pairs[name].append((scores[name], st.ranks))
             if blocked is not None:
-                bpairs[name].append((scores[name], [blocked[i] for i in st.ids]))
+                bpairs[name].append((scores[name], [blocked[i] for i in st.ids], st.ranks))
     return {name: _summary(pairs[name], bpairs[name]) for name in methods}
 
 
@@ -156,14 +183,16 @@ def markdown(result: dict) -> str:
     for name, rows in result["sets"].items():
         first = next(iter(rows.values()))
         lines += [
-            f"### {name} ({first['states']} states, {first['pairs']} blocked/free pairs)",
+            f"### {name} ({first['states']} states, {first['pairs']} blocked/free pairs, "
+            f"{first['blocked_order_pairs']} blocked/blocked pairs)",
             "",
-            "| method | Top-1 | PMR | blocked-before-free pairs |",
-            "| --- | --- | --- | --- |",
+            "| method | Top-1 | PMR | blocked-before-free pairs | blocked/blocked order |",
+            "| --- | --- | --- | --- | --- |",
         ]
         for method, r in rows.items():
             acc = "n/a" if r["pairs"] == 0 else f"{r['pair_acc']:.3f}"
-            lines.append(f"| {method} | {r['top1']:.3f} | {r['pmr']:.3f} | {acc} |")
+            bb = "n/a" if r["blocked_order_pairs"] == 0 else f"{r['blocked_order_acc']:.3f}"
+            lines.append(f"| {method} | {r['top1']:.3f} | {r['pmr']:.3f} | {acc} | {bb} |")
         lines.append("")
     lines += ["### harvest without a new image (service inpainting, by largest hole side)", ""]
     lines += [

@@ -13,9 +13,18 @@ import pytest
 import torch
 
 from export import hardcases
+from export.baselines import BASELINES
 from export.model import GLSeqNet, GLSeqNetConfig, box_geometry, crop_box_mask
-from export.proxy import blocked_flags, build_sets, pair_accuracy
+from export.proxy import (
+    blocked_flags,
+    blocked_order_accuracy,
+    build_sets,
+    markdown,
+    pair_accuracy,
+    score_set,
+)
 from export.synth import MIN_VISIBLE, SynthParams, current_rule, generate, make_cluster
+from service.ranker import Ranker
 
 
 def _first_states(style: str, n: int = 40) -> list[dict]:
@@ -75,6 +84,32 @@ def test_blocked_flags_and_pair_accuracy_on_a_hard_case_set(tmp_path):
     assert pair_accuracy(ranked) == (1.0, 3)
     reversed_ = [(-s, b) for s, b in ranked]
     assert pair_accuracy(reversed_) == (0.0, 3)
+
+
+def test_blocked_order_counts_only_pairs_of_two_blocked_fruit():
+    # Fruit 0 free; 1, 2 and 3 blocked, ranked 2, 3, 4. Swapping 2 and 3 costs one pair of
+    # three; the free fruit's place does not count.
+    blocked = [False, True, True, True]
+    ranks = np.array([1, 2, 3, 4])
+    assert blocked_order_accuracy([(np.array([0.0, 3.0, 2.0, 1.0]), blocked, ranks)]) == (1.0, 3)
+    swapped = np.array([9.0, 2.0, 3.0, 1.0])
+    acc, n = blocked_order_accuracy([(swapped, blocked, ranks)])
+    assert (acc, n) == (pytest.approx(2 / 3), 3)
+    assert blocked_order_accuracy([(np.array([1.0, 0.0]), [False, True], ranks[:2])])[1] == 0
+
+
+def test_the_proxy_table_shows_both_pair_kinds_for_a_model_and_every_heuristic(
+    tmp_path, exported_weights
+):
+    hardcases.generate(tmp_path, per_family=3, seed=7, families=["big_blocked"])
+    model = Ranker.from_files(exported_weights / "glseqnet.onnx")
+    rows = score_set({"model": model}, tmp_path / "big_blocked")
+    assert set(rows) == {"model", *BASELINES}
+    assert rows and all(r["states"] > 0 and r["pairs"] > 0 for r in rows.values())
+    table = markdown({"sets": {"big_blocked": rows}, "inpainted": {}})
+    assert "blocked/blocked order" in table
+    for name, r in rows.items():
+        assert f"| {name} | {r['top1']:.3f} |" in table
 
 
 def test_box_mask_marks_the_box_inside_its_crop():
