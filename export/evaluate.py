@@ -22,7 +22,7 @@ from export.baselines import BASELINES
 from export.dataset import load_states
 from export.images import decode_bgr, read_bgr
 from export.metrics import ranking_metrics
-from service.domain import Fruit
+from service.domain import Fruit, boxes_overlap
 from service.inpaint import remove_fruit
 from service.ranker import Ranker
 
@@ -76,30 +76,38 @@ def evaluate(
 def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) -> dict:
     """Top-1 / PMR when each state is made as a harvest without a new image makes it: the
     first state's image with every harvested fruit removed by ``service.inpaint`` at each
-    ``max_hole_px`` (None: full resolution), boxes as annotated in the first state."""
+    ``max_hole_px`` (None: full resolution), boxes as annotated in the first state.
+
+    The states after a pick are also split as a session's answer splits them: ``named``,
+    where some fruit left has a box overlapping a picked one (the answer's ``uncovered``,
+    ``HarvestState.uncovered``), and ``clear``, where none has."""
     ranker = Ranker.from_files(model)
     doc = json.loads((test / "dataset.json").read_text())
     out = {}
     for hole in holes:
         pairs = []
+        split: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {"named": [], "clear": []}
         for cid in doc["clusters"]:
             ann = json.loads((test / cid / "annotations.json").read_text())
             image = read_bgr(test / cid / ann["states"][0]["image"])
             first = {f["id"]: f["box"] for f in ann["states"][0]["fruits"]}
+            picked: list[list[float]] = []
             for k, st in enumerate(ann["states"]):
                 if k > 0:
-                    picked = first[ann["states"][k - 1]["harvested"]]
-                    image = remove_fruit(image, picked, max_hole_px=hole)
+                    picked.append(first[ann["states"][k - 1]["harvested"]])
+                    image = remove_fruit(image, picked[-1], max_hole_px=hole)
                 boxes = np.array([first[f["id"]] for f in st["fruits"]], np.float64)
-                pairs.append(
-                    (ranker.score(image, boxes), np.array([f["rank"] for f in st["fruits"]]))
-                )
+                pair = (ranker.score(image, boxes), np.array([f["rank"] for f in st["fruits"]]))
+                pairs.append(pair)
+                if k > 0:
+                    named = any(boxes_overlap(b, p) for b in boxes for p in picked)
+                    split["named" if named else "clear"].append(pair)
         m = ranking_metrics(pairs)
-        out["full" if hole is None else str(hole)] = {
-            "top1": m["top1"],
-            "pmr": m["pmr"],
-            "states": m["n"],
-        }
+        row = {"top1": m["top1"], "pmr": m["pmr"], "states": m["n"]}
+        for kind, part in split.items():
+            pm = ranking_metrics(part)
+            row[f"after_pick_{kind}"] = {"top1": pm["top1"], "states": pm["n"]}
+        out["full" if hole is None else str(hole)] = row
     return out
 
 

@@ -196,15 +196,23 @@ def markdown(result: dict) -> str:
         lines.append("")
     lines += ["### harvest without a new image (service inpainting, by largest hole side)", ""]
     lines += [
-        "| model | set | hole | Top-1 | PMR | states |",
-        "| --- | --- | --- | --- | --- | --- |",
+        "States after a pick split as the session's answer splits them: `named`, some fruit "
+        "left overlaps a picked one (the answer's `uncovered`), or `clear`.",
+        "",
+        "| model | set | hole | Top-1 | PMR | states | after a pick, named: Top-1 (states) "
+        "| clear: Top-1 (states) |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for model, by_set in result["inpainted"].items():
         for name, by_hole in by_set.items():
             for hole, r in by_hole.items():
+                parts = []
+                for kind in ("named", "clear"):
+                    part = r.get(f"after_pick_{kind}")
+                    parts.append("n/a" if not part else f"{part['top1']:.3f} ({part['states']})")
                 lines.append(
                     f"| {model} | {name} | {hole} | {r['top1']:.3f} | {r['pmr']:.3f} "
-                    f"| {r['states']} |"
+                    f"| {r['states']} | {parts[0]} | {parts[1]} |"
                 )
     return "\n".join(lines) + "\n"
 

@@ -5,7 +5,7 @@ them; the store (service.sessions) reads and writes them."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal, get_args
 
 import numpy as np
@@ -164,6 +164,11 @@ class Step:
     response: dict | None = None  # the whole answer, kept by stores older than answers
 
 
+def boxes_overlap(a, b) -> bool:
+    """Whether two (x1, y1, x2, y2) boxes share an area (touching edges do not)."""
+    return min(a[2], b[2]) > max(a[0], b[0]) and min(a[3], b[3]) > max(a[1], b[1])
+
+
 @dataclass
 class HarvestState:
     """Where the harvest of one cluster stands, and how the working image maps to the
@@ -178,6 +183,19 @@ class HarvestState:
     size: list[int]  # (width, height) of the client's latest image
     cluster_box: list[float] | None  # client pixels
     model: dict  # name, version, backend that ranked it
+    # Fruit picked and painted out of the working image since the client's last photo.
+    painted: list[str] = field(default_factory=list)
+
+    def uncovered(self) -> list[str]:
+        """Fruit still on the truss, best first, whose box overlaps one painted out since the
+        last photo: a pick may have uncovered part of them, which the working image cannot
+        show, so their scores rest on the last photo's look (docs/service.md)."""
+        painted = [self.fruits[p].box for p in self.painted]
+        return [
+            fid
+            for fid in self.remaining
+            if any(boxes_overlap(self.fruits[fid].box, b) for b in painted)
+        ]
 
     def ranked(self) -> list[RankedFruit]:
         """The fruit still on the truss, best first."""
@@ -207,6 +225,7 @@ class StepAnswer:
     fruits: list[RankedFruit]  # still on the truss, best first
     expires_at: float
     timing: Timing | None
+    uncovered: list[str] = field(default_factory=list)  # HarvestState.uncovered
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,9 @@ A report names the ``step`` it acted on; ``apply_step`` takes the one at the ses
 - a new photo: its fruit (by id, every one still on the truss) are scored on it, and it
   becomes the working image. A skipped fruit may be in it, and is left out.
 
+Each answer names the fruit a pick without a new photo may have uncovered
+(``HarvestState.uncovered``): their scores rest on the last photo's look.
+
 Nothing here writes: the caller stores the state it returns."""
 
 from __future__ import annotations
@@ -173,8 +176,10 @@ def apply_step(
         remaining, image, timing = rerank_new_image(
             ranker, limits, state, remaining, photo, t_start
         )
+        state.painted = []
     elif picked:
         image, timing = _paint_out(ranker, state, s.image, fid, remaining, t_start)
+        state.painted = [*old.painted, fid]
     failed = {k: fruits[k].failed for k in remaining}
     state.remaining = order_with_failures({k: fruits[k].score for k in remaining}, failed)
     if picked:

@@ -201,6 +201,13 @@ class SessionState(BaseModel):
         "skipped, or failed GLSEQ_MAX_FAILURES_PER_FRUIT times",
     )
     history: list[HarvestRecord]
+    uncovered: list[str] = Field(
+        [],
+        description="fruit still on the truss, best first, whose box overlaps a fruit picked "
+        "since the last image: the stored image cannot show what the pick uncovered, so their "
+        "scores rest on the last image's look; send a new image after the pick for an order "
+        "that sees them",
+    )
     done: bool = Field(..., description="no fruit left in the order")
     expires_at: float = Field(..., description="unix time")
     model: ModelInfo

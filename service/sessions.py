@@ -398,6 +398,7 @@ def dump_state(state: HarvestState) -> str:
         "harvested": state.harvested,
         "history": history,
         "model": state.model,
+        "painted": state.painted,
     }
     return json.dumps(doc)
 
@@ -419,6 +420,7 @@ def load_state(text: str | bytes) -> HarvestState:
         size=doc["size"],
         cluster_box=doc["cluster_box"],
         model=doc["model"],
+        painted=doc.get("painted", []),  # none in older stores: nothing painted out
     )
 
 
@@ -434,7 +436,8 @@ def dump_answer(a: StepAnswer) -> str:
         }
         for f in a.fruits
     ]
-    return json.dumps({"fruits": fruits, "expires_at": a.expires_at, "timing_ms": a.timing})
+    doc = {"fruits": fruits, "expires_at": a.expires_at, "timing_ms": a.timing}
+    return json.dumps({**doc, "uncovered": a.uncovered})
 
 
 def load_answer(text: str | bytes) -> StepAnswer:
@@ -443,4 +446,5 @@ def load_answer(text: str | bytes) -> StepAnswer:
         RankedFruit(f["id"], f["box"], f["score"], f["rank"], f["clipped"], f["failed_picks"])
         for f in doc["fruits"]
     ]
-    return StepAnswer(fruits, doc["expires_at"], doc["timing_ms"])
+    # No "uncovered" in answers stored before it: an empty list, as the field's default.
+    return StepAnswer(fruits, doc["expires_at"], doc["timing_ms"], doc.get("uncovered", []))

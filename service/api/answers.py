@@ -53,6 +53,7 @@ def session_answer(v: SessionView) -> SessionState:
             "history": [
                 {"step": h.step, "fruit_id": h.fruit_id, "outcome": h.outcome} for h in v.history
             ],
+            "uncovered": a.uncovered,
             "done": not order,
             "expires_at": a.expires_at,
             "model": v.model,

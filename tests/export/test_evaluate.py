@@ -66,3 +66,29 @@ def test_evaluate_with_box_jitter_reports_it(repo_env, exported_weights, tiny_da
     )
     _check(result, model)
     assert result["box_jitter"] == 0.1
+
+
+def test_harvests_without_a_new_image_split_as_the_sessions_answer_splits_them(
+    exported_weights, tiny_dataset
+):
+    from export.evaluate import service_inpaint_scores
+    from service.domain import boxes_overlap
+
+    doc = json.loads((tiny_dataset / "dataset.json").read_text())
+    named = clear = 0
+    for cid in doc["clusters"]:
+        states = json.loads((tiny_dataset / cid / "annotations.json").read_text())["states"]
+        first = {f["id"]: f["box"] for f in states[0]["fruits"]}
+        for k in range(1, len(states)):
+            picked = [first[states[j]["harvested"]] for j in range(k)]
+            left = [first[f["id"]] for f in states[k]["fruits"]]
+            if any(boxes_overlap(b, p) for b in left for p in picked):
+                named += 1
+            else:
+                clear += 1
+    r = service_inpaint_scores(exported_weights / "glseqnet.onnx", tiny_dataset, holes=(24,))
+    row = r["24"]
+    assert row["after_pick_named"]["states"] == named
+    assert row["after_pick_clear"]["states"] == clear
+    assert named + clear == row["states"] - len(doc["clusters"])
+    assert named > 0  # the tiny set's clusters hold fruit that overlap

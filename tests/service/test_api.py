@@ -17,6 +17,7 @@ from fastapi.testclient import TestClient
 from export.evaluate import score_encoded
 from export.synth import SynthParams, generate
 from service.app import create_app
+from service.domain import boxes_overlap
 from service.ranker import Ranker
 from tests.live import make_settings
 
@@ -267,9 +268,10 @@ def test_session_open_harvest_to_the_end(client, clusters):
     assert r.status_code == 201
     st = r.json()
     assert st["step"] == 0 and st["harvested"] == [] and st["remaining"] == len(c["fruits"])
-    assert st["next"] == st["order"][0] and st["expires_at"] > 0
+    assert st["next"] == st["order"][0] and st["expires_at"] > 0 and st["uncovered"] == []
     sid = st["session_id"]
     assert len(sid) >= 22  # 128 random bits, URL-safe base64
+    boxes = {f["id"]: f["box"] for f in st["fruits"]}
     picked = []
     while st["next"] is not None:
         nxt = st["next"]
@@ -278,6 +280,9 @@ def test_session_open_harvest_to_the_end(client, clusters):
         st = r.json()
         picked.append(nxt)
         assert nxt not in st["order"] and st["harvested"] == picked
+        # Named: the fruit left whose box overlaps one picked (no new image was sent).
+        met = [k for k in st["order"] if any(boxes_overlap(boxes[k], boxes[p]) for p in picked)]
+        assert st["uncovered"] == met
     assert st["done"] and st["remaining"] == 0 and len(picked) == len(c["fruits"])
     assert client.get(f"/sessions/{sid}").json()["harvested"] == picked
     r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": picked[0], "step": st["step"]})

@@ -215,3 +215,31 @@ def test_failures_under_the_limit_keep_the_fruit_behind(picker):
     view = step(picker, sid, "a", 1, "failed")
     assert (view.order, view.skipped) == (["b", "c", "a"], [])
     assert view.answer.fruits[-1].failed_picks == 2
+
+
+OVERLAPPING = {"a": [10, 10, 40, 40], "b": [35, 10, 65, 40], "c": [110, 10, 140, 40]}
+
+
+def test_a_pick_without_a_photo_names_the_neighbours_it_may_have_uncovered(picker):
+    view, _ = picker.open(photo(OVERLAPPING), time.perf_counter(), "client")
+    sid = view.session_id
+    assert view.answer.uncovered == []  # a first photo shows every fruit as it is
+    after = step(picker, sid, "a", 0, "picked")
+    assert after.order == ["b", "c"] and after.answer.uncovered == ["b"]  # b's box met a's
+    assert picker.get(sid).answer.uncovered == ["b"]
+    # A failed pick paints nothing out: b stays named, for the pick that did.
+    failed = step(picker, sid, "c", 1, "failed")
+    assert failed.answer.uncovered == ["b"]
+    # The retry of the first pick gets the answer it got then.
+    assert step(picker, sid, "a", 0, "picked").answer.uncovered == ["b"]
+
+
+def test_a_new_photo_clears_what_earlier_picks_may_have_uncovered(picker):
+    view, _ = picker.open(photo(OVERLAPPING), time.perf_counter(), "client")
+    sid = view.session_id
+    step(picker, sid, "a", 0, "picked")
+    fresh = {"b": OVERLAPPING["b"], "c": OVERLAPPING["c"]}
+    assert step(picker, sid, "c", 1, "failed", photo(fresh)).answer.uncovered == []
+    assert picker.get(sid).answer.uncovered == []
+    # A pick that touches no other box names none.
+    assert step(picker, sid, "b", 2, "picked").answer.uncovered == []

@@ -80,7 +80,7 @@ def test_state_round_trips_through_its_document():
     doc = json.loads(dump_state(st))
     assert list(doc) == [
         *("scale", "origin", "size", "cluster_box", "fruits", "remaining", "harvested"),
-        *("history", "model"),
+        *("history", "model", "painted"),
     ]
     assert doc["fruits"]["a"] == {
         "box": [1.0, 2.0, 30.0, 40.0],
@@ -91,6 +91,15 @@ def test_state_round_trips_through_its_document():
     assert doc["history"] == [
         {"step": 0, "fruit_id": "a", "outcome": "failed", "response": {"kept": "as answered then"}}
     ]
+
+
+def test_document_without_painted_fruit_reads_as_nothing_painted_out():
+    st = state()
+    st.painted = ["a"]
+    doc = json.loads(dump_state(st))
+    assert load_state(json.dumps(doc)).painted == ["a"]
+    del doc["painted"]  # a store written before the field
+    assert load_state(json.dumps(doc)).painted == []
 
 
 def test_document_without_origin_reads_as_a_whole_image():
