@@ -16,7 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 
-.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -192,6 +192,14 @@ train10: $(VENV)/.all runs/shipped-9/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-10 --epochs 1 --lr 2e-4 \
 		--both-blocked-weight 2 $(ARCH) \
 		--init runs/shipped-9/glseqnet.pt $(if $(wildcard $(RUN)-10/last.pt),--resume)
+
+# Phase 11, from phase 9 with a second candidate-attention layer (starting as the
+# identity): one epoch, every pair alike. Phase 9 orders its training seeds no better than
+# held-out ones (PMR 0.955 on seed 25): more room, not more of the same data.
+ARCH11 := --color-jitter 0.3 --local-mask --geometry --attention 2
+train11: $(VENV)/.all runs/shipped-9/glseqnet.pt
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-11 --epochs 1 --lr 2e-4 \
+		$(ARCH11) --init runs/shipped-9/glseqnet.pt $(if $(wildcard $(RUN)-11/last.pt),--resume)
 
 # Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
 runs/shipped-5/glseqnet.onnx:

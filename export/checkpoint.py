@@ -48,8 +48,9 @@ def load_checkpoint(path: str | Path) -> tuple[GLSeqNet, PreprocessConfig, dict]
 
 def transfer_weights(model: GLSeqNet, state: dict) -> list[str]:
     """Copies every tensor of ``state`` whose name and shape match into ``model``; a stem
-    that gained the box-mask channel keeps the RGB filters, the new channel starting at zero.
-    Returns the names of the model's tensors left as initialized."""
+    that gained the box-mask channel keeps the RGB filters, the new channel starting at zero;
+    a candidate-attention layer it lacked starts as the identity. Returns the names of the
+    model's tensors left as initialized."""
     own = model.state_dict()
     fresh = []
     for name, value in own.items():
@@ -63,4 +64,8 @@ def transfer_weights(model: GLSeqNet, state: dict) -> list[str]:
         else:
             fresh.append(name)
     model.load_state_dict(own)
+    if model.cfg.attention:  # an attention layer the old model lacked starts as the identity
+        for k, layer in enumerate(model.attention):
+            if any(name.startswith(f"attention.{k}.") for name in fresh):
+                layer.start_as_identity()
     return fresh

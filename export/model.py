@@ -221,6 +221,13 @@ class CandidateAttention(nn.Module):
             nn.Linear(dim, 2 * dim), nn.LeakyReLU(slope, True), nn.Linear(2 * dim, dim)
         )
 
+    def start_as_identity(self) -> None:
+        """Zero what each residual branch adds, so a layer put on a trained model leaves its
+        scores as they were until training moves it."""
+        for layer in (self.out, self.ffn[2]):
+            nn.init.zeros_(layer.weight)
+            nn.init.zeros_(layer.bias)
+
     def forward(self, x: torch.Tensor, pairs: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         b, n, d = x.shape
         hd = d // self.heads

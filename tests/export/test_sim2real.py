@@ -219,3 +219,23 @@ def test_the_proxy_replaces_sets_labelled_by_an_older_rule(tmp_path):
     assert current_rule(again["greenhouse"])
     assert not (again["greenhouse"] / "stale.txt").exists()
     assert (again["classic"] / "dataset.json").stat().st_mtime_ns == kept  # current: reused
+
+
+def test_an_attention_layer_added_on_a_trained_model_keeps_its_scores():
+    from export.checkpoint import transfer_weights
+
+    torch.manual_seed(0)
+    one = GLSeqNet(GLSeqNetConfig(local_mask=True, geometry=True, attention=1)).eval()
+    two = GLSeqNet(GLSeqNetConfig(local_mask=True, geometry=True, attention=2)).eval()
+    fresh = transfer_weights(two, one.state_dict())
+    assert fresh and all(name.startswith("attention.1.") for name in fresh)
+    g, loc = torch.randn(2, 3, 112, 112), torch.randn(2, 4, 3, 56, 56)
+    mask = torch.tensor([[1.0, 1, 1, 0], [1, 1, 1, 1]])
+    boxes = torch.tensor([[0.1, 0.1, 0.4, 0.4], [0.3, 0.2, 0.6, 0.5], [0.6, 0.6, 0.9, 0.9]] * 2)
+    boxes = torch.cat([boxes.view(2, 3, 4), torch.full((2, 1, 4), 0.5)], 1)
+    boxes[:, 3, 2:] = 0.7
+    with torch.no_grad():
+        assert torch.allclose(one(g, loc, mask, boxes), two(g, loc, mask, boxes), atol=1e-5)
+        # Trained away from zero, the new layer changes them.
+        torch.nn.init.normal_(two.attention[1].out.weight)
+        assert not torch.allclose(one(g, loc, mask, boxes), two(g, loc, mask, boxes), atol=1e-3)
