@@ -12,7 +12,7 @@ from pathlib import Path
 
 import torch
 
-from export.model import GLSeqNet, GLSeqNetConfig
+from export.model import CandidateAttention, GLSeqNet, GLSeqNetConfig
 from service.preprocess import PreprocessConfig
 
 
@@ -66,6 +66,8 @@ def transfer_weights(model: GLSeqNet, state: dict) -> list[str]:
     model.load_state_dict(own)
     if model.cfg.attention:  # an attention layer the old model lacked starts as the identity
         for k, layer in enumerate(model.attention):
-            if any(name.startswith(f"attention.{k}.") for name in fresh):
+            if isinstance(layer, CandidateAttention) and any(
+                name.startswith(f"attention.{k}.") for name in fresh
+            ):
                 layer.start_as_identity()
     return fresh

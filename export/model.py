@@ -224,7 +224,9 @@ class CandidateAttention(nn.Module):
     def start_as_identity(self) -> None:
         """Zero what each residual branch adds, so a layer put on a trained model leaves its
         scores as they were until training moves it."""
-        for layer in (self.out, self.ffn[2]):
+        last = self.ffn[2]
+        assert isinstance(last, nn.Linear)
+        for layer in (self.out, last):
             nn.init.zeros_(layer.weight)
             nn.init.zeros_(layer.bias)
 
