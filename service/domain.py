@@ -197,6 +197,18 @@ class HarvestState:
             if any(boxes_overlap(self.fruits[fid].box, b) for b in painted)
         ]
 
+    def next_touches(self) -> list[str]:
+        """Fruit still on the truss, best first, whose box overlaps the first one's: a pick of
+        it reported without a new image leaves them ``uncovered``."""
+        if not self.remaining:
+            return []
+        first = self.fruits[self.remaining[0]].box
+        return [fid for fid in self.remaining[1:] if boxes_overlap(self.fruits[fid].box, first)]
+
+    def answer(self, expires_at: float, timing: Timing | None) -> StepAnswer:
+        """This state's answer, as a step stores it."""
+        return StepAnswer(self.ranked(), expires_at, timing, self.uncovered(), self.next_touches())
+
     def ranked(self) -> list[RankedFruit]:
         """The fruit still on the truss, best first."""
         out = []
@@ -226,6 +238,7 @@ class StepAnswer:
     expires_at: float
     timing: Timing | None
     uncovered: list[str] = field(default_factory=list)  # HarvestState.uncovered
+    next_touches: list[str] = field(default_factory=list)  # HarvestState.next_touches
 
 
 @dataclass(frozen=True)

@@ -54,14 +54,14 @@ class Picker:
 
         def first(s: Session) -> StepAnswer:
             r.timing["total"] = ms_since(t_start)  # stops before the session write
-            return StepAnswer(state.ranked(), round(s.expires, 3), r.timing, state.uncovered())
+            return state.answer(round(s.expires, 3), r.timing)
 
         s, created = self.store.insert(state, image, first, client, key, fp)
         return self._view(s, 0), created
 
     def get(self, sid: str) -> SessionView:
         s = self.store.get(sid)
-        answer = StepAnswer(s.state.ranked(), round(s.expires, 3), None, s.state.uncovered())
+        answer = s.state.answer(round(s.expires, 3), None)
         return SessionView(s.id, s.step, answer, s.state.history[: s.step], s.state.model)
 
     def delete(self, sid: str) -> None:
@@ -75,7 +75,7 @@ class Picker:
             return self._retry(s, report)
         state, image, timing = apply_step(self.ranker, self.limits, s, report, t_start)
         expires = time.time() + self.store.ttl_s
-        answer = StepAnswer(state.ranked(), round(expires, 3), timing, state.uncovered())
+        answer = state.answer(round(expires, 3), timing)
         if not self.store.advance(s, state, image, expires, answer):
             # Another request applied this step first.
             return self._retry(self.store.get(sid), report)

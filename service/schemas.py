@@ -208,6 +208,11 @@ class SessionState(BaseModel):
         "scores rest on the last image's look; send a new image after the pick for an order "
         "that sees them",
     )
+    next_touches: list[str] = Field(
+        [],
+        description="fruit still on the truss, best first, whose box overlaps next's: report "
+        "the pick of next with a new image, or they will be uncovered",
+    )
     done: bool = Field(..., description="no fruit left in the order")
     expires_at: float = Field(..., description="unix time")
     model: ModelInfo

@@ -437,7 +437,7 @@ def dump_answer(a: StepAnswer) -> str:
         for f in a.fruits
     ]
     doc = {"fruits": fruits, "expires_at": a.expires_at, "timing_ms": a.timing}
-    return json.dumps({**doc, "uncovered": a.uncovered})
+    return json.dumps({**doc, "uncovered": a.uncovered, "next_touches": a.next_touches})
 
 
 def load_answer(text: str | bytes) -> StepAnswer:
@@ -446,5 +446,11 @@ def load_answer(text: str | bytes) -> StepAnswer:
         RankedFruit(f["id"], f["box"], f["score"], f["rank"], f["clipped"], f["failed_picks"])
         for f in doc["fruits"]
     ]
-    # No "uncovered" in answers stored before it: an empty list, as the field's default.
-    return StepAnswer(fruits, doc["expires_at"], doc["timing_ms"], doc.get("uncovered", []))
+    # No "uncovered" or "next_touches" in answers stored before them: empty, as by default.
+    return StepAnswer(
+        fruits,
+        doc["expires_at"],
+        doc["timing_ms"],
+        doc.get("uncovered", []),
+        doc.get("next_touches", []),
+    )

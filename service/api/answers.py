@@ -54,6 +54,7 @@ def session_answer(v: SessionView) -> SessionState:
                 {"step": h.step, "fruit_id": h.fruit_id, "outcome": h.outcome} for h in v.history
             ],
             "uncovered": a.uncovered,
+            "next_touches": a.next_touches,
             "done": not order,
             "expires_at": a.expires_at,
             "model": v.model,

@@ -275,6 +275,8 @@ def test_session_open_harvest_to_the_end(client, clusters):
     picked = []
     while st["next"] is not None:
         nxt = st["next"]
+        touches = [k for k in st["order"][1:] if boxes_overlap(boxes[k], boxes[nxt])]
+        assert st["next_touches"] == touches
         r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": nxt, "step": st["step"]})
         assert r.status_code == 200
         st = r.json()

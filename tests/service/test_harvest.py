@@ -224,8 +224,10 @@ def test_a_pick_without_a_photo_names_the_neighbours_it_may_have_uncovered(picke
     view, _ = picker.open(photo(OVERLAPPING), time.perf_counter(), "client")
     sid = view.session_id
     assert view.answer.uncovered == []  # a first photo shows every fruit as it is
+    assert view.order[0] == "a" and view.answer.next_touches == ["b"]  # warned before the pick
     after = step(picker, sid, "a", 0, "picked")
     assert after.order == ["b", "c"] and after.answer.uncovered == ["b"]  # b's box met a's
+    assert after.answer.next_touches == []  # b's box meets no other fruit left
     assert picker.get(sid).answer.uncovered == ["b"]
     # A failed pick paints nothing out: b stays named, for the pick that did.
     failed = step(picker, sid, "c", 1, "failed")

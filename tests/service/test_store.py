@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import threading
 import time
+from dataclasses import replace
 
 import pytest
 
@@ -112,6 +113,12 @@ def test_answer_round_trips():
     a = answer(state())
     assert load_answer(dump_answer(a)) == a
     assert a.fruits[0] == RankedFruit("b", [50.0, 2.0, 80.0, 40.0], 0.5, 1, True, 0)
+    named = replace(a, uncovered=["b"], next_touches=["a"])
+    assert load_answer(dump_answer(named)) == named
+    doc = json.loads(dump_answer(named))
+    del doc["uncovered"], doc["next_touches"]  # an answer stored before the two fields
+    old = load_answer(json.dumps(doc))
+    assert (old.uncovered, old.next_touches) == ([], [])
 
 
 def test_insert_get_advance(store):
