@@ -66,8 +66,8 @@ def transfer_weights(model: GLSeqNet, state: dict) -> list[str]:
     model.load_state_dict(own)
     if model.cfg.attention:  # an attention layer the old model lacked starts as the identity
         for k, layer in enumerate(model.attention):
-            if isinstance(layer, CandidateAttention) and any(
-                name.startswith(f"attention.{k}.") for name in fresh
+            if isinstance(layer, CandidateAttention) and not any(
+                name.startswith(f"attention.{k}.") for name in state
             ):
                 layer.start_as_identity()
     return fresh

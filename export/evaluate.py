@@ -22,7 +22,8 @@ from export.baselines import BASELINES
 from export.dataset import load_states
 from export.images import decode_bgr, read_bgr
 from export.metrics import ranking_metrics
-from service.domain import Fruit, boxes_overlap
+from service.domain import Fruit
+from service.harvest import repainted
 from service.inpaint import remove_fruit
 from service.ranker import Ranker
 
@@ -79,8 +80,8 @@ def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) ->
     ``max_hole_px`` (None: full resolution), boxes as annotated in the first state.
 
     The states after a pick are also split as a session's answer splits them: ``named``,
-    where some fruit left has a box overlapping a picked one (the answer's ``uncovered``,
-    ``HarvestState.uncovered``), and ``clear``, where none has."""
+    where painting out a picked fruit reached some fruit left (the answer's ``uncovered``,
+    ``service.harvest.uncovered``), and ``clear``, where it reached none."""
     ranker = Ranker.from_files(model)
     doc = json.loads((test / "dataset.json").read_text())
     out = {}
@@ -100,7 +101,7 @@ def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) ->
                 pair = (ranker.score(image, boxes), np.array([f["rank"] for f in st["fruits"]]))
                 pairs.append(pair)
                 if k > 0:
-                    named = any(boxes_overlap(b, p) for b in boxes for p in picked)
+                    named = any(repainted(b, p) for b in boxes for p in picked)
                     split["named" if named else "clear"].append(pair)
         m = ranking_metrics(pairs)
         row = {"top1": m["top1"], "pmr": m["pmr"], "states": m["n"]}

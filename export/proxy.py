@@ -209,7 +209,8 @@ def markdown(result: dict) -> str:
                 parts = []
                 for kind in ("named", "clear"):
                     part = r.get(f"after_pick_{kind}")
-                    parts.append("n/a" if not part else f"{part['top1']:.3f} ({part['states']})")
+                    none = not part or not part["states"]
+                    parts.append("n/a" if none else f"{part['top1']:.3f} ({part['states']})")
                 lines.append(
                     f"| {model} | {name} | {hole} | {r['top1']:.3f} | {r['pmr']:.3f} "
                     f"| {r['states']} | {parts[0]} | {parts[1]} |"

@@ -402,7 +402,9 @@ def setup(config: TrainConfig) -> Run:
             )
         flagged = sum(s.blocked is not None for s in train_states)
         if not flagged:
-            raise SystemExit("--blocked-weight: no training state has blocked flags")
+            raise SystemExit(
+                "--blocked-weight, --both-blocked-weight: no training state has blocked flags"
+            )
         log.info("blocked flags on %d of %d training states", flagged, len(train_states))
     train_set = StateSet(train_states, pcfg)
     val_set = StateSet(val_states, pcfg)

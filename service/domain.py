@@ -164,11 +164,6 @@ class Step:
     response: dict | None = None  # the whole answer, kept by stores older than answers
 
 
-def boxes_overlap(a, b) -> bool:
-    """Whether two (x1, y1, x2, y2) boxes share an area (touching edges do not)."""
-    return min(a[2], b[2]) > max(a[0], b[0]) and min(a[3], b[3]) > max(a[1], b[1])
-
-
 @dataclass
 class HarvestState:
     """Where the harvest of one cluster stands, and how the working image maps to the
@@ -185,29 +180,6 @@ class HarvestState:
     model: dict  # name, version, backend that ranked it
     # Fruit picked and painted out of the working image since the client's last photo.
     painted: list[str] = field(default_factory=list)
-
-    def uncovered(self) -> list[str]:
-        """Fruit still on the truss, best first, whose box overlaps one painted out since the
-        last photo: a pick may have uncovered part of them, which the working image cannot
-        show, so their scores rest on the last photo's look (docs/service.md)."""
-        painted = [self.fruits[p].box for p in self.painted]
-        return [
-            fid
-            for fid in self.remaining
-            if any(boxes_overlap(self.fruits[fid].box, b) for b in painted)
-        ]
-
-    def next_touches(self) -> list[str]:
-        """Fruit still on the truss, best first, whose box overlaps the first one's: a pick of
-        it reported without a new image leaves them ``uncovered``."""
-        if not self.remaining:
-            return []
-        first = self.fruits[self.remaining[0]].box
-        return [fid for fid in self.remaining[1:] if boxes_overlap(self.fruits[fid].box, first)]
-
-    def answer(self, expires_at: float, timing: Timing | None) -> StepAnswer:
-        """This state's answer, as a step stores it."""
-        return StepAnswer(self.ranked(), expires_at, timing, self.uncovered(), self.next_touches())
 
     def ranked(self) -> list[RankedFruit]:
         """The fruit still on the truss, best first."""
@@ -237,8 +209,9 @@ class StepAnswer:
     fruits: list[RankedFruit]  # still on the truss, best first
     expires_at: float
     timing: Timing | None
-    uncovered: list[str] = field(default_factory=list)  # HarvestState.uncovered
-    next_touches: list[str] = field(default_factory=list)  # HarvestState.next_touches
+    # service.harvest.uncovered and next_touches; None in an answer stored before them.
+    uncovered: list[str] | None = None
+    next_touches: list[str] | None = None
 
 
 @dataclass(frozen=True)

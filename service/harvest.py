@@ -14,8 +14,9 @@ A report names the ``step`` it acted on; ``apply_step`` takes the one at the ses
 - a new photo: its fruit (by id, every one still on the truss) are scored on it, and it
   becomes the working image. A skipped fruit may be in it, and is left out.
 
-Each answer names the fruit a pick without a new photo may have uncovered
-(``HarvestState.uncovered``): their scores rest on the last photo's look.
+Each answer names the fruit a pick without a new photo may have uncovered (``uncovered``):
+their scores rest on the last photo's look; and those a pick of the first fruit would
+(``next_touches``).
 
 Nothing here writes: the caller stores the state it returns."""
 
@@ -39,12 +40,13 @@ from service.domain import (
     Report,
     Session,
     Step,
+    StepAnswer,
     Timing,
     order_with_failures,
 )
 from service.errors import BadInput, Conflict
 from service.imageio import check_image, full_view_scale
-from service.inpaint import remove_fruit
+from service.inpaint import painted_bounds, remove_fruit
 from service.preprocess import PreprocessConfig
 from service.ranking import Scorer, decode, ms_since, score
 from service.sessions import decode_working_image, encode_working_image
@@ -106,6 +108,37 @@ def working_image(
 
 
 # ----------------------------------------------------------------------------- the states
+
+
+def repainted(box, picked) -> bool:
+    """Whether painting the fruit in box ``picked`` out reaches into ``box``: their areas
+    meet, with ``picked`` grown to what ``remove_fruit`` paints (touching edges do not)."""
+    p = painted_bounds(picked)
+    return min(box[2], p[2]) > max(box[0], p[0]) and min(box[3], p[3]) > max(box[1], p[1])
+
+
+def uncovered(state: HarvestState) -> list[str]:
+    """Fruit still on the truss, best first, that painting out a fruit picked since the last
+    photo reached: the pick may have uncovered part of them, which the working image cannot
+    show, so their scores rest on the last photo's look (docs/service.md)."""
+    painted = [state.fruits[p].box for p in state.painted]
+    return [
+        fid for fid in state.remaining if any(repainted(state.fruits[fid].box, b) for b in painted)
+    ]
+
+
+def next_touches(state: HarvestState) -> list[str]:
+    """Fruit still on the truss, best first, that a pick of the first one, reported without
+    a new photo, would leave ``uncovered``."""
+    if not state.remaining:
+        return []
+    first = state.fruits[state.remaining[0]].box
+    return [fid for fid in state.remaining[1:] if repainted(state.fruits[fid].box, first)]
+
+
+def answer_of(state: HarvestState, expires_at: float, timing: Timing | None) -> StepAnswer:
+    """The answer of ``state``, as a step stores it."""
+    return StepAnswer(state.ranked(), expires_at, timing, uncovered(state), next_touches(state))
 
 
 def first_state(ranker: Scorer, r: Ranking, limits: Limits) -> tuple[HarvestState, bytes]:
@@ -170,6 +203,7 @@ def apply_step(
         check_frame(old, report, remaining, photo.fruits)
     if not remaining:
         image = b""  # nothing is ranked again; a last photo is checked, not kept
+        state.painted = []
         if photo is not None:
             check_image(photo.image, limits.max_image_bytes, limits.max_image_pixels)
     elif photo is not None:

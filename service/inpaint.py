@@ -16,11 +16,24 @@ DILATE = 0.12  # the ellipse in the box is grown by this fraction to cover the f
 MAX_HOLE_PX = 24
 
 
+def _rim(box, dilate: float) -> float:
+    """How far the removed region reaches past each side of the box, in its pixels."""
+    x1, y1, x2, y2 = (float(v) for v in box)
+    return max(x2 - x1, y2 - y1) * dilate / 2
+
+
+def painted_bounds(box, dilate: float = DILATE) -> tuple[float, float, float, float]:
+    """The rectangle that holds every pixel ``remove_fruit`` paints for ``box`` (no polygon)."""
+    grow = _rim(box, dilate)
+    x1, y1, x2, y2 = (float(v) for v in box)
+    return x1 - grow, y1 - grow, x2 + grow, y2 + grow
+
+
 def fruit_mask(shape: tuple[int, int], box, polygon=None, dilate: float = DILATE) -> np.ndarray:
     """uint8 mask (255 = remove): the polygon if given, else the ellipse inscribed in the box."""
     mask = np.zeros(shape[:2], np.uint8)
     x1, y1, x2, y2 = (float(v) for v in box)
-    grow = max(x2 - x1, y2 - y1) * dilate / 2
+    grow = _rim(box, dilate)
     if polygon is not None and len(polygon) >= 3:
         pts = np.round(np.asarray(polygon, np.float64).reshape(-1, 2) * 4).astype(np.int32)
         cv2.fillPoly(mask, [pts], 255, cv2.LINE_8, 2)

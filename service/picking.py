@@ -17,7 +17,7 @@ from service.domain import (
     SessionView,
     StepAnswer,
 )
-from service.harvest import apply_step, check_retry, first_state
+from service.harvest import answer_of, apply_step, check_retry, first_state
 from service.ranking import ms_since, rank
 from service.sessions import SessionStore, fingerprint
 
@@ -54,14 +54,14 @@ class Picker:
 
         def first(s: Session) -> StepAnswer:
             r.timing["total"] = ms_since(t_start)  # stops before the session write
-            return state.answer(round(s.expires, 3), r.timing)
+            return answer_of(state, round(s.expires, 3), r.timing)
 
         s, created = self.store.insert(state, image, first, client, key, fp)
         return self._view(s, 0), created
 
     def get(self, sid: str) -> SessionView:
         s = self.store.get(sid)
-        answer = s.state.answer(round(s.expires, 3), None)
+        answer = answer_of(s.state, round(s.expires, 3), None)
         return SessionView(s.id, s.step, answer, s.state.history[: s.step], s.state.model)
 
     def delete(self, sid: str) -> None:
@@ -75,7 +75,7 @@ class Picker:
             return self._retry(s, report)
         state, image, timing = apply_step(self.ranker, self.limits, s, report, t_start)
         expires = time.time() + self.store.ttl_s
-        answer = state.answer(round(expires, 3), timing)
+        answer = answer_of(state, round(expires, 3), timing)
         if not self.store.advance(s, state, image, expires, answer):
             # Another request applied this step first.
             return self._retry(self.store.get(sid), report)

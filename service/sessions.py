@@ -420,7 +420,9 @@ def load_state(text: str | bytes) -> HarvestState:
         size=doc["size"],
         cluster_box=doc["cluster_box"],
         model=doc["model"],
-        painted=doc.get("painted", []),  # none in older stores: nothing painted out
+        # None in older stores, which do not say which picks came with a photo: every
+        # harvested fruit counts as painted out, naming too many fruit rather than too few.
+        painted=doc.get("painted", doc["harvested"]),
     )
 
 
@@ -437,7 +439,10 @@ def dump_answer(a: StepAnswer) -> str:
         for f in a.fruits
     ]
     doc = {"fruits": fruits, "expires_at": a.expires_at, "timing_ms": a.timing}
-    return json.dumps({**doc, "uncovered": a.uncovered, "next_touches": a.next_touches})
+    for key in ("uncovered", "next_touches"):  # absent from answers given before them
+        if getattr(a, key) is not None:
+            doc[key] = getattr(a, key)
+    return json.dumps(doc)
 
 
 def load_answer(text: str | bytes) -> StepAnswer:
@@ -446,11 +451,8 @@ def load_answer(text: str | bytes) -> StepAnswer:
         RankedFruit(f["id"], f["box"], f["score"], f["rank"], f["clipped"], f["failed_picks"])
         for f in doc["fruits"]
     ]
-    # No "uncovered" or "next_touches" in answers stored before them: empty, as by default.
+    # No "uncovered" or "next_touches" in answers stored before them: a retry of such a
+    # step gets the answer it got then, without them.
     return StepAnswer(
-        fruits,
-        doc["expires_at"],
-        doc["timing_ms"],
-        doc.get("uncovered", []),
-        doc.get("next_touches", []),
+        fruits, doc["expires_at"], doc["timing_ms"], doc.get("uncovered"), doc.get("next_touches")
     )

@@ -40,8 +40,14 @@ def rank_answer(r: Ranking, model: dict) -> RankResponse:
 
 def session_answer(v: SessionView) -> SessionState:
     order, a = v.order, v.answer
+    # An answer stored before uncovered and next_touches has neither, and a retry of its
+    # step gets it as it was given (json_answer leaves unset fields out).
+    named = {
+        key: getattr(a, key) for key in ("uncovered", "next_touches") if getattr(a, key) is not None
+    }
     return SessionState.model_validate(
         {
+            **named,
             "session_id": v.session_id,
             "step": v.step,
             "order": order,
@@ -53,8 +59,6 @@ def session_answer(v: SessionView) -> SessionState:
             "history": [
                 {"step": h.step, "fruit_id": h.fruit_id, "outcome": h.outcome} for h in v.history
             ],
-            "uncovered": a.uncovered,
-            "next_touches": a.next_touches,
             "done": not order,
             "expires_at": a.expires_at,
             "model": v.model,

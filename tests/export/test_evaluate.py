@@ -72,7 +72,7 @@ def test_harvests_without_a_new_image_split_as_the_sessions_answer_splits_them(
     exported_weights, tiny_dataset
 ):
     from export.evaluate import service_inpaint_scores
-    from service.domain import boxes_overlap
+    from service.harvest import repainted
 
     doc = json.loads((tiny_dataset / "dataset.json").read_text())
     named = clear = 0
@@ -82,7 +82,7 @@ def test_harvests_without_a_new_image_split_as_the_sessions_answer_splits_them(
         for k in range(1, len(states)):
             picked = [first[states[j]["harvested"]] for j in range(k)]
             left = [first[f["id"]] for f in states[k]["fruits"]]
-            if any(boxes_overlap(b, p) for b in left for p in picked):
+            if any(repainted(b, p) for b in left for p in picked):
                 named += 1
             else:
                 clear += 1

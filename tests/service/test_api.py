@@ -17,7 +17,7 @@ from fastapi.testclient import TestClient
 from export.evaluate import score_encoded
 from export.synth import SynthParams, generate
 from service.app import create_app
-from service.domain import boxes_overlap
+from service.harvest import repainted
 from service.ranker import Ranker
 from tests.live import make_settings
 
@@ -275,15 +275,15 @@ def test_session_open_harvest_to_the_end(client, clusters):
     picked = []
     while st["next"] is not None:
         nxt = st["next"]
-        touches = [k for k in st["order"][1:] if boxes_overlap(boxes[k], boxes[nxt])]
+        touches = [k for k in st["order"][1:] if repainted(boxes[k], boxes[nxt])]
         assert st["next_touches"] == touches
         r = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": nxt, "step": st["step"]})
         assert r.status_code == 200
         st = r.json()
         picked.append(nxt)
         assert nxt not in st["order"] and st["harvested"] == picked
-        # Named: the fruit left whose box overlaps one picked (no new image was sent).
-        met = [k for k in st["order"] if any(boxes_overlap(boxes[k], boxes[p]) for p in picked)]
+        # Named: the fruit left that painting a picked one out reached (no new image was sent).
+        met = [k for k in st["order"] if any(repainted(boxes[k], boxes[p]) for p in picked)]
         assert st["uncovered"] == met
     assert st["done"] and st["remaining"] == 0 and len(picked) == len(c["fruits"])
     assert client.get(f"/sessions/{sid}").json()["harvested"] == picked

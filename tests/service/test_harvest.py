@@ -245,3 +245,28 @@ def test_a_new_photo_clears_what_earlier_picks_may_have_uncovered(picker):
     assert picker.get(sid).answer.uncovered == []
     # A pick that touches no other box names none.
     assert step(picker, sid, "b", 2, "picked").answer.uncovered == []
+
+
+def test_a_neighbour_the_painted_rim_reaches_is_named_one_past_it_is_not(picker):
+    # remove_fruit paints a's ellipse grown by 6 % of its 30 px side: 1.8 px past its box.
+    near = {"a": [10, 10, 40, 40], "b": [41, 10, 71, 40], "c": [120, 10, 150, 40]}
+    view, _ = picker.open(photo(near), time.perf_counter(), "client")
+    assert view.answer.next_touches == ["b"]
+    assert step(picker, view.session_id, "a", 0, "picked").answer.uncovered == ["b"]
+    far = {"a": [10, 10, 40, 40], "b": [43, 10, 73, 40], "c": [120, 10, 150, 40]}
+    view, _ = picker.open(photo(far), time.perf_counter(), "client2")
+    assert view.answer.next_touches == []
+    assert step(picker, view.session_id, "a", 0, "picked").answer.uncovered == []
+
+
+def test_an_answer_stored_before_the_two_lists_is_answered_without_them():
+    from service.api.answers import session_answer
+    from service.domain import RankedFruit, SessionView, StepAnswer
+
+    model = {"name": "fake", "version": "0", "backend": "none"}
+    old = StepAnswer([RankedFruit("a", [1.0, 2.0, 3.0, 4.0], 0.5, 1, False, 0)], 9.0, None)
+    body = session_answer(SessionView("s", 1, old, [], model)).model_dump(exclude_unset=True)
+    assert "uncovered" not in body and "next_touches" not in body
+    new = replace(old, uncovered=["a"], next_touches=[])
+    body = session_answer(SessionView("s", 1, new, [], model)).model_dump(exclude_unset=True)
+    assert (body["uncovered"], body["next_touches"]) == (["a"], [])

@@ -94,13 +94,13 @@ def test_state_round_trips_through_its_document():
     ]
 
 
-def test_document_without_painted_fruit_reads_as_nothing_painted_out():
+def test_document_without_painted_fruit_counts_every_harvested_one_as_painted():
     st = state()
-    st.painted = ["a"]
+    st.harvested, st.painted = ["c", "d"], ["d"]
     doc = json.loads(dump_state(st))
-    assert load_state(json.dumps(doc)).painted == ["a"]
-    del doc["painted"]  # a store written before the field
-    assert load_state(json.dumps(doc)).painted == []
+    assert load_state(json.dumps(doc)).painted == ["d"]
+    del doc["painted"]  # a store written before the field: which picks had photos is lost
+    assert load_state(json.dumps(doc)).painted == ["c", "d"]
 
 
 def test_document_without_origin_reads_as_a_whole_image():
@@ -118,7 +118,8 @@ def test_answer_round_trips():
     doc = json.loads(dump_answer(named))
     del doc["uncovered"], doc["next_touches"]  # an answer stored before the two fields
     old = load_answer(json.dumps(doc))
-    assert (old.uncovered, old.next_touches) == ([], [])
+    assert (old.uncovered, old.next_touches) == (None, None)
+    assert json.loads(dump_answer(old)) == doc  # kept as it was given
 
 
 def test_insert_get_advance(store):
