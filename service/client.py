@@ -226,8 +226,8 @@ def pick_all(
     ``pick(fruit_id, state)`` does the physical pick and returns ``(outcome, new_image,
     new_boxes)``; ``new_image`` None lets the service remove the fruit from its own image.
     ``new_boxes`` are in ``box_format`` (default ``xyxy``), or Detection2D ``bbox`` fruit.
-    ``state["next_touches"]`` names the fruit whose box overlaps the one to pick: a new image
-    with that report lets the service see what the pick uncovered.
+    ``state["next_touches"]`` names the fruit that painting the one to pick out would reach:
+    a new image with that report lets the service see what the pick uncovered.
     """
     for _ in range(max_steps):
         if session.next is None:

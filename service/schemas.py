@@ -203,15 +203,14 @@ class SessionState(BaseModel):
     history: list[HarvestRecord]
     uncovered: list[str] = Field(
         [],
-        description="fruit still on the truss, best first, whose box overlaps a fruit picked "
-        "since the last image: the stored image cannot show what the pick uncovered, so their "
-        "scores rest on the last image's look; send a new image after the pick for an order "
-        "that sees them",
+        description="fruit still on the truss, best first, that painting out a fruit picked "
+        "since the last image reached: the stored image cannot show what the pick uncovered, "
+        "so their scores rest on the last image's look",
     )
     next_touches: list[str] = Field(
         [],
-        description="fruit still on the truss, best first, whose box overlaps next's: report "
-        "the pick of next with a new image, or they will be uncovered",
+        description="fruit still on the truss, best first, that painting next out would "
+        "reach: report the pick of next with a new image, or they will be uncovered",
     )
     done: bool = Field(..., description="no fruit left in the order")
     expires_at: float = Field(..., description="unix time")
