@@ -61,12 +61,24 @@ data: $(VENV)/.all
 	$(BIN)/python -m export.synth --out data/gh-train3 --clusters $(GH_CLUSTERS) --seed 25
 	$(BIN)/python -m export.dataset inpaint --from data/gh-train3 --out data/gh-train3-inpainted
 
+# Weights shipped earlier, from git history: $(call weights_at,COMMIT) writes $@ (the
+# checkpoint) and the ONNX model and card beside it; onnx_at writes $@ (the ONNX model)
+# and the card.
+define weights_at
+mkdir -p $(dir $@)
+git show $(1):weights/glseqnet.pt > $@
+git show $(1):weights/glseqnet.onnx > $(dir $@)glseqnet.onnx
+git show $(1):weights/model.json > $(dir $@)model.json
+endef
+define onnx_at
+mkdir -p $(dir $@)
+git show $(1):weights/glseqnet.onnx > $@
+git show $(1):weights/model.json > $(dir $@)model.json
+endef
+
 # The weights shipped before this recipe (the paper's architecture), from git history.
 runs/shipped/glseqnet.pt:
-	mkdir -p $(dir $@)
-	git show 0dffc58:weights/glseqnet.pt > $@
-	git show 0dffc58:weights/glseqnet.onnx > $(dir $@)glseqnet.onnx
-	git show 0dffc58:weights/model.json > $(dir $@)model.json
+	$(call weights_at,0dffc58)
 
 # Resumable: run it again after an interruption and it continues from $(RUN)/last.pt.
 train: $(VENV)/.all $(INIT)
@@ -112,17 +124,15 @@ train3: $(VENV)/.all
 RULE2_MIX := --data data/gh-train data/gh-train2 data/gh-train3 data/classic-train \
 	data/gh-inpainted data/gh-train2-inpainted data/gh-train3-inpainted \
 	--data-weight 3 3 3 1 1 2 2 --val data/gh-val
-ARCH := --color-jitter 0.3 --local-mask --geometry --attention 1
+ARCH_BASE := --color-jitter 0.3 --local-mask --geometry
+ARCH := $(ARCH_BASE) --attention 1
 
 # Phase 4, from phase 3's best (the weights shipped on 2026-12-14, weights/glseqnet.pt at
 # commit d216986): a third greenhouse seed and its harvests, and RankNet's (blocked, free)
 # pairs, the picks a gripper cannot make, weighted 3 against 1 for the other pairs.
 INIT4 ?= runs/shipped-3/glseqnet.pt
 runs/shipped-3/glseqnet.pt:
-	mkdir -p $(dir $@)
-	git show d216986:weights/glseqnet.pt > $@
-	git show d216986:weights/glseqnet.onnx > $(dir $@)glseqnet.onnx
-	git show d216986:weights/model.json > $(dir $@)model.json
+	$(call weights_at,d216986)
 
 train4: $(VENV)/.all $(INIT4)
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-4 --epochs 2 --lr 5e-4 \
@@ -131,9 +141,7 @@ train4: $(VENV)/.all $(INIT4)
 
 # The phase-2 weights shipped before phase 3, from git history.
 runs/shipped-2/glseqnet.onnx:
-	mkdir -p $(dir $@)
-	git show 5af9bb8:weights/glseqnet.onnx > $@
-	git show 5af9bb8:weights/model.json > $(dir $@)model.json
+	$(call onnx_at,5af9bb8)
 
 # Phase 6, from phase 5 on data labelled by picking rule 2 (make data since 2026-12-17):
 # one epoch, (blocked, free) pairs weighted 2. Tried and not shipped (docs/training.md); its
@@ -159,10 +167,7 @@ average7: $(VENV)/.all
 
 # Phase 7's weights, shipped from 2026-12-17 to 2026-12-18, from git history.
 runs/shipped-7/glseqnet.pt:
-	mkdir -p $(dir $@)
-	git show 08cd384:weights/glseqnet.pt > $@
-	git show 08cd384:weights/glseqnet.onnx > $(dir $@)glseqnet.onnx
-	git show 08cd384:weights/model.json > $(dir $@)model.json
+	$(call weights_at,08cd384)
 
 # Phase 8, from phase 7 on make data's rule-2 datasets: two epochs at a lower learning rate,
 # (blocked, free) pairs weighted 2, bf16 autocast where the CPU has it natively. Tried on
@@ -181,10 +186,7 @@ train9: $(VENV)/.all runs/shipped-7/glseqnet.pt
 
 # Phase 9's weights, shipped from 2026-12-18, from git history.
 runs/shipped-9/glseqnet.pt:
-	mkdir -p $(dir $@)
-	git show 54baab7:weights/glseqnet.pt > $@
-	git show 54baab7:weights/glseqnet.onnx > $(dir $@)glseqnet.onnx
-	git show 54baab7:weights/model.json > $(dir $@)model.json
+	$(call weights_at,54baab7)
 
 # Phase 10, from phase 9: one epoch more, each pair of two blocked fruit weighted 2 (those
 # orders are 52 of the 59 pairs phase 9 gets wrong on the greenhouse proxy seed).
@@ -196,16 +198,14 @@ train10: $(VENV)/.all runs/shipped-9/glseqnet.pt
 # Phase 11, from phase 9 with a second candidate-attention layer (starting as the
 # identity): one epoch, every pair alike. Phase 9 orders its training seeds no better than
 # held-out ones (PMR 0.955 on seed 25): more room, not more of the same data.
-ARCH11 := --color-jitter 0.3 --local-mask --geometry --attention 2
+ARCH11 := $(ARCH_BASE) --attention 2
 train11: $(VENV)/.all runs/shipped-9/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-11 --epochs 1 --lr 2e-4 \
 		$(ARCH11) --init runs/shipped-9/glseqnet.pt $(if $(wildcard $(RUN)-11/last.pt),--resume)
 
 # Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
 runs/shipped-5/glseqnet.onnx:
-	mkdir -p $(dir $@)
-	git show 86f2bb7:weights/glseqnet.onnx > $@
-	git show 86f2bb7:weights/model.json > $(dir $@)model.json
+	$(call onnx_at,86f2bb7)
 
 proxy: $(VENV)/.all runs/shipped/glseqnet.pt runs/shipped-2/glseqnet.onnx $(INIT4) \
 		runs/shipped-5/glseqnet.onnx runs/shipped-7/glseqnet.pt
