@@ -196,8 +196,8 @@ def markdown(result: dict) -> str:
         lines.append("")
     lines += ["### harvest without a new image (service inpainting, by largest hole side)", ""]
     lines += [
-        "States after a pick split as the session's answer splits them: `named`, some fruit "
-        "left overlaps a picked one (the answer's `uncovered`), or `clear`.",
+        "States after a pick split as the session's answer splits them: `named`, painting "
+        "out a picked fruit reached some fruit left (the answer's `uncovered`), or `clear`.",
         "",
         "| model | set | hole | Top-1 | PMR | states | after a pick, named: Top-1 (states) "
         "| clear: Top-1 (states) |",
