@@ -15,8 +15,9 @@ VAL_CLUSTERS ?= 150
 EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
+THREADS ?=  # torch threads of a training run (empty: torch's default); 1 runs two side by side
 
-.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -202,6 +203,18 @@ ARCH11 := $(ARCH_BASE) --attention 2
 train11: $(VENV)/.all runs/shipped-9/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-11 --epochs 1 --lr 2e-4 \
 		$(ARCH11) --init runs/shipped-9/glseqnet.pt $(if $(wildcard $(RUN)-11/last.pt),--resume)
+
+# Phases 12 and 13, for throughput: phase 9's weights in backbones that stride 2 earlier,
+# two epochs, every pair alike. Phase 12 (1, 2, 2, 2) costs 0.384 GMAC a cluster of five,
+# phase 13 (2, 2, 2, 1) 0.134, against phase 9's 1.098 (python -m export.flops).
+train12: $(VENV)/.all runs/shipped-9/glseqnet.pt
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-12 --epochs 2 --lr 5e-4 \
+		$(ARCH) --strides 1 2 2 2 --init runs/shipped-9/glseqnet.pt $(if $(THREADS),--threads $(THREADS)) \
+		$(if $(wildcard $(RUN)-12/last.pt),--resume)
+train13: $(VENV)/.all runs/shipped-9/glseqnet.pt
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-13 --epochs 2 --lr 5e-4 \
+		$(ARCH) --strides 2 2 2 1 --init runs/shipped-9/glseqnet.pt $(if $(THREADS),--threads $(THREADS)) \
+		$(if $(wildcard $(RUN)-13/last.pt),--resume)
 
 # Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
 runs/shipped-5/glseqnet.onnx:

@@ -138,6 +138,8 @@ def _summary(pairs, blocked_pairs) -> dict:
 def score_set(rankers: dict[str, Ranker], root: Path) -> dict:
     """{method: {"top1", "pmr", "pair_acc", "states", "pairs", "blocked_order_acc",
     "blocked_order_pairs"}} on one dataset folder."""
+    if not rankers:  # the heuristics score the boxes as a model's POST /rank clips them
+        raise ValueError("score_set needs at least one model")
     flags = blocked_flags(root)
     methods = [*rankers, *BASELINES]
     pairs: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {m: [] for m in methods}

@@ -64,6 +64,8 @@ class TrainConfig:
     local_mask: bool = False  # mark the target's box in its crop (4th channel)
     geometry: bool = False  # box geometry features
     attention: int = 0  # candidate self-attention layers
+    # stride of each residual block of both backbones; a stride of 2 earlier costs less
+    strides: tuple[int, ...] = GLSeqNetConfig.strides
     resume: bool = False  # continue the run in out from its last.pt
     epochs: int = 30  # passes over the training states
     batch_size: int = 32  # states per optimizer step
@@ -343,6 +345,7 @@ def build_model(config: TrainConfig, pcfg: PreprocessConfig) -> GLSeqNet:
         local_mask=config.local_mask,
         geometry=config.geometry,
         attention=config.attention,
+        strides=tuple(config.strides),
         crop_margin=pcfg.box_margin,
     )
     model = GLSeqNet(cfg)
@@ -619,6 +622,13 @@ def parse_args(argv: list[str] | None = None) -> TrainConfig:
     ap.add_argument("--geometry", action="store_true", help="box geometry features")
     ap.add_argument("--attention", type=int, help="candidate self-attention layers")
     ap.add_argument(
+        "--strides",
+        type=int,
+        nargs=4,
+        choices=[1, 2],
+        help="stride of each residual block of both backbones, 1 or 2",
+    )
+    ap.add_argument(
         "--resume", action="store_true", help="continue the run in --out from its last.pt"
     )
     ap.add_argument("--epochs", type=int)
@@ -639,7 +649,10 @@ def parse_args(argv: list[str] | None = None) -> TrainConfig:
         if value is MISSING or value is None or isinstance(value, bool):
             continue
         action.help = f"{action.help} (default: {value})" if action.help else f"default: {value}"
-    return TrainConfig(**vars(ap.parse_args(argv)))
+    args = vars(ap.parse_args(argv))
+    if "strides" in args:
+        args["strides"] = tuple(args["strides"])
+    return TrainConfig(**args)
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -119,3 +119,53 @@ def test_training_refuses_datasets_labelled_by_two_picking_rules(tiny_dataset, t
         train(config)
     assert f"{old} (rule 1)" in str(err.value) and f"(rule {RULE_VERSION})" in str(err.value)
     assert not (tmp_path / "run").exists()  # refused before anything was written
+
+
+def test_strides_train_from_a_checkpoint_of_other_strides(tiny_run, tiny_dataset, tmp_path):
+    """--strides 1 2 2 2 --init: every tensor of the old model carries over, the backbones
+    halve their maps one block earlier, and the run's checkpoint rebuilds that model."""
+    from export.train import TrainConfig, build_model, train
+
+    old, pcfg, _ = load_checkpoint(tiny_run / "best.pt")
+    config = parse_args(
+        [
+            "--data",
+            str(tiny_dataset),
+            "--out",
+            str(tmp_path / "run"),
+            "--strides",
+            "1",
+            "2",
+            "2",
+            "2",
+        ]
+    )
+    assert config.strides == (1, 2, 2, 2)
+    config = TrainConfig(**{**config.__dict__, "init": tiny_run / "best.pt"})
+    new = build_model(config, pcfg)
+    assert new.cfg.strides == (1, 2, 2, 2)
+    assert all(torch.equal(v, new.state_dict()[k]) for k, v in old.state_dict().items())
+    x = torch.zeros(1, 3, 56, 56)
+    assert old.global_backbone.feature_map(x).shape[-1] == 14
+    assert new.global_backbone.feature_map(x).shape[-1] == 7
+
+    quick = TrainConfig(
+        **{
+            **config.__dict__,
+            "val": tiny_dataset,
+            "epochs": 1,
+            "max_steps": 1,
+            "batch_size": 4,
+            "threads": 1,
+            "quiet": True,
+        }
+    )
+    train(quick)
+    rebuilt, _, _ = load_checkpoint(tmp_path / "run" / "last.pt")
+    assert rebuilt.cfg.strides == (1, 2, 2, 2)
+
+
+def test_strides_other_than_one_or_two_are_refused(capsys):
+    with pytest.raises(SystemExit):
+        parse_args(["--data", "d", "--out", "o", "--strides", "1", "3", "2", "2"])
+    assert "invalid choice" in capsys.readouterr().err
