@@ -17,7 +17,7 @@ RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 THREADS ?=  # torch threads of a training run (empty: torch's default); 1 runs two side by side
 
-.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 train14 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -215,6 +215,13 @@ train13: $(VENV)/.all runs/shipped-9/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-13 --epochs 2 --lr 5e-4 \
 		$(ARCH) --strides 2 2 2 1 --init runs/shipped-9/glseqnet.pt $(if $(THREADS),--threads $(THREADS)) \
 		$(if $(wildcard $(RUN)-13/last.pt),--resume)
+
+# Phase 14: phase 12 with phase 9 as its teacher, half the loss on phase 9's pair margins.
+train14: $(VENV)/.all runs/shipped-9/glseqnet.pt
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-14 --epochs 2 --lr 5e-4 \
+		$(ARCH) --strides 1 2 2 2 --init runs/shipped-9/glseqnet.pt $(if $(THREADS),--threads $(THREADS)) \
+		--teacher runs/shipped-9/glseqnet.pt --distill-weight 0.5 \
+		$(if $(wildcard $(RUN)-14/last.pt),--resume)
 
 # Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
 runs/shipped-5/glseqnet.onnx:

@@ -62,6 +62,25 @@ def ranknet_loss(
     return (per_pair[pairs] * w).sum() / w.sum()
 
 
+def distill_loss(scores: torch.Tensor, teacher: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """RankNet with a teacher's soft pair targets: over every pair i < j of real fruit, the
+    cross-entropy between sigmoid(t_i - t_j) and sigmoid(s_i - s_j), less the teacher's own
+    entropy (so a student that copies the teacher's order and margins scores 0)."""
+    s, t = scores.float(), teacher.float()
+    valid = mask > 0
+    n = s.shape[1]
+    upper = torch.triu(torch.ones(n, n, dtype=torch.bool, device=s.device), diagonal=1)
+    pairs = valid.unsqueeze(2) & valid.unsqueeze(1) & upper
+    if not pairs.any():
+        return s.sum() * 0.0
+    ds = (s.unsqueeze(2) - s.unsqueeze(1))[pairs]
+    dt = (t.unsqueeze(2) - t.unsqueeze(1))[pairs]
+    q = torch.sigmoid(dt)
+    student = F.binary_cross_entropy_with_logits(ds, q, reduction="none")
+    own = F.binary_cross_entropy_with_logits(dt, q, reduction="none")
+    return (student - own).mean()
+
+
 def listnet_loss(scores: torch.Tensor, ranks: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     """Mean over lists of the cross-entropy between softmax(gains) and softmax(scores)."""
     g = gains_from_ranks(ranks, mask)

@@ -30,7 +30,7 @@ from tqdm import tqdm
 from export.checkpoint import load_checkpoint, read_checkpoint, save_checkpoint, transfer_weights
 from export.dataset import State, load_states, read_manifest
 from export.images import decode_bgr
-from export.losses import LOSSES, blocked_pair_weights, ranknet_loss
+from export.losses import LOSSES, blocked_pair_weights, distill_loss, ranknet_loss
 from export.metrics import ranking_metrics
 from export.model import GLSeqNet, GLSeqNetConfig
 from export.synth import dataset_rule
@@ -66,6 +66,11 @@ class TrainConfig:
     attention: int = 0  # candidate self-attention layers
     # stride of each residual block of both backbones; a stride of 2 earlier costs less
     strides: tuple[int, ...] = GLSeqNetConfig.strides
+    # Distillation: a trained checkpoint (same preprocessing) whose scores of each augmented
+    # batch the student also learns, by distill_weight against 1 - distill_weight for the
+    # labels' loss; a cheaper architecture learns the teacher's margins, not only its order.
+    teacher: Path | None = None
+    distill_weight: float = 0.5
     resume: bool = False  # continue the run in out from its last.pt
     epochs: int = 30  # passes over the training states
     batch_size: int = 32  # states per optimizer step
@@ -325,6 +330,7 @@ class Run:
     total: int  # optimizer steps of the whole run (--max-steps caps it)
     meta: dict  # what every checkpoint and metrics.json say about the run
     rng: np.random.Generator  # batches and augmentation; saved in last.pt for --resume
+    teacher: GLSeqNet | None = None  # --teacher, in eval mode
 
 
 @dataclass
@@ -383,6 +389,8 @@ def run_meta(config: TrainConfig, sources: list[dict], val_states: list[State], 
         "seed": config.seed,
         "bf16": bf16,
         "init": str(config.init) if config.init else None,
+        "teacher": str(config.teacher) if config.teacher else None,
+        "distill_weight": config.distill_weight if config.teacher else None,
     }
 
 
@@ -433,8 +441,22 @@ def setup(config: TrainConfig) -> Run:
     rng = np.random.default_rng(config.seed)
     return Run(
         config, pcfg, train_set, val_set, probs, aug, model, loss_fn, bf16, opt, sched,
-        steps_per_epoch, total, meta, rng,
+        steps_per_epoch, total, meta, rng, load_teacher(config, pcfg),
     )  # fmt: skip
+
+
+def load_teacher(config: TrainConfig, pcfg: PreprocessConfig) -> GLSeqNet | None:
+    """--teacher in eval mode, or None; refused when it was trained on other inputs."""
+    if config.teacher is None:
+        return None
+    if not 0.0 <= config.distill_weight <= 1.0:
+        raise SystemExit(f"--distill-weight must lie in 0..1, not {config.distill_weight}")
+    teacher, teacher_pcfg, _ = load_checkpoint(config.teacher)
+    if teacher_pcfg != pcfg:
+        raise SystemExit(f"--teacher {config.teacher} was trained with other preprocessing")
+    for p in teacher.parameters():
+        p.requires_grad_(False)
+    return teacher.to(memory_format=torch.channels_last)  # type: ignore[call-overload]
 
 
 def train_epoch(run: Run, epoch: int, progress: Progress) -> float:
@@ -464,6 +486,13 @@ def train_epoch(run: Run, epoch: int, progress: Progress) -> float:
             loss = ranknet_loss(scores.float(), ranks, mask, weight)
         else:
             loss = run.loss_fn(scores.float(), ranks, mask)
+        if run.teacher is not None:
+            with torch.no_grad(), bf16_autocast(run.bf16):
+                target = run.teacher(
+                    g.contiguous(memory_format=torch.channels_last), loc, mask, boxes
+                )
+            a = config.distill_weight
+            loss = (1 - a) * loss + a * distill_loss(scores.float(), target.float(), mask)
         run.opt.zero_grad(set_to_none=True)
         loss.backward()
         run.opt.step()
@@ -627,6 +656,14 @@ def parse_args(argv: list[str] | None = None) -> TrainConfig:
         nargs=4,
         choices=[1, 2],
         help="stride of each residual block of both backbones, 1 or 2",
+    )
+    ap.add_argument(
+        "--teacher", type=Path, help="distil this checkpoint's scores (same preprocessing)"
+    )
+    ap.add_argument(
+        "--distill-weight",
+        type=float,
+        help="share of the loss that follows --teacher; the rest follows the labels",
     )
     ap.add_argument(
         "--resume", action="store_true", help="continue the run in --out from its last.pt"

@@ -110,3 +110,28 @@ def test_ranknet_gradient_pushes_the_first_pick_up():
     ranknet_loss(scores, RANKS, MASK).backward()
     # Descending the gradient raises rank 1, lowers rank 3.
     assert scores.grad[0, 0] < 0 < scores.grad[0, 2]
+
+
+def test_distillation_is_zero_on_the_teachers_scores_and_grows_with_disagreement():
+    from export.losses import distill_loss
+
+    teacher = torch.tensor([[3.0, 1.0, -2.0, 0.0]])
+    mask = torch.tensor([[1.0, 1.0, 1.0, 0.0]])
+    assert distill_loss(teacher.clone(), teacher, mask).item() == pytest.approx(0.0, abs=1e-6)
+    flat = distill_loss(torch.zeros(1, 4), teacher, mask).item()
+    reversed_ = distill_loss(-teacher, teacher, mask).item()
+    assert 0 < flat < reversed_
+    # the padded slot's score is free: changing it changes nothing
+    moved = teacher.clone()
+    moved[0, 3] = 50.0
+    assert distill_loss(moved, teacher, mask).item() == pytest.approx(0.0, abs=1e-6)
+
+
+def test_distillation_gradient_moves_the_student_toward_the_teachers_order():
+    from export.losses import distill_loss
+
+    teacher = torch.tensor([[2.0, 0.0]])
+    student = torch.tensor([[0.0, 1.0]], requires_grad=True)
+    distill_loss(student, teacher, torch.ones(1, 2)).backward()
+    assert student.grad is not None
+    assert student.grad[0, 0] < 0 < student.grad[0, 1]  # descent raises fruit 0, lowers 1

@@ -169,3 +169,30 @@ def test_strides_other_than_one_or_two_are_refused(capsys):
     with pytest.raises(SystemExit):
         parse_args(["--data", "d", "--out", "o", "--strides", "1", "3", "2", "2"])
     assert "invalid choice" in capsys.readouterr().err
+
+
+def test_a_student_learns_from_a_teacher_and_the_run_says_which(tiny_run, tiny_dataset, tmp_path):
+    from export.train import TrainConfig, train
+
+    config = TrainConfig(
+        data=[tiny_dataset], val=tiny_dataset, out=tmp_path / "student", epochs=1,
+        max_steps=2, batch_size=4, threads=1, quiet=True, strides=(2, 2, 2, 1),
+        teacher=tiny_run / "best.pt", distill_weight=1.0,
+    )  # fmt: skip
+    train(config)
+    ckpt = torch.load(tmp_path / "student" / "last.pt", weights_only=False)
+    assert ckpt["teacher"] == str(tiny_run / "best.pt")
+    assert ckpt["distill_weight"] == 1.0
+    assert ckpt["config"]["strides"] == [2, 2, 2, 1]
+
+
+def test_a_teacher_of_other_preprocessing_is_refused(tiny_run, tiny_dataset, tmp_path):
+    from export.train import TrainConfig, train
+
+    config = TrainConfig(
+        data=[tiny_dataset], val=tiny_dataset, out=tmp_path / "student", epochs=1,
+        max_steps=1, batch_size=4, threads=1, quiet=True, global_size=96,
+        teacher=tiny_run / "best.pt",
+    )  # fmt: skip
+    with pytest.raises(SystemExit, match="other preprocessing"):
+        train(config)
