@@ -216,10 +216,11 @@ train13: $(VENV)/.all runs/shipped-9/glseqnet.pt
 		$(ARCH) --strides 2 2 2 1 --init runs/shipped-9/glseqnet.pt $(if $(THREADS),--threads $(THREADS)) \
 		$(if $(wildcard $(RUN)-13/last.pt),--resume)
 
-# Phase 14: phase 12 with phase 9 as its teacher, half the loss on phase 9's pair margins.
+# Phase 14: phase 12's last epoch, two epochs more with phase 9 as its teacher (half the
+# loss on phase 9's pair margins), lr 2e-4.
 train14: $(VENV)/.all runs/shipped-9/glseqnet.pt
-	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-14 --epochs 2 --lr 5e-4 \
-		$(ARCH) --strides 1 2 2 2 --init runs/shipped-9/glseqnet.pt $(if $(THREADS),--threads $(THREADS)) \
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-14 --epochs 2 --lr 2e-4 \
+		$(ARCH) --strides 1 2 2 2 --init $(RUN)-12/last.pt $(if $(THREADS),--threads $(THREADS)) \
 		--teacher runs/shipped-9/glseqnet.pt --distill-weight 0.5 \
 		$(if $(wildcard $(RUN)-14/last.pt),--resume)
 
