@@ -206,7 +206,8 @@ train11: $(VENV)/.all runs/shipped-9/glseqnet.pt
 
 # Phases 12 and 13, for throughput: phase 9's weights in backbones that stride 2 earlier,
 # two epochs, every pair alike. Phase 12 (1, 2, 2, 2) costs 0.384 GMAC a cluster of five,
-# phase 13 (2, 2, 2, 1) 0.134, against phase 9's 1.098 (python -m export.flops).
+# phase 13 (2, 2, 2, 1) 0.134, against phase 9's 1.098 (export.flops.gmacs of each
+# architecture at 112/56 with five fruit).
 train12: $(VENV)/.all runs/shipped-9/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-12 --epochs 2 --lr 5e-4 \
 		$(ARCH) --strides 1 2 2 2 --init runs/shipped-9/glseqnet.pt $(if $(THREADS),--threads $(THREADS)) \
@@ -218,7 +219,7 @@ train13: $(VENV)/.all runs/shipped-9/glseqnet.pt
 
 # Phase 14: phase 12's last epoch, two epochs more with phase 9 as its teacher (half the
 # loss on phase 9's pair margins), lr 2e-4.
-train14: $(VENV)/.all runs/shipped-9/glseqnet.pt
+train14: $(VENV)/.all runs/shipped-9/glseqnet.pt $(RUN)-12/last.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-14 --epochs 2 --lr 2e-4 \
 		$(ARCH) --strides 1 2 2 2 --init $(RUN)-12/last.pt $(if $(THREADS),--threads $(THREADS)) \
 		--teacher runs/shipped-9/glseqnet.pt --distill-weight 0.5 \

@@ -402,6 +402,8 @@ def setup(config: TrainConfig) -> Run:
         global_size=config.global_size, local_size=config.local_size, box_margin=config.box_margin
     )
     check_one_rule([*map(Path, config.data), *([Path(config.val)] if config.val else [])])
+    with torch.random.fork_rng():  # building the teacher draws no number of this run's
+        teacher = load_teacher(config, pcfg)  # refused before anything is written
     train_states, probs, val_states, sources = split_datasets(
         config.data, config.data_weight, config.val, config.val_fraction, config.seed
     )
@@ -441,13 +443,15 @@ def setup(config: TrainConfig) -> Run:
     rng = np.random.default_rng(config.seed)
     return Run(
         config, pcfg, train_set, val_set, probs, aug, model, loss_fn, bf16, opt, sched,
-        steps_per_epoch, total, meta, rng, load_teacher(config, pcfg),
+        steps_per_epoch, total, meta, rng, teacher,
     )  # fmt: skip
 
 
 def load_teacher(config: TrainConfig, pcfg: PreprocessConfig) -> GLSeqNet | None:
     """--teacher in eval mode, or None; refused when it was trained on other inputs."""
     if config.teacher is None:
+        if config.distill_weight != TrainConfig.distill_weight:
+            raise SystemExit("--distill-weight needs --teacher")
         return None
     if not 0.0 <= config.distill_weight <= 1.0:
         raise SystemExit(f"--distill-weight must lie in 0..1, not {config.distill_weight}")
@@ -587,6 +591,11 @@ def _resume(path: Path, run: Run) -> Progress:
     if ckpt["config"] != run.model.cfg.to_dict():
         raise SystemExit(f"--resume: {path} holds another architecture")
     state = ckpt["resume"]
+    for key in ("teacher", "distill_weight"):
+        if ckpt.get(key) != run.meta[key]:
+            raise SystemExit(
+                f"--resume: {path} was a run with {key} {ckpt.get(key)}, not {run.meta[key]}"
+            )
     if state["total_steps"] != run.sched.total_steps:
         raise SystemExit(
             f"--resume: {path} was a run of {state['total_steps']} steps, not "

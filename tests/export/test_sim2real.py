@@ -242,6 +242,5 @@ def test_an_attention_layer_added_on_a_trained_model_keeps_its_scores():
 
 
 def test_the_proxy_without_a_model_says_so(tmp_path):
-    hardcases.generate(tmp_path, per_family=1, seed=7, families=["edge"])
     with pytest.raises(ValueError, match="at least one model"):
-        score_set({}, tmp_path / "edge")
+        score_set({}, tmp_path)

@@ -171,15 +171,39 @@ def test_strides_other_than_one_or_two_are_refused(capsys):
     assert "invalid choice" in capsys.readouterr().err
 
 
-def test_a_student_learns_from_a_teacher_and_the_run_says_which(tiny_run, tiny_dataset, tmp_path):
+def test_a_student_learns_from_a_teacher_and_the_run_says_which(
+    tiny_run, tiny_dataset, tmp_path, monkeypatch
+):
+    import export.train as train_module
     from export.train import TrainConfig, train
 
+    saved, _, _ = load_checkpoint(tiny_run / "best.pt")
+    calls, teachers = [], []
+
+    def spy(scores, target, mask):
+        calls.append(target.detach().clone())
+        return real(scores, target, mask)
+
+    real = train_module.distill_loss
+    monkeypatch.setattr(train_module, "distill_loss", spy)
+    real_load = train_module.load_teacher
+
+    def keep(*args):
+        teachers.append(real_load(*args))
+        return teachers[-1]
+
+    monkeypatch.setattr(train_module, "load_teacher", keep)
     config = TrainConfig(
         data=[tiny_dataset], val=tiny_dataset, out=tmp_path / "student", epochs=1,
         max_steps=2, batch_size=4, threads=1, quiet=True, strides=(2, 2, 2, 1),
         teacher=tiny_run / "best.pt", distill_weight=1.0,
     )  # fmt: skip
     train(config)
+    assert len(calls) == 2  # one distillation term a step, on the teacher's eval-mode scores
+    assert all(torch.isfinite(c).all() and c.abs().sum() > 0 for c in calls)
+    (teacher,) = teachers  # stayed in eval mode, its weights and statistics untouched
+    assert not teacher.training
+    assert all(torch.equal(v, teacher.state_dict()[k]) for k, v in saved.state_dict().items())
     ckpt = torch.load(tmp_path / "student" / "last.pt", weights_only=False)
     assert ckpt["teacher"] == str(tiny_run / "best.pt")
     assert ckpt["distill_weight"] == 1.0
@@ -196,3 +220,23 @@ def test_a_teacher_of_other_preprocessing_is_refused(tiny_run, tiny_dataset, tmp
     )  # fmt: skip
     with pytest.raises(SystemExit, match="other preprocessing"):
         train(config)
+    assert not (tmp_path / "student").exists()
+
+
+def test_a_distill_weight_without_a_teacher_is_refused(tiny_dataset, tmp_path):
+    with pytest.raises(SystemExit, match="needs --teacher"):
+        from export.train import train
+
+        train(parse_args(["--data", str(tiny_dataset), "--out", str(tmp_path / "o"),
+                          "--distill-weight", "0.8", "--quiet"]))  # fmt: skip
+    assert not (tmp_path / "o").exists()
+
+
+def test_resume_refuses_another_teacher(tiny_run, tiny_dataset, tmp_path):
+    from export.train import TrainConfig, train
+
+    base = dict(data=[tiny_dataset], val=tiny_dataset, out=tmp_path / "run", epochs=2,
+                max_steps=2, batch_size=4, threads=1, quiet=True)  # fmt: skip
+    train(TrainConfig(**base, teacher=tiny_run / "best.pt"))
+    with pytest.raises(SystemExit, match="teacher"):
+        train(TrainConfig(**base, resume=True))
