@@ -16,6 +16,7 @@ EPOCHS ?= 7
 RUN ?= runs/sim2real
 INIT ?= runs/shipped/glseqnet.pt
 THREADS ?=  # torch threads of a training run (empty: torch's default); 1 runs two side by side
+TRAIN_THREADS = $(if $(THREADS),--threads $(THREADS))
 
 .PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 train14 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
@@ -210,18 +211,18 @@ train11: $(VENV)/.all runs/shipped-9/glseqnet.pt
 # architecture at 112/56 with five fruit).
 train12: $(VENV)/.all runs/shipped-9/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-12 --epochs 2 --lr 5e-4 \
-		$(ARCH) --strides 1 2 2 2 --init runs/shipped-9/glseqnet.pt $(if $(THREADS),--threads $(THREADS)) \
+		$(ARCH) --strides 1 2 2 2 --init runs/shipped-9/glseqnet.pt $(TRAIN_THREADS) \
 		$(if $(wildcard $(RUN)-12/last.pt),--resume)
 train13: $(VENV)/.all runs/shipped-9/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-13 --epochs 2 --lr 5e-4 \
-		$(ARCH) --strides 2 2 2 1 --init runs/shipped-9/glseqnet.pt $(if $(THREADS),--threads $(THREADS)) \
+		$(ARCH) --strides 2 2 2 1 --init runs/shipped-9/glseqnet.pt $(TRAIN_THREADS) \
 		$(if $(wildcard $(RUN)-13/last.pt),--resume)
 
 # Phase 14: phase 12's last epoch, two epochs more with phase 9 as its teacher (half the
 # loss on phase 9's pair margins), lr 2e-4.
 train14: $(VENV)/.all runs/shipped-9/glseqnet.pt $(RUN)-12/last.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-14 --epochs 2 --lr 2e-4 \
-		$(ARCH) --strides 1 2 2 2 --init $(RUN)-12/last.pt $(if $(THREADS),--threads $(THREADS)) \
+		$(ARCH) --strides 1 2 2 2 --init $(RUN)-12/last.pt $(TRAIN_THREADS) \
 		--teacher runs/shipped-9/glseqnet.pt --distill-weight 0.5 \
 		$(if $(wildcard $(RUN)-14/last.pt),--resume)
 

@@ -24,6 +24,14 @@ def gains_from_ranks(ranks: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     return torch.where(valid, (n_real - ranks).to(torch.float32), torch.zeros_like(ranks).float())
 
 
+def real_pairs(mask: torch.Tensor) -> torch.Tensor:
+    """[B, N, N]: True for each pair i < j of real fruit (``mask`` [B, N], 1 real)."""
+    valid = mask > 0
+    n = valid.shape[1]
+    upper = torch.triu(torch.ones(n, n, dtype=torch.bool, device=mask.device), diagonal=1)
+    return valid.unsqueeze(2) & valid.unsqueeze(1) & upper
+
+
 def blocked_pair_weights(
     blocked: torch.Tensor, weight: float, both_blocked: float = 1.0
 ) -> torch.Tensor:
@@ -47,11 +55,8 @@ def ranknet_loss(
     weighted by ``pair_weight`` [B, N, N] where given (see ``blocked_pair_weights``)."""
     g = gains_from_ranks(ranks, mask)
     s = scores.float()
-    valid = mask > 0
-    n = s.shape[1]
-    upper = torch.triu(torch.ones(n, n, dtype=torch.bool, device=s.device), diagonal=1)
     dg = g.unsqueeze(2) - g.unsqueeze(1)  # [B, N, N]
-    pairs = valid.unsqueeze(2) & valid.unsqueeze(1) & upper & (dg != 0)
+    pairs = real_pairs(mask) & (dg != 0)
     if not pairs.any():
         return s.sum() * 0.0
     ds = s.unsqueeze(2) - s.unsqueeze(1)
@@ -67,10 +72,7 @@ def distill_loss(scores: torch.Tensor, teacher: torch.Tensor, mask: torch.Tensor
     cross-entropy between sigmoid(t_i - t_j) and sigmoid(s_i - s_j), less the teacher's own
     entropy (so a student that copies the teacher's order and margins scores 0)."""
     s, t = scores.float(), teacher.float()
-    valid = mask > 0
-    n = s.shape[1]
-    upper = torch.triu(torch.ones(n, n, dtype=torch.bool, device=s.device), diagonal=1)
-    pairs = valid.unsqueeze(2) & valid.unsqueeze(1) & upper
+    pairs = real_pairs(mask)
     if not pairs.any():
         return s.sum() * 0.0
     ds = (s.unsqueeze(2) - s.unsqueeze(1))[pairs]
@@ -135,9 +137,8 @@ def lambda_loss(scores: torch.Tensor, ranks: torch.Tensor, mask: torch.Tensor) -
             disc.unsqueeze(2) - disc.unsqueeze(1)
         ).abs()
         weight = weight / ideal.clamp_min(1e-9).view(-1, 1, 1)
-    upper = torch.triu(torch.ones(n, n, dtype=torch.bool, device=s.device), diagonal=1)
     dg = g.unsqueeze(2) - g.unsqueeze(1)
-    pairs = valid.unsqueeze(2) & valid.unsqueeze(1) & upper & (dg != 0)
+    pairs = real_pairs(mask) & (dg != 0)
     if not pairs.any():
         return s.sum() * 0.0
     ds = s.unsqueeze(2) - s.unsqueeze(1)

@@ -482,8 +482,9 @@ def train_epoch(run: Run, epoch: int, progress: Progress) -> float:
         idx = perm[k * config.batch_size : (k + 1) * config.batch_size]
         samples = [run.train_set.sample(int(i), run.rng, run.aug) for i in idx]
         g, loc, mask, ranks, boxes = collate(samples, run.pcfg)
+        g = g.contiguous(memory_format=torch.channels_last)
         with bf16_autocast(run.bf16):
-            scores = model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
+            scores = model(g, loc, mask, boxes)
         if pair_weighted(config):
             flags = blocked_tensor([run.train_set.states[int(i)] for i in idx], mask.shape[1])
             weight = blocked_pair_weights(flags, config.blocked_weight, config.both_blocked_weight)
@@ -492,9 +493,7 @@ def train_epoch(run: Run, epoch: int, progress: Progress) -> float:
             loss = run.loss_fn(scores.float(), ranks, mask)
         if run.teacher is not None:
             with torch.no_grad(), bf16_autocast(run.bf16):
-                target = run.teacher(
-                    g.contiguous(memory_format=torch.channels_last), loc, mask, boxes
-                )
+                target = run.teacher(g, loc, mask, boxes)
             a = config.distill_weight
             loss = (1 - a) * loss + a * distill_loss(scores.float(), target.float(), mask)
         run.opt.zero_grad(set_to_none=True)

@@ -213,6 +213,12 @@ class StepAnswer:
     uncovered: list[str] | None = None
     next_touches: list[str] | None = None
 
+    def later_fields(self) -> dict[str, list[str]]:
+        """``uncovered`` and ``next_touches`` where this answer has them: an answer stored
+        before them is given again without them."""
+        pairs = (("uncovered", self.uncovered), ("next_touches", self.next_touches))
+        return {key: value for key, value in pairs if value is not None}
+
 
 @dataclass(frozen=True)
 class SessionView:

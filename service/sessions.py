@@ -439,10 +439,7 @@ def dump_answer(a: StepAnswer) -> str:
         for f in a.fruits
     ]
     doc = {"fruits": fruits, "expires_at": a.expires_at, "timing_ms": a.timing}
-    for key in ("uncovered", "next_touches"):  # absent from answers given before them
-        if getattr(a, key) is not None:
-            doc[key] = getattr(a, key)
-    return json.dumps(doc)
+    return json.dumps({**doc, **a.later_fields()})
 
 
 def load_answer(text: str | bytes) -> StepAnswer:

@@ -40,14 +40,11 @@ def rank_answer(r: Ranking, model: dict) -> RankResponse:
 
 def session_answer(v: SessionView) -> SessionState:
     order, a = v.order, v.answer
-    # An answer stored before uncovered and next_touches has neither, and a retry of its
-    # step gets it as it was given (json_answer leaves unset fields out).
-    named = {
-        key: getattr(a, key) for key in ("uncovered", "next_touches") if getattr(a, key) is not None
-    }
+    # A retry of a step answered before uncovered and next_touches gets the answer as it
+    # was given (json_answer leaves unset fields out).
     return SessionState.model_validate(
         {
-            **named,
+            **a.later_fields(),
             "session_id": v.session_id,
             "step": v.step,
             "order": order,
