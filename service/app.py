@@ -55,6 +55,7 @@ def build_picker(s: Settings) -> Picker:
         s.session_image_max_side,
         s.max_image_aspect,
         s.max_failures_per_fruit,
+        s.max_field_bytes,
     )
     return Picker(ranker, store, limits)
 

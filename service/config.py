@@ -76,6 +76,14 @@ class Settings(BaseSettings):
     max_json_bytes: int = Field(
         6 * 1024 * 1024, ge=4096, description="JSON request body; larger images go as multipart"
     )
+    # Starlette gathers a multipart text field in memory and decodes it on the event loop: a
+    # 13 MB fruits field cost the loop tens of ms. 1 MiB holds 1024 fruits with 64-char ids, and
+    # a list of 10,000 short fruits still gets the fruit count's own message.
+    max_field_bytes: int = Field(
+        1024 * 1024,
+        ge=1024,
+        description="a multipart text field (fruits, cluster_box, ...); more gets 413",
+    )
     body_timeout_s: float = Field(10.0, gt=0, description="longest wait for the next body chunk")
     # The per-chunk wait alone let a body trickled a byte every 8 s hold its socket forever.
     request_timeout_s: float = Field(

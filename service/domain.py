@@ -35,6 +35,7 @@ class Limits:
     image_max_side: int  # longest side of a session's working image, pixels
     max_image_aspect: float = 8.0  # longest image side over its shortest
     max_failures: int = 3  # failed picks of one fruit, after which it leaves the order
+    max_field_bytes: int = 1024 * 1024  # a multipart text field (fruits, cluster_box, ...)
 
 
 # ------------------------------------------------------------------------------ a request

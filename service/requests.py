@@ -253,11 +253,16 @@ async def _read_body(request: Request, limits: Limits, max_json_bytes: int) -> _
             {k: v for k, v in body.items() if k not in CLUSTER_FIELDS},
         )
     if ctype == "multipart/form-data":
+        # Starlette's max_part_size bounds the text fields only: the image, a file part, is
+        # spooled to a temporary file and bounded by the body limit and decode_checked.
+        max_field = limits.max_field_bytes
         try:
-            form = await request.form(max_files=1, max_fields=16, max_part_size=max_image_bytes + 1)
+            form = await request.form(max_files=1, max_fields=16, max_part_size=max_field)
         except Exception as exc:  # starlette raises its own MultiPartException and others
             if "size" in str(exc).lower():
-                raise TooLarge(f"image exceeds {max_image_bytes} bytes") from exc
+                raise TooLarge(
+                    f"multipart field exceeds {max_field} bytes (send the image as a file part)"
+                ) from exc
             raise BadInput("body: invalid multipart form") from exc
         upload = form.get("image")
         if upload is not None and not isinstance(upload, UploadFile):

@@ -171,6 +171,7 @@ def _poll(port: int, server_pid: int, stop, started, conn, every_s: float) -> No
     """Child process: GET /healthz every ``every_s`` on one keep-alive connection; sets
     ``started`` once its first poll is done."""
     latencies, failures, rss, slow = [], [], [], []
+    overshoot = 0.0  # how much later than asked the poller's last sleep ended: a stalled machine
     http_conn = http.client.HTTPConnection("127.0.0.1", port, timeout=5)
     while not stop.is_set():
         t0 = time.perf_counter()
@@ -186,11 +187,15 @@ def _poll(port: int, server_pid: int, stop, started, conn, every_s: float) -> No
             http_conn = http.client.HTTPConnection("127.0.0.1", port, timeout=5)
         latencies.append(time.perf_counter() - t0)
         if latencies[-1] > 0.05:
-            slow.append((time.time() - latencies[-1], 1e3 * latencies[-1]))
+            # The poller's own previous sleep, beside the answer's time, tells a server that
+            # stalled (its sleep on time) from a machine that stalled every process.
+            slow.append((time.time() - latencies[-1], 1e3 * latencies[-1], 1e3 * overshoot))
         if len(latencies) % 5 == 1:  # the first poll's too
             rss.append(rss_mb(server_pid))
         started.set()
+        t1 = time.perf_counter()
         time.sleep(every_s)
+        overshoot = time.perf_counter() - t1 - every_s
     latencies.sort()
     n = len(latencies)
     conn.send(
@@ -202,7 +207,8 @@ def _poll(port: int, server_pid: int, stop, started, conn, every_s: float) -> No
             "over_100ms": sum(t > 0.1 for t in latencies),
             "failures": failures[:10],
             "max_rss_mb": max(rss, default=0.0),
-            "slow": slow,  # (time.time() at the poll, ms) of each poll over 50 ms
+            # (time.time() at the poll, ms, the poller's sleep before it overshot ms), over 50 ms
+            "slow": slow,
         }
     )
 
@@ -304,8 +310,12 @@ class HostileServer:
         largest single request and every request's memory, under figures["healthz"] etc."""
         self.figures["healthz"] = figures = self.poller.stop()
         figures["slow"] = [
-            (round(ms, 1), next((n for n, (a, b) in self.windows.items() if a <= t <= b), "-"))
-            for t, ms in figures["slow"]
+            {
+                "ms": round(ms, 1),
+                "test": next((n for n, (a, b) in self.windows.items() if a <= t <= b), "-"),
+                "poller_sleep_late_ms": round(late, 1),
+            }
+            for t, ms, late in figures["slow"]
         ]
         worst = max(self.peaks.items(), key=lambda kv: kv[1]["added_mb"], default=("none", {}))
         self.figures["largest_single_request"] = {"input": worst[0], **worst[1]}

@@ -259,6 +259,24 @@ def test_image_over_byte_limit_is_413(clusters):
         assert (r.status_code, r.json()["detail"]) == (413, "image exceeds 2048 bytes")
 
 
+def test_multipart_text_field_over_its_limit_is_413_while_a_larger_image_file_is_ranked(clusters):
+    """A fruits field is gathered in memory and decoded on the event loop, so it is bounded
+    (GLSEQ_MAX_FIELD_BYTES); the image, a file part, is not held to that bound."""
+    cluster = clusters[0]
+    assert len(cluster["jpeg"]) > 2048
+    with TestClient(create_app(make_settings(max_field_bytes=2048))) as c:
+        image = {"image": ("c.jpg", cluster["jpeg"], "image/jpeg")}
+        r = c.post("/rank", files=image, data={"fruits": json.dumps(cluster["fruits"])})
+        assert r.status_code == 200, r.text
+        padded = json.dumps(cluster["fruits"]) + " " * 2048
+        r = c.post("/rank", files=image, data={"fruits": padded})
+        assert (r.status_code, r.json()["detail"]) == (
+            413,
+            "multipart field exceeds 2048 bytes (send the image as a file part)",
+        )
+        assert c.get("/healthz").status_code == 200
+
+
 # ---------------------------------------------------------------------------------- sessions
 
 

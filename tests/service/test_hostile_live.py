@@ -313,8 +313,8 @@ def test_23_mb_of_json_objects_is_refused_before_it_is_parsed(server, url, clust
         lambda: send(url, "/rank", (ctype, body)),
     )
     assert (r.status_code, r.json()["detail"]) == (
-        422,
-        "fruits: too many JSON values (at most 32 fruits)",
+        413,
+        "multipart field exceeds 1048576 bytes (send the image as a file part)",
     )
 
 
