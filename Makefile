@@ -18,7 +18,7 @@ INIT ?= runs/shipped/glseqnet.pt
 THREADS ?=  # torch threads of a training run (empty: torch's default); 1 runs two side by side
 TRAIN_THREADS = $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 train14 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 train14 train15 data24 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -62,6 +62,17 @@ data: $(VENV)/.all
 	$(BIN)/python -m export.dataset inpaint --from data/gh-train2 --out data/gh-train2-inpainted
 	$(BIN)/python -m export.synth --out data/gh-train3 --clusters $(GH_CLUSTERS) --seed 25
 	$(BIN)/python -m export.dataset inpaint --from data/gh-train3 --out data/gh-train3-inpainted
+	$(MAKE) --no-print-directory data24
+
+# The same harvests painted as the service paints a harvest without a new image (holes over
+# 24 px filled at reduced scale, service.inpaint.MAX_HOLE_PX), for phase 15.
+data24: $(VENV)/.all
+	$(BIN)/python -m export.dataset inpaint --from data/gh-inpaint-src --out data/gh-inpainted24 \
+		--hole-px 24
+	$(BIN)/python -m export.dataset inpaint --from data/gh-train2 \
+		--out data/gh-train2-inpainted24 --hole-px 24
+	$(BIN)/python -m export.dataset inpaint --from data/gh-train3 \
+		--out data/gh-train3-inpainted24 --hole-px 24
 
 # Weights shipped earlier, from git history: $(call weights_at,COMMIT) writes $@ (the
 # checkpoint) and the ONNX model and card beside it; onnx_at writes $@ (the ONNX model)
@@ -225,6 +236,16 @@ train14: $(VENV)/.all runs/shipped-9/glseqnet.pt $(RUN)-12/last.pt
 		$(ARCH) --strides 1 2 2 2 --init $(RUN)-12/last.pt $(TRAIN_THREADS) \
 		--teacher runs/shipped-9/glseqnet.pt --distill-weight 0.5 \
 		$(if $(wildcard $(RUN)-14/last.pt),--resume)
+
+# Phase 15: phase 9 fine-tuned one epoch as phase 9 was, with the inpainted harvests painted
+# as the service paints them (make data24) in place of the full-resolution ones.
+RULE2_MIX24 := --data data/gh-train data/gh-train2 data/gh-train3 data/classic-train \
+	data/gh-inpainted24 data/gh-train2-inpainted24 data/gh-train3-inpainted24 \
+	--data-weight 3 3 3 1 1 2 2 --val data/gh-val
+train15: $(VENV)/.all runs/shipped-9/glseqnet.pt
+	$(BIN)/python -m export.train $(RULE2_MIX24) --out $(RUN)-15 --epochs 1 --lr 2e-4 \
+		--blocked-weight 1 $(ARCH) --init runs/shipped-9/glseqnet.pt $(TRAIN_THREADS) \
+		$(if $(wildcard $(RUN)-15/last.pt),--resume)
 
 # Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
 runs/shipped-5/glseqnet.onnx:

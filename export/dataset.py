@@ -294,7 +294,7 @@ def export_annotations(root: Path, fmt: str, out: Path) -> None:
     WRITERS[fmt](items, out)
 
 
-def build_states(root: str | Path) -> dict:
+def build_states(root: str | Path, max_hole_px: int | None = None) -> dict:
     """Post-harvest states by inpainting, for clusters annotated with one full order.
 
     State k+1 is state k with its rank-1 fruit painted out (``service.inpaint``, the service's
@@ -302,7 +302,11 @@ def build_states(root: str | Path) -> dict:
     remaining fruit keep their annotated order, unless ``ranks_override.json`` in the cluster
     folder gives ``{"<state>": {"<fruit id>": rank, ...}}`` for that state. A fruit's
     ``blocked`` flag is kept only where ``blocked_override.json`` gives it for that state
-    (``{"<state>": {"<fruit id>": bool}}``): a harvest can free the fruit behind."""
+    (``{"<state>": {"<fruit id>": bool}}``): a harvest can free the fruit behind.
+
+    ``max_hole_px``: None paints at full resolution (a training image is made once); the
+    service's ``service.inpaint.MAX_HOLE_PX`` (24) makes the states a harvest without a new
+    image makes, hole for hole."""
     import cv2
 
     from export.images import read_bgr
@@ -333,8 +337,9 @@ def build_states(root: str | Path) -> dict:
         states = [first]
         for k in range(1, len(fruits)):
             picked = fruits[0]
-            # Full resolution: a training image is made once, its quality matters more.
-            image = remove_fruit(image, picked["box"], picked.get("polygon"), max_hole_px=None)
+            image = remove_fruit(
+                image, picked["box"], picked.get("polygon"), max_hole_px=max_hole_px
+            )
             fruits = fruits[1:]
             override = overrides.get(str(k), {})
             if override:
@@ -370,9 +375,10 @@ def _harvested_fruit(f: dict, rank: int, blocked: dict) -> dict:
     return out
 
 
-def inpainted_copy(src: Path, dst: Path) -> Path:
+def inpainted_copy(src: Path, dst: Path, max_hole_px: int | None = None) -> Path:
     """``src`` rebuilt from its first states by inpainting, with the exact ranks kept as
-    annotator overrides (so only the images differ from the exact renders)."""
+    annotator overrides (so only the images differ from the exact renders); ``max_hole_px``
+    as ``build_states`` takes it, recorded in its dataset.json."""
     import shutil
 
     if (dst / "dataset.json").is_file():
@@ -399,8 +405,9 @@ def inpainted_copy(src: Path, dst: Path) -> Path:
         ann.pop("scene", None)
         (dst / cid / "annotations.json").write_text(json.dumps(ann))
     doc["source"] = f"inpainted from {src.name}"
+    doc["inpaint_max_hole_px"] = max_hole_px
     (dst / "dataset.json").write_text(json.dumps(doc, indent=1))
-    build_states(dst)
+    build_states(dst, max_hole_px)
     return dst
 
 
@@ -427,11 +434,19 @@ def main(argv: list[str] | None = None) -> int:
     )
     ck = sub.add_parser("check", help="list every problem; exit 1 if any")
     ck.add_argument("dir", type=Path)
+    from service.inpaint import MAX_HOLE_PX
+
+    holes = (
+        "fill holes wider than this at the scale that makes them this wide, as the service's "
+        f"harvest without a new image does ({MAX_HOLE_PX}); default: full resolution"
+    )
     st = sub.add_parser("states", help="post-harvest states by inpainting")
     st.add_argument("dir", type=Path)
+    st.add_argument("--hole-px", type=int, default=None, help=holes)
     ip = sub.add_parser("inpaint", help="a synthetic dataset's harvests made by inpainting")
     ip.add_argument("--from", dest="src", type=Path, required=True)
     ip.add_argument("--out", type=Path, required=True)
+    ip.add_argument("--hole-px", type=int, default=None, help=holes)
     ex = sub.add_parser("export", help="first states -> an annotation format")
     ex.add_argument("dir", type=Path)
     ex.add_argument("--to", choices=FORMATS, required=True)
@@ -441,10 +456,10 @@ def main(argv: list[str] | None = None) -> int:
         export_annotations(args.dir, args.to, args.out)
         return 0
     if args.cmd == "states":
-        print(json.dumps(build_states(args.dir)))
+        print(json.dumps(build_states(args.dir, args.hole_px)))
         return 0
     if args.cmd == "inpaint":
-        print(inpainted_copy(args.src, args.out))
+        print(inpainted_copy(args.src, args.out, args.hole_px))
         return 0
     if args.cmd == "check":
         problems = check(args.dir)

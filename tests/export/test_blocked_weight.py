@@ -117,3 +117,29 @@ def test_blocked_weight_needs_ranknet(tiny_dataset, tmp_path):
     )
     with pytest.raises(SystemExit, match="--loss ranknet"):
         train(config)
+
+
+def test_inpainted_copy_at_the_service_hole_size_is_the_harvest_the_service_paints(
+    tiny_dataset, tmp_path
+):
+    """``--hole-px 24`` trains on the states a harvest without a new image makes: each state
+    is the first image with every fruit picked so far painted out by ``remove_fruit`` at the
+    service's hole size, pixel for pixel (a PNG, so nothing is lost on the way)."""
+    from export.images import read_bgr
+    from service.inpaint import MAX_HOLE_PX, remove_fruit
+
+    copy = inpainted_copy(tiny_dataset, tmp_path / "served", max_hole_px=MAX_HOLE_PX)
+    full = inpainted_copy(tiny_dataset, tmp_path / "full")
+    assert json.loads((copy / "dataset.json").read_text())["inpaint_max_hole_px"] == MAX_HOLE_PX
+    differs = 0
+    for ann_path in sorted(copy.glob("*/annotations.json")):
+        states = json.loads(ann_path.read_text())["states"]
+        image = read_bgr(ann_path.parent / states[0]["image"])
+        first = {f["id"]: f["box"] for f in states[0]["fruits"]}
+        for k in range(1, len(states)):
+            image = remove_fruit(image, first[states[k - 1]["harvested"]], max_hole_px=MAX_HOLE_PX)
+            written = read_bgr(ann_path.parent / states[k]["image"])
+            assert np.array_equal(written, image), (ann_path.parent.name, k)
+            other = read_bgr(full / ann_path.parent.name / states[k]["image"])
+            differs += not np.array_equal(other, written)
+    assert differs > 0  # the tiny set's fruit are wider than 24 px: full resolution differs
