@@ -290,24 +290,39 @@ def test_connections_over_the_limit_are_503_and_idle_ones_408(server, url, clust
     assert httpx.get(url + "/healthz").status_code == 200  # room again
 
 
+def fruit_objects(n: int) -> str:
+    """The JSON text of ``n`` fruit objects, as ``json.dumps`` writes it: joined as text in a
+    tenth of the time, so the client's own CPU stays out of what the /healthz poller sees."""
+    return ", ".join(f'{{"id": "{i}", "box": [1.5, 2.5, 30.5, 40.5]}}' for i in range(n))
+
+
+def test_fruit_objects_text_is_what_json_dumps_writes():
+    fruits = [{"id": str(i), "box": [1.5, 2.5, 30.5, 40.5]} for i in range(3)]
+    assert f"[{fruit_objects(3)}]" == json.dumps(fruits)
+
+
+def rank_text_body(image: bytes, fruits_text: str) -> bytes:
+    """rank_body's bytes for a fruits list given as its JSON text."""
+    return f'{{"image": "{base64.b64encode(image).decode()}", "fruits": [{fruits_text}]}}'.encode()
+
+
 def test_23_mb_of_json_objects_is_refused_before_it_is_parsed(server, url, cluster):
     image, _ = cluster
-    fruits = [{"id": str(i), "box": [1.5, 2.5, 30.5, 40.5]} for i in range(480_000)]
-    body = rank_body(image, fruits)
+    body = rank_text_body(image, fruit_objects(480_000))
     assert 22e6 < len(body) < 24 * 1024 * 1024
     r = server.measured("23 MB JSON, 480,000 fruit objects", lambda: post_json(url, "/rank", body))
     assert (r.status_code, r.json()["detail"]) == (
         413,
         "JSON body exceeds 6291456 bytes: send the image as multipart",
     )
-    body = rank_body(image, fruits[:100_000])  # under the JSON limit
+    body = rank_text_body(image, fruit_objects(100_000))  # under the JSON limit
     assert len(body) < 6291456
     r = server.measured("5 MB JSON, 100,000 fruit objects", lambda: post_json(url, "/rank", body))
     assert (r.status_code, r.json()["detail"]) == (
         422,
         "body: too many JSON values (at most 32 fruits)",
     )
-    ctype, body = multipart({"image": image, "fruits": json.dumps(fruits[:300_000])})
+    ctype, body = multipart({"image": image, "fruits": f"[{fruit_objects(300_000)}]"})
     r = server.measured(
         "multipart, a 13 MB fruits field of 300,000 objects",
         lambda: send(url, "/rank", (ctype, body)),
