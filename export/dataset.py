@@ -305,8 +305,8 @@ def build_states(root: str | Path, max_hole_px: int | None = None) -> dict:
     (``{"<state>": {"<fruit id>": bool}}``): a harvest can free the fruit behind.
 
     ``max_hole_px``: None paints at full resolution (a training image is made once); the
-    service's ``service.inpaint.MAX_HOLE_PX`` (24) makes the states a harvest without a new
-    image makes, hole for hole."""
+    service's ``service.inpaint.MAX_HOLE_PX`` (24) paints as a harvest without a new image
+    does (on the full image, where the service paints its scaled-down working image)."""
     import cv2
 
     from export.images import read_bgr
@@ -381,8 +381,16 @@ def inpainted_copy(src: Path, dst: Path, max_hole_px: int | None = None) -> Path
     as ``build_states`` takes it, recorded in its dataset.json."""
     import shutil
 
-    if (dst / "dataset.json").is_file():
-        return dst
+    made = dst / "dataset.json"
+    if made.is_file():
+        old = json.loads(made.read_text())
+        if old.get("inpaint_max_hole_px") == max_hole_px:
+            return dst  # made before, with the same holes
+        if not str(old.get("source", "")).startswith("inpainted from"):
+            raise ValueError(
+                f"{dst} holds a dataset that is no inpainted copy: choose another --out"
+            )
+        # an inpainted copy with other holes: made again
     if dst.exists():
         shutil.rmtree(dst)
     doc = json.loads((src / "dataset.json").read_text())
@@ -409,6 +417,14 @@ def inpainted_copy(src: Path, dst: Path, max_hole_px: int | None = None) -> Path
     (dst / "dataset.json").write_text(json.dumps(doc, indent=1))
     build_states(dst, max_hole_px)
     return dst
+
+
+def _positive(text: str) -> int:
+    import argparse
+
+    if not text.isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return int(text)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -442,11 +458,11 @@ def main(argv: list[str] | None = None) -> int:
     )
     st = sub.add_parser("states", help="post-harvest states by inpainting")
     st.add_argument("dir", type=Path)
-    st.add_argument("--hole-px", type=int, default=None, help=holes)
+    st.add_argument("--hole-px", type=_positive, default=None, help=holes)
     ip = sub.add_parser("inpaint", help="a synthetic dataset's harvests made by inpainting")
     ip.add_argument("--from", dest="src", type=Path, required=True)
     ip.add_argument("--out", type=Path, required=True)
-    ip.add_argument("--hole-px", type=int, default=None, help=holes)
+    ip.add_argument("--hole-px", type=_positive, default=None, help=holes)
     ex = sub.add_parser("export", help="first states -> an annotation format")
     ex.add_argument("dir", type=Path)
     ex.add_argument("--to", choices=FORMATS, required=True)
@@ -459,7 +475,11 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(build_states(args.dir, args.hole_px)))
         return 0
     if args.cmd == "inpaint":
-        print(inpainted_copy(args.src, args.out, args.hole_px))
+        try:
+            print(inpainted_copy(args.src, args.out, args.hole_px))
+        except ValueError as exc:
+            print(f"error: {exc}")
+            return 2
         return 0
     if args.cmd == "check":
         problems = check(args.dir)

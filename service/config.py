@@ -82,7 +82,8 @@ class Settings(BaseSettings):
     max_field_bytes: int = Field(
         1024 * 1024,
         ge=1024,
-        description="a multipart text field (fruits, cluster_box, ...); more gets 413",
+        description="a multipart text field (fruits, cluster_box, ...); more gets 413 (raise "
+        "it with GLSEQ_MAX_FRUITS: fruit with Detection2D headers take about 1 KB each)",
     )
     body_timeout_s: float = Field(10.0, gt=0, description="longest wait for the next body chunk")
     # The per-chunk wait alone let a body trickled a byte every 8 s hold its socket forever.

@@ -227,13 +227,28 @@ class _Body(NamedTuple):
     fields: dict
 
 
+async def _json_bytes(request: Request, max_json_bytes: int) -> bytes:
+    """A JSON body, refused (413) from its declared length, or once more than the limit has
+    come: read whole first, a 23 MB body added 42 MB to the server (tests/service/
+    test_hostile_live.py), and a /healthz beside it once waited 538 ms."""
+    too_big = TooLarge(f"JSON body exceeds {max_json_bytes} bytes: send the image as multipart")
+    declared = request.headers.get("content-length", "")
+    if declared.isdigit() and int(declared) > max_json_bytes:
+        raise too_big
+    chunks, seen = [], 0
+    async for chunk in request.stream():
+        seen += len(chunk)
+        if seen > max_json_bytes:
+            raise too_big
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
 async def _read_body(request: Request, limits: Limits, max_json_bytes: int) -> _Body:
     max_fruits, max_image_bytes = limits.max_fruits, limits.max_image_bytes
     ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
     if ctype == "application/json":
-        raw = await request.body()
-        if len(raw) > max_json_bytes:
-            raise TooLarge(f"JSON body exceeds {max_json_bytes} bytes: send the image as multipart")
+        raw = await _json_bytes(request, max_json_bytes)
         if too_many_values(raw, max_fruits):
             raise BadInput(f"body: too many JSON values (at most {max_fruits} fruits)")
         try:
@@ -254,12 +269,12 @@ async def _read_body(request: Request, limits: Limits, max_json_bytes: int) -> _
         )
     if ctype == "multipart/form-data":
         # Starlette's max_part_size bounds the text fields only: the image, a file part, is
-        # spooled to a temporary file and bounded by the body limit and decode_checked.
+        # spooled to a temporary file, bounded by the body limit, then by check_image.
         max_field = limits.max_field_bytes
         try:
             form = await request.form(max_files=1, max_fields=16, max_part_size=max_field)
         except Exception as exc:  # starlette raises its own MultiPartException and others
-            if "size" in str(exc).lower():
+            if "exceeded maximum size" in str(exc):
                 raise TooLarge(
                     f"multipart field exceeds {max_field} bytes (send the image as a file part)"
                 ) from exc

@@ -187,15 +187,17 @@ def _poll(port: int, server_pid: int, stop, started, conn, every_s: float) -> No
             http_conn = http.client.HTTPConnection("127.0.0.1", port, timeout=5)
         latencies.append(time.perf_counter() - t0)
         if latencies[-1] > 0.05:
-            # The poller's own previous sleep, beside the answer's time, tells a server that
-            # stalled (its sleep on time) from a machine that stalled every process.
-            slow.append((time.time() - latencies[-1], 1e3 * latencies[-1], 1e3 * overshoot))
+            # The poller's own sleeps before and after, beside the answer's time, tell a
+            # server that stalled (they end on time) from a machine that stalled every process.
+            slow.append([time.time() - latencies[-1], 1e3 * latencies[-1], 1e3 * overshoot, None])
         if len(latencies) % 5 == 1:  # the first poll's too
             rss.append(rss_mb(server_pid))
         started.set()
         t1 = time.perf_counter()
         time.sleep(every_s)
         overshoot = time.perf_counter() - t1 - every_s
+        if slow and slow[-1][3] is None:
+            slow[-1][3] = 1e3 * overshoot
     latencies.sort()
     n = len(latencies)
     conn.send(
@@ -207,7 +209,8 @@ def _poll(port: int, server_pid: int, stop, started, conn, every_s: float) -> No
             "over_100ms": sum(t > 0.1 for t in latencies),
             "failures": failures[:10],
             "max_rss_mb": max(rss, default=0.0),
-            # (time.time() at the poll, ms, the poller's sleep before it overshot ms), over 50 ms
+            # (time.time() at the poll, ms, how late the poller's sleeps before and after it
+            # ended, ms) of each poll over 50 ms
             "slow": slow,
         }
     )
@@ -313,9 +316,9 @@ class HostileServer:
             {
                 "ms": round(ms, 1),
                 "test": next((n for n, (a, b) in self.windows.items() if a <= t <= b), "-"),
-                "poller_sleep_late_ms": round(late, 1),
+                "poller_sleep_late_ms": [round(v, 1) for v in late if v is not None],
             }
-            for t, ms, late in figures["slow"]
+            for t, ms, *late in figures["slow"]
         ]
         worst = max(self.peaks.items(), key=lambda kv: kv[1]["added_mb"], default=("none", {}))
         self.figures["largest_single_request"] = {"input": worst[0], **worst[1]}

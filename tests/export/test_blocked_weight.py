@@ -143,3 +143,28 @@ def test_inpainted_copy_at_the_service_hole_size_is_the_harvest_the_service_pain
             other = read_bgr(full / ann_path.parent.name / states[k]["image"])
             differs += not np.array_equal(other, written)
     assert differs > 0  # the tiny set's fruit are wider than 24 px: full resolution differs
+
+
+def test_inpainted_copy_with_other_holes_is_made_again_and_a_dataset_is_never_replaced(
+    tiny_dataset, tmp_path
+):
+    import shutil
+
+    from export.dataset import main
+
+    copy = inpainted_copy(tiny_dataset, tmp_path / "copy")  # full resolution
+    assert json.loads((copy / "dataset.json").read_text())["inpaint_max_hole_px"] is None
+    inpainted_copy(tiny_dataset, copy, max_hole_px=24)
+    assert json.loads((copy / "dataset.json").read_text())["inpaint_max_hole_px"] == 24
+    theirs = tmp_path / "theirs"  # a dataset of the user's, named as --out by mistake
+    shutil.copytree(tiny_dataset, theirs)
+    with pytest.raises(ValueError, match="no inpainted copy"):
+        inpainted_copy(tiny_dataset, theirs, max_hole_px=24)
+    assert sorted(p.name for p in theirs.iterdir()) == sorted(
+        p.name for p in tiny_dataset.iterdir()
+    )
+    assert (
+        main(["inpaint", "--from", str(tiny_dataset), "--out", str(theirs), "--hole-px", "24"]) == 2
+    )
+    with pytest.raises(SystemExit):
+        main(["inpaint", "--from", str(tiny_dataset), "--out", str(copy), "--hole-px", "0"])

@@ -259,6 +259,23 @@ def test_image_over_byte_limit_is_413(clusters):
         assert (r.status_code, r.json()["detail"]) == (413, "image exceeds 2048 bytes")
 
 
+def test_json_body_over_its_limit_is_413_declared_or_streamed():
+    """A JSON body is refused from its Content-Length, and a chunked one (no length) once
+    more than the limit has come, with the same message; the service answers on."""
+    too_big = (413, "JSON body exceeds 4096 bytes: send the image as multipart")
+    json_type = {"content-type": "application/json"}
+    with TestClient(create_app(make_settings(max_json_bytes=4096))) as c:
+        r = c.post("/rank", content=b'{"fruits": ' + b" " * 5000 + b"}", headers=json_type)
+        assert (r.status_code, r.json()["detail"]) == too_big
+        chunks = iter([b'{"fruits": ', b" " * 3000, b" " * 3000, b"}"])
+        r = c.post("/rank", content=chunks, headers=json_type)
+        assert "content-length" not in r.request.headers
+        assert (r.status_code, r.json()["detail"]) == too_big
+        r = c.post("/rank", content=iter([b'{"fruits": []', b" " * 3000, b"}"]), headers=json_type)
+        assert (r.status_code, r.json()["detail"]) == (422, "image: required")
+        assert c.get("/healthz").status_code == 200
+
+
 def test_multipart_text_field_over_its_limit_is_413_while_a_larger_image_file_is_ranked(clusters):
     """A fruits field is gathered in memory and decoded on the event loop, so it is bounded
     (GLSEQ_MAX_FIELD_BYTES); the image, a file part, is not held to that bound."""

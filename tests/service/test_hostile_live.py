@@ -315,6 +315,8 @@ def test_23_mb_of_json_objects_is_refused_before_it_is_parsed(server, url, clust
         413,
         "JSON body exceeds 6291456 bytes: send the image as multipart",
     )
+    # Refused from its Content-Length: the server does not hold it (it added 42 MB when read).
+    assert server.peaks["23 MB JSON, 480,000 fruit objects"]["added_mb"] < 8
     body = rank_text_body(image, fruit_objects(100_000))  # under the JSON limit
     assert len(body) < 6291456
     r = server.measured("5 MB JSON, 100,000 fruit objects", lambda: post_json(url, "/rank", body))
