@@ -63,7 +63,6 @@ def build_picker(s: Settings) -> Picker:
 @asynccontextmanager
 async def lifespan(app: FastAPI):
     s = app.dependency_overrides.get(get_settings, get_settings)()
-    app.state.settings = s
     try:
         app.state.picker = picker = build_picker(s)
     except BackendError as exc:  # the file or the backend the settings name
@@ -113,7 +112,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     def body_limits() -> BodyLimits:
         s = current()
-        return BodyLimits(s.max_body_bytes, s.body_timeout_s, s.request_timeout_s)
+        return BodyLimits(s.max_body_bytes, s.max_json_bytes, s.body_timeout_s, s.request_timeout_s)
 
     # Added inner first: Observe sees every answer, the API key is checked before the body.
     app.add_middleware(BodyGuard, limits_of=body_limits)

@@ -9,7 +9,6 @@ from typing import Annotated, cast
 
 from fastapi import Depends, Request
 
-from service.config import Settings
 from service.metrics import UNRECORDED, Metrics
 from service.picking import Picker
 from service.warmup import is_warmup
@@ -25,10 +24,5 @@ async def get_metrics(request: Request) -> Metrics:
     return request.app.state.metrics
 
 
-async def get_app_settings(request: Request) -> Settings:
-    return request.app.state.settings
-
-
-SettingsDep = Annotated[Settings, Depends(get_app_settings)]
 PickerDep = Annotated[Picker, Depends(get_picker)]
 MetricsDep = Annotated[Metrics, Depends(get_metrics)]

@@ -184,12 +184,14 @@ class ApiKey:
 @dataclass(frozen=True)
 class BodyLimits:
     max_bytes: int  # the whole body
+    max_json_bytes: int  # a JSON body (parsed on the event loop), its base64 image included
     chunk_timeout_s: float  # the longest wait for its next chunk
     request_timeout_s: float  # the whole request, from its first byte
 
 
 class BodyGuard:
-    """Refuses a body over the byte limit before it is read whole (413), one whose next chunk
+    """Refuses a body over the byte limit (a JSON one over its own, lower limit: parsing it
+    holds the event loop) before it is read whole (413), one whose next chunk
     is slow to come, and one not complete by the request's deadline (408; see
     service.server): a slow client cannot hold a worker, nor a socket for long.
 
@@ -205,10 +207,20 @@ class BodyGuard:
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
         limits = self.limits_of()
-        too_big = TooLarge(f"request body exceeds {limits.max_bytes} bytes")
-        declared = dict(scope.get("headers") or []).get(b"content-length")
-        if declared is not None and declared.isdigit() and int(declared) > limits.max_bytes:
-            return await refusal(too_big)(scope, receive, send)
+        headers = dict(scope.get("headers") or [])
+        ctype = headers.get(b"content-type", b"").split(b";")[0].strip().lower()
+        json_cap = limits.max_json_bytes if ctype == b"application/json" else limits.max_bytes
+
+        def too_big(size: int) -> TooLarge | None:
+            if size > limits.max_bytes:
+                return TooLarge(f"request body exceeds {limits.max_bytes} bytes")
+            if size > json_cap:
+                return TooLarge(f"JSON body exceeds {json_cap} bytes: send the image as multipart")
+            return None
+
+        declared = headers.get(b"content-length")
+        if declared is not None and declared.isdigit() and (over := too_big(int(declared))):
+            return await refusal(over)(scope, receive, send)
         deadline = (request_start(scope) or time.monotonic()) + limits.request_timeout_s
         seen, done = 0, False
         refused: ServiceError | None = None
@@ -237,8 +249,8 @@ class BodyGuard:
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
                 done = not message.get("more_body", False)
-                if seen > limits.max_bytes:
-                    refused = too_big
+                if over := too_big(seen):
+                    refused = over
                     raise refused
             return message
 

@@ -227,28 +227,11 @@ class _Body(NamedTuple):
     fields: dict
 
 
-async def _json_bytes(request: Request, max_json_bytes: int) -> bytes:
-    """A JSON body, refused (413) from its declared length, or once more than the limit has
-    come: read whole first, a 23 MB body added 42 MB to the server (tests/service/
-    test_hostile_live.py), and a /healthz beside it once waited 538 ms."""
-    too_big = TooLarge(f"JSON body exceeds {max_json_bytes} bytes: send the image as multipart")
-    declared = request.headers.get("content-length", "")
-    if declared.isdigit() and int(declared) > max_json_bytes:
-        raise too_big
-    chunks, seen = [], 0
-    async for chunk in request.stream():
-        seen += len(chunk)
-        if seen > max_json_bytes:
-            raise too_big
-        chunks.append(chunk)
-    return b"".join(chunks)
-
-
-async def _read_body(request: Request, limits: Limits, max_json_bytes: int) -> _Body:
+async def _read_body(request: Request, limits: Limits) -> _Body:
     max_fruits, max_image_bytes = limits.max_fruits, limits.max_image_bytes
     ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
     if ctype == "application/json":
-        raw = await _json_bytes(request, max_json_bytes)
+        raw = await request.body()  # service.middleware.BodyGuard bounds it (max_json_bytes)
         if too_many_values(raw, max_fruits):
             raise BadInput(f"body: too many JSON values (at most {max_fruits} fruits)")
         try:
@@ -292,9 +275,9 @@ async def _read_body(request: Request, limits: Limits, max_json_bytes: int) -> _
     raise UnsupportedMedia("content type must be application/json or multipart/form-data")
 
 
-async def read_cluster(request: Request, limits: Limits, max_json_bytes: int) -> Cluster:
+async def read_cluster(request: Request, limits: Limits) -> Cluster:
     """The cluster a request to /rank or a session's opening sends: an image and its fruit."""
-    body = await _read_body(request, limits, max_json_bytes)
+    body = await _read_body(request, limits)
     if body.image is None:
         raise BadInput("image: required")
     if body.fruits is None:
@@ -307,10 +290,10 @@ async def read_cluster(request: Request, limits: Limits, max_json_bytes: int) ->
     return cluster
 
 
-async def read_report(request: Request, limits: Limits, max_json_bytes: int) -> Report:
+async def read_report(request: Request, limits: Limits) -> Report:
     """The harvest report a request sends, with its photo if it has an image (boxes only mean
     something with a new image; without one they are checked and dropped)."""
-    body = await _read_body(request, limits, max_json_bytes)
+    body = await _read_body(request, limits)
     box_format = parse_box_format(body.box_format)
     fruits = None
     if body.fruits is not None:

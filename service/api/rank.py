@@ -10,7 +10,7 @@ from starlette.concurrency import run_in_threadpool
 
 from service.api.answers import json_answer, rank_answer, server_timing
 from service.api.openapi import RANK_BODY, Responses
-from service.deps import MetricsDep, PickerDep, SettingsDep
+from service.deps import MetricsDep, PickerDep
 from service.render import ranking_png
 from service.requests import read_cluster
 from service.schemas import Problem, RankResponse
@@ -39,7 +39,6 @@ ERRORS: Responses = {
 async def rank(
     request: Request,
     picker: PickerDep,
-    settings: SettingsDep,
     metrics: MetricsDep,
     render: Annotated[
         Literal["json", "png"], Query(description="png: the image with the ranking drawn on it")
@@ -47,7 +46,7 @@ async def rank(
 ):
     """Rank the fruit of one cluster: the first in `order` is the one to pick now."""
     t0 = time.perf_counter()
-    cluster = await read_cluster(request, picker.limits, settings.max_json_bytes)
+    cluster = await read_cluster(request, picker.limits)
     ranked = await run_in_threadpool(picker.rank, cluster, t0)
     metrics.observe_timing(ranked.timing)
     metrics.fruits.observe(len(ranked.fruits))

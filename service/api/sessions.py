@@ -10,7 +10,7 @@ from starlette.concurrency import run_in_threadpool
 
 from service.api.answers import session_response
 from service.api.openapi import HARVEST_BODY, RANK_BODY, Responses
-from service.deps import MetricsDep, PickerDep, SettingsDep
+from service.deps import MetricsDep, PickerDep
 from service.domain import KeptAnswer, SessionView
 from service.errors import BadInput
 from service.metrics import Metrics
@@ -72,14 +72,13 @@ def idempotency_key(value: str | None) -> str | None:
 async def open_session(
     request: Request,
     picker: PickerDep,
-    settings: SettingsDep,
     metrics: MetricsDep,
     key: Annotated[str | None, Header(alias="Idempotency-Key", description=KEY_TEXT)] = None,
 ) -> Response:
     """Open a picking session for one cluster (same input as /rank), at step 0."""
     t0 = time.perf_counter()
     key = idempotency_key(key)
-    cluster = await read_cluster(request, picker.limits, settings.max_json_bytes)
+    cluster = await read_cluster(request, picker.limits)
     # A full store is 503 or 429, with the seconds until a session expires (service.middleware).
     view, created = await run_in_threadpool(picker.open, cluster, t0, client_of(request), key)
     metrics.sessions.set(picker.store.count_live())
@@ -119,11 +118,10 @@ async def harvest(
     session_id: str,
     request: Request,
     picker: PickerDep,
-    settings: SettingsDep,
     metrics: MetricsDep,
 ) -> Response:
     """Report a pick, a failed pick or a skip for `step`, maybe with a new image; re-rank."""
     t0 = time.perf_counter()
-    report = await read_report(request, picker.limits, settings.max_json_bytes)
+    report = await read_report(request, picker.limits)
     view = await run_in_threadpool(picker.harvest, session_id, report, t0)
     return _timed(view, metrics)
