@@ -18,7 +18,7 @@ INIT ?= runs/shipped/glseqnet.pt
 THREADS ?=  # torch threads of a training run (empty: torch's default); 1 runs two side by side
 TRAIN_THREADS = $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 train14 train15 data24 export evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 train14 train15 data24 export prior evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -261,11 +261,19 @@ proxy: $(VENV)/.all runs/shipped/glseqnet.pt runs/shipped-2/glseqnet.onnx $(INIT
 		--model shipped-2026-12-12=runs/shipped/glseqnet.onnx \
 		--json docs/results/proxy.json --markdown docs/results/proxy.md
 
-# The export, then the OpenVINO int8 model (NNCF), gated and recorded in weights/model.json.
+# The export, then the OpenVINO int8 model (NNCF), gated and recorded in weights/model.json,
+# then the harvest prior (prior).
 export: $(VENV)/.all
 	$(BIN)/python -m export.export --checkpoint $(RUN)-9/best.pt --out weights/
 	$(BIN)/python -m export.quantize --model weights/glseqnet.onnx --runtime openvino --card \
 		--data data/gh-val --calibration-data data/gh-train --calibration 200
+	$(MAKE) prior
+
+# What a harvest without a new image adds to the score of a fruit the pick may have
+# uncovered, fitted on training harvests and recorded in weights/model.json (export.prior).
+prior: $(VENV)/.all
+	$(BIN)/python -m export.prior --model weights/glseqnet.onnx \
+		--data data/gh-train2 data/classic-train --clusters 600 --card
 
 evaluate: $(VENV)/.all
 	$(BIN)/python -m export.synth --style classic --out data/heldout --clusters 150 --seed 4242

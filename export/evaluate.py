@@ -14,7 +14,9 @@ from __future__ import annotations
 
 import argparse
 import json
+from collections.abc import Iterator
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -23,7 +25,7 @@ from export.dataset import load_states
 from export.images import decode_bgr, read_bgr
 from export.metrics import ranking_metrics
 from service.domain import Fruit
-from service.harvest import repainted
+from service.harvest import repainted, uncovered_prior
 from service.inpaint import remove_fruit
 from service.ranker import Ranker
 
@@ -74,40 +76,70 @@ def evaluate(
     }
 
 
+class HarvestState(NamedTuple):
+    """One state of a harvest without a new image, as ``harvest_walk`` makes it."""
+
+    step: int  # 0: the first photo
+    scores: np.ndarray  # the model's, on the painted image, without the prior
+    boxes: np.ndarray  # as annotated in the first state
+    ranks: np.ndarray
+    picked: list[list[float]]  # the boxes painted out so far, the last pick last
+
+
+def harvest_walk(
+    ranker: Ranker, test: Path, hole: int | None, clusters: int | None = None
+) -> Iterator[HarvestState]:
+    """Every state of ``test`` (its first ``clusters``) made as a harvest without a new
+    image makes it: the first state's image with every harvested fruit removed by
+    ``service.inpaint`` at ``max_hole_px`` ``hole`` (None: full resolution), boxes as
+    annotated in the first state."""
+    doc = json.loads((test / "dataset.json").read_text())
+    for cid in doc["clusters"][:clusters]:
+        ann = json.loads((test / cid / "annotations.json").read_text())
+        image = read_bgr(test / cid / ann["states"][0]["image"])
+        first = {f["id"]: f["box"] for f in ann["states"][0]["fruits"]}
+        picked: list[list[float]] = []
+        for k, st in enumerate(ann["states"]):
+            if k > 0:
+                picked.append(first[ann["states"][k - 1]["harvested"]])
+                image = remove_fruit(image, picked[-1], max_hole_px=hole)
+            boxes = np.array([first[f["id"]] for f in st["fruits"]], np.float64)
+            ranks = np.array([f["rank"] for f in st["fruits"]])
+            yield HarvestState(k, ranker.score(image, boxes), boxes, ranks, list(picked))
+
+
 def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) -> dict:
-    """Top-1 / PMR when each state is made as a harvest without a new image makes it: the
-    first state's image with every harvested fruit removed by ``service.inpaint`` at each
-    ``max_hole_px`` (None: full resolution), boxes as annotated in the first state.
+    """Top-1 / PMR when each state is made as a harvest without a new image makes it
+    (``harvest_walk``), with the model card's prior for what each pick uncovered added to
+    the scores after it, as the service adds it (``service.harvest.uncovered_prior``; where
+    the card has one, ``without_prior`` gives the same states' figures without it).
 
     The states after a pick are also split as a session's answer splits them: ``named``,
     where painting out a picked fruit reached some fruit left (the answer's ``uncovered``,
     ``service.harvest.uncovered``), and ``clear``, where it reached none."""
     ranker = Ranker.from_files(model)
-    doc = json.loads((test / "dataset.json").read_text())
+    weight = ranker.uncovered_weight
     out = {}
     for hole in holes:
-        pairs = []
+        pairs, plain = [], []
         split: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {"named": [], "clear": []}
-        for cid in doc["clusters"]:
-            ann = json.loads((test / cid / "annotations.json").read_text())
-            image = read_bgr(test / cid / ann["states"][0]["image"])
-            first = {f["id"]: f["box"] for f in ann["states"][0]["fruits"]}
-            picked: list[list[float]] = []
-            for k, st in enumerate(ann["states"]):
-                if k > 0:
-                    picked.append(first[ann["states"][k - 1]["harvested"]])
-                    image = remove_fruit(image, picked[-1], max_hole_px=hole)
-                boxes = np.array([first[f["id"]] for f in st["fruits"]], np.float64)
-                pair = (ranker.score(image, boxes), np.array([f["rank"] for f in st["fruits"]]))
-                pairs.append(pair)
-                if k > 0:
-                    named = any(repainted(b, p) for b in boxes for p in picked)
-                    split["named" if named else "clear"].append(pair)
+        for st in harvest_walk(ranker, test, hole):
+            scores = st.scores
+            if st.step > 0:
+                scores = scores + uncovered_prior(weight, st.boxes, st.picked[-1])
+            pairs.append((scores, st.ranks))
+            plain.append((st.scores, st.ranks))
+            if st.step > 0:
+                named = any(repainted(b, p) for b in st.boxes for p in st.picked)
+                split["named" if named else "clear"].append((scores, st.ranks))
         m = ranking_metrics(pairs)
         row = {"top1": m["top1"], "pmr": m["pmr"], "states": m["n"]}
         for kind, part in split.items():
             pm = ranking_metrics(part)
             row[f"after_pick_{kind}"] = {"top1": pm["top1"], "states": pm["n"]}
+        if weight:
+            pm = ranking_metrics(plain)
+            row["without_prior"] = {"top1": pm["top1"], "pmr": pm["pmr"]}
         out["full" if hole is None else str(hole)] = row
     return out
 

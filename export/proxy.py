@@ -199,11 +199,13 @@ def markdown(result: dict) -> str:
     lines += ["### harvest without a new image (service inpainting, by largest hole side)", ""]
     lines += [
         "States after a pick split as the session's answer splits them: `named`, painting "
-        "out a picked fruit reached some fruit left (the answer's `uncovered`), or `clear`.",
+        "out a picked fruit reached some fruit left (the answer's `uncovered`), or `clear`. "
+        "Scores after a pick include the model card's prior for what it uncovered, as the "
+        "service adds it; `without prior`: the same states without it (n/a: the card has none).",
         "",
         "| model | set | hole | Top-1 | PMR | states | after a pick, named: Top-1 (states) "
-        "| clear: Top-1 (states) |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| clear: Top-1 (states) | without prior: Top-1 |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for model, by_set in result["inpainted"].items():
         for name, by_hole in by_set.items():
@@ -213,9 +215,11 @@ def markdown(result: dict) -> str:
                     part = r.get(f"after_pick_{kind}")
                     none = not part or not part["states"]
                     parts.append("n/a" if none else f"{part['top1']:.3f} ({part['states']})")
+                plain = r.get("without_prior")
                 lines.append(
                     f"| {model} | {name} | {hole} | {r['top1']:.3f} | {r['pmr']:.3f} "
-                    f"| {r['states']} | {parts[0]} | {parts[1]} |"
+                    f"| {r['states']} | {parts[0]} | {parts[1]} "
+                    f"| {'n/a' if plain is None else format(plain['top1'], '.3f')} |"
                 )
     return "\n".join(lines) + "\n"
 

@@ -176,6 +176,32 @@ class Quantization:
 
 
 @dataclass(frozen=True)
+class HarvestPrior:
+    """What a harvest without a new photo adds to a remaining fruit's score:
+    ``uncovered_weight`` times the share of its box that painting out the pick reached
+    (``service.harvest.uncovered_share``). The pick may have freed that fruit, which the
+    painted image cannot show. Fitted by ``export.prior`` on the harvests of training
+    clusters."""
+
+    uncovered_weight: float
+    data: tuple[str, ...]  # the datasets it was fitted on
+    states: int  # their states after a pick
+    top1: float  # the Top-1 of those states with the weight
+    top1_without: float  # and without it
+    extra: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        return _dump(self)
+
+    @classmethod
+    def from_dict(cls, d: Mapping) -> HarvestPrior:
+        known, extra = _split(cls, d)
+        known["uncovered_weight"] = float(known["uncovered_weight"])
+        known["data"] = tuple(str(v) for v in known.get("data", ()))
+        return cls(**known, extra=extra)
+
+
+@dataclass(frozen=True)
 class Validation:
     top1: float
     pmr: float
@@ -285,6 +311,8 @@ class ModelCard:
     quantization: Quantization | None = None  # None until an int8 model is calibrated
     # The OpenVINO int8 model's (NNCF), absent until one is made.
     openvino_quantization: Quantization | None = field(default=None, metadata=OMIT_NONE)
+    # export.prior's, absent until fitted: a harvest without a new photo then adds nothing.
+    harvest: HarvestPrior | None = field(default=None, metadata=OMIT_NONE)
     sha256: dict[str, str] = field(default_factory=dict)  # per artifact file name
     parity: Parity | None = None
     precision_gates: dict[str, PrecisionGate] = field(default_factory=dict)  # per backend
@@ -299,6 +327,11 @@ class ModelCard:
     def needs_boxes(self) -> bool:
         """Whether the model takes the fruit boxes (fractions of the global view)."""
         return BOXES_INPUT in self.input_names
+
+    @property
+    def uncovered_weight(self) -> float:
+        """``HarvestPrior.uncovered_weight``, 0 where no prior was fitted."""
+        return 0.0 if self.harvest is None else self.harvest.uncovered_weight
 
     def gate(self, kind: str) -> PrecisionGate | None:
         return self.precision_gates.get(kind)
@@ -341,6 +374,7 @@ class ModelCard:
             params=known.get("params"),
             quantization=_optional(Quantization, known.get("quantization")),
             openvino_quantization=_optional(Quantization, known.get("openvino_quantization")),
+            harvest=_optional(HarvestPrior, known.get("harvest")),
             sha256=dict(known.get("sha256") or {}),
             parity=_optional(Parity, known.get("parity")),
             precision_gates={

@@ -5,7 +5,8 @@ A report names the ``step`` it acted on; ``apply_step`` takes the one at the ses
 (a retry, at an earlier step, is answered by ``service.picking`` from the stored answer):
 
 - ``picked``: the fruit leaves the truss; without a new photo it is painted out of the
-  working image and the rest are scored again on it.
+  working image and the rest are scored again on it, each plus the model card's prior for
+  what the pick may have uncovered (``uncovered_prior``).
 - ``failed``: the fruit stays and moves behind every fruit that failed fewer times; fruit
   with equal failure counts keep the model's order. At ``limits.max_failures`` failed picks
   it leaves the order (it is ``skipped``), so a fruit the robot cannot pick ends the loop.
@@ -115,6 +116,25 @@ def repainted(box, picked) -> bool:
     meet, with ``picked`` grown to what ``remove_fruit`` paints (touching edges do not)."""
     p = painted_bounds(picked)
     return min(box[2], p[2]) > max(box[0], p[0]) and min(box[3], p[3]) > max(box[1], p[1])
+
+
+def uncovered_share(box, picked) -> float:
+    """The share of ``box``'s area that painting out the fruit in box ``picked`` reaches
+    (``painted_bounds``): 0 for boxes apart, 1 for a box wholly inside."""
+    p = painted_bounds(picked)
+    w = min(box[2], p[2]) - max(box[0], p[0])
+    h = min(box[3], p[3]) - max(box[1], p[1])
+    area = (box[2] - box[0]) * (box[3] - box[1])
+    return 0.0 if w <= 0 or h <= 0 or area <= 0 else float(w * h / area)
+
+
+def uncovered_prior(weight: float, boxes, picked) -> np.ndarray:
+    """What a pick without a new photo adds to the scores of the fruit in ``boxes`` [N, 4]
+    left after it: ``weight`` (the card's ``harvest.uncovered_weight``) times each box's
+    ``uncovered_share`` of the pick's. Painting a fruit out cannot show the part of the
+    fruit behind it that the pick freed, so that fruit still looks hidden; the weight is
+    fitted on training harvests (``export.prior``, docs/service.md)."""
+    return np.array([weight * uncovered_share(b, picked) for b in boxes], np.float64)
 
 
 def uncovered(state: HarvestState) -> list[str]:
@@ -241,8 +261,9 @@ def _paint_out(
     live = [Fruit(k, np.array(fruits[k].box)) for k in remaining]
     cb = None if state.cluster_box is None else np.array(state.cluster_box)
     r = score(ranker, work, scale, live, cb, 0.0, t_start, origin)
-    for k, sc in r.scores.items():
-        fruits[k].score = sc
+    prior = uncovered_prior(ranker.uncovered_weight, [f.box for f in live], fruits[fid].box)
+    for f, extra in zip(live, prior, strict=True):
+        fruits[f.id].score = r.scores[f.id] + float(extra)
     return image, {"inpaint": inpaint_ms, **r.timing}
 
 

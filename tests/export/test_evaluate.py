@@ -92,3 +92,24 @@ def test_harvests_without_a_new_image_split_as_the_sessions_answer_splits_them(
     assert row["after_pick_clear"]["states"] == clear
     assert named + clear == row["states"] - len(doc["clusters"])
     assert named > 0  # the tiny set's clusters hold fruit that overlap
+
+
+def test_harvests_without_a_new_image_are_scored_with_the_cards_prior(
+    exported_weights, tiny_dataset, tmp_path
+):
+    import dataclasses
+    import shutil
+
+    from export.evaluate import service_inpaint_scores
+    from service.card import HarvestPrior, ModelCard
+
+    plain = service_inpaint_scores(exported_weights / "glseqnet.onnx", tiny_dataset, holes=(24,))
+    assert "without_prior" not in plain["24"]  # the tiny export's card has no prior
+    weights = shutil.copytree(exported_weights, tmp_path / "weights")
+    card = ModelCard.load(weights / "model.json")
+    prior = HarvestPrior(uncovered_weight=1000.0, data=(), states=0, top1=0.0, top1_without=0.0)
+    dataclasses.replace(card, harvest=prior).save(weights / "model.json")
+    lifted = service_inpaint_scores(weights / "glseqnet.onnx", tiny_dataset, holes=(24,))["24"]
+    assert lifted["without_prior"] == {k: plain["24"][k] for k in ("top1", "pmr")}
+    # The first photos are scored as they are; only the states after a pick change.
+    assert lifted["after_pick_clear"] == plain["24"]["after_pick_clear"]

@@ -111,6 +111,20 @@ def test_an_old_card_with_only_the_required_keys_loads(tmp_path):
     card = ModelCard.load(_write(tmp_path, raw))
     assert not card.needs_boxes and card.precision_gates == {} and card.parity is None
     assert card.artifacts == Artifacts(onnx="glseqnet.onnx")
+    assert card.harvest is None and card.uncovered_weight == 0.0  # no harvest prior
+
+
+def test_the_harvest_prior_loads_typed_and_saves_back(tmp_path):
+    raw = _raw()
+    raw.pop("harvest", None)
+    raw["harvest"] = {"uncovered_weight": 6, "data": ["a", "b"], "states": 10, "top1": 0.9,
+                      "top1_without": 0.8, "clusters": 600}  # fmt: skip
+    path = _write(tmp_path, raw)
+    card = ModelCard.load(path)
+    assert card.uncovered_weight == 6.0 and card.harvest.data == ("a", "b")
+    assert card.harvest.extra == {"clusters": 600}
+    card.save(path)
+    assert json.loads(path.read_text())["harvest"] == raw["harvest"]
 
 
 def test_a_missing_card_is_refused(tmp_path):

@@ -31,8 +31,9 @@ class FakeRanker:
 
     cfg = SimpleNamespace(global_size=112, local_size=56, box_margin=0.1)
 
-    def __init__(self):
+    def __init__(self, uncovered_weight: float = 0.0):
         self.info = {"name": "fake", "version": "0", "backend": "none"}
+        self.uncovered_weight = uncovered_weight
 
     def load_cluster(self, data, fruits, cluster_box, max_bytes, max_pixels):
         kind, w, h = check_image(data, max_bytes, max_pixels)
@@ -234,6 +235,30 @@ def test_a_pick_without_a_photo_names_the_neighbours_it_may_have_uncovered(picke
     assert failed.answer.uncovered == ["b"]
     # The retry of the first pick gets the answer it got then.
     assert step(picker, sid, "a", 0, "picked").answer.uncovered == ["b"]
+
+
+# b's box reaches 3.8 px into what painting out c's paints (c's 30 px box + 1.8 px).
+BEHIND = {"a": [10, 10, 40, 40], "b": [88, 10, 118, 40], "c": [60, 10, 90, 40]}
+
+
+@pytest.mark.parametrize("weight", [0.0, 6.0])
+def test_the_card_prior_lifts_the_fruit_a_pick_without_a_photo_uncovered(weight):
+    store = SqliteStore(":memory:", ttl_s=60, max_sessions=10)
+    picker = Picker(FakeRanker(weight), store, LIMITS)
+    view, _ = picker.open(photo(BEHIND), time.perf_counter(), "client")
+    assert view.order == ["a", "c", "b"]  # leftmost first
+    after = step(picker, view.session_id, "c", 0, "picked")
+    scores = {f.id: f.score for f in after.answer.fruits}
+    share = (91.8 - 88) / 30  # of b's box inside c's painted bounds
+    assert scores["b"] == pytest.approx(1 - 88 / 1000 + weight * share)
+    assert scores["a"] == pytest.approx(1 - 10 / 1000)  # a's box meets none of c's
+    assert after.order == (["b", "a"] if weight else ["a", "b"])
+    # A new photo shows what the pick uncovered: the prior is not added to its scores.
+    fresh = step(
+        picker, view.session_id, "a", 1, "failed", photo({"a": BEHIND["a"], "b": BEHIND["b"]})
+    )
+    assert {f.id: f.score for f in fresh.answer.fruits}["b"] == pytest.approx(1 - 88 / 1000)
+    store.close()
 
 
 def test_a_new_photo_clears_what_earlier_picks_may_have_uncovered(picker):
