@@ -152,7 +152,11 @@ class HarvestJSON(BaseModel):
 class FruitOut(BaseModel):
     id: str
     box: Box = Field(..., description="as sent, clipped to the image")
-    score: float
+    score: float = Field(
+        ...,
+        description="higher is picked first; after a pick without a new image it includes "
+        "the model card's harvest prior for what the pick may have uncovered",
+    )
     rank: int = Field(..., description="1 = pick first")
     clipped: bool = Field(False, description="the box reached outside the image")
     failed_picks: int = 0
@@ -205,7 +209,7 @@ class SessionState(BaseModel):
         [],
         description="fruit still on the truss, best first, that painting out a fruit picked "
         "since the last image reached: the stored image cannot show what the pick uncovered, "
-        "so their scores rest on the last image's look",
+        "so their scores rest on the last image's look (and the harvest prior)",
     )
     next_touches: list[str] = Field(
         [],
