@@ -306,7 +306,8 @@ def build_states(root: str | Path, max_hole_px: int | None = None) -> dict:
 
     ``max_hole_px``: None paints at full resolution (a training image is made once); the
     service's ``service.inpaint.MAX_HOLE_PX`` (24) paints as a harvest without a new image
-    does (on the full image, where the service paints its scaled-down working image)."""
+    does (on the full image, where the service paints its scaled-down working image). It is
+    recorded as ``inpaint_max_hole_px`` in ``dataset.json`` once a cluster is built."""
     import cv2
 
     from export.images import read_bgr
@@ -364,6 +365,10 @@ def build_states(root: str | Path, max_hole_px: int | None = None) -> dict:
         ann["states"] = states
         path.write_text(json.dumps(ann, indent=1))
         built += 1
+    if built:  # the states' holes, as an inpainted copy records them
+        doc = json.loads((root / "dataset.json").read_text())
+        doc["inpaint_max_hole_px"] = max_hole_px
+        (root / "dataset.json").write_text(json.dumps(doc, indent=1))
     return {"clusters_built": built, "clusters_skipped": skipped}
 
 
@@ -384,7 +389,8 @@ def inpainted_copy(src: Path, dst: Path, max_hole_px: int | None = None) -> Path
     made = dst / "dataset.json"
     if made.is_file():
         old = json.loads(made.read_text())
-        if old.get("inpaint_max_hole_px") == max_hole_px:
+        same_source = old.get("source") == f"inpainted from {src.name}"
+        if same_source and old.get("inpaint_max_hole_px") == max_hole_px:
             return dst  # made before, with the same holes
         if not str(old.get("source", "")).startswith("inpainted from"):
             raise ValueError(

@@ -118,7 +118,7 @@ def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) ->
     where painting out a picked fruit reached some fruit left (the answer's ``uncovered``,
     ``service.harvest.uncovered``), and ``clear``, where it reached none."""
     ranker = Ranker.from_files(model)
-    weight = ranker.uncovered_weight
+    weight, fitted = ranker.uncovered_weight, ranker.card.harvest is not None
     out = {}
     for hole in holes:
         pairs, plain = [], []
@@ -137,7 +137,7 @@ def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) ->
         for kind, part in split.items():
             pm = ranking_metrics(part)
             row[f"after_pick_{kind}"] = {"top1": pm["top1"], "states": pm["n"]}
-        if weight:
+        if fitted:
             pm = ranking_metrics(plain)
             row["without_prior"] = {"top1": pm["top1"], "pmr": pm["pmr"]}
         out["full" if hole is None else str(hole)] = row

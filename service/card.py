@@ -14,6 +14,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+import math
 import os
 import tempfile
 from collections.abc import Mapping, Sequence
@@ -196,8 +197,13 @@ class HarvestPrior:
     @classmethod
     def from_dict(cls, d: Mapping) -> HarvestPrior:
         known, extra = _split(cls, d)
-        known["uncovered_weight"] = float(known["uncovered_weight"])
-        known["data"] = tuple(str(v) for v in known.get("data", ()))
+        weight = float(known["uncovered_weight"])
+        if not math.isfinite(weight) or weight < 0:
+            raise ValueError(f"harvest.uncovered_weight must be a finite number >= 0, not {weight}")
+        data = known.get("data", [])
+        if not isinstance(data, list):
+            raise TypeError("harvest.data must be a list of dataset paths")
+        known.update(uncovered_weight=weight, data=tuple(str(v) for v in data))
         return cls(**known, extra=extra)
 
 

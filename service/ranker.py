@@ -57,7 +57,12 @@ class Ranker:
 
     @property
     def info(self) -> dict:
-        return {"name": self.card.name, "version": self.card.version, "backend": self.backend.name}
+        return {
+            "name": self.card.name,
+            "version": self.card.version,
+            "backend": self.backend.name,
+            "harvest_prior": self.uncovered_weight,
+        }
 
     @classmethod
     def from_files(

@@ -166,6 +166,11 @@ class ModelInfo(BaseModel):
     name: str
     version: str
     backend: str
+    harvest_prior: float = Field(
+        0.0,
+        description="the card's harvest.uncovered_weight: what a pick without a new image "
+        "adds to a score per share of its box the pick's painting reached (0: none)",
+    )
 
 
 class Timing(BaseModel):

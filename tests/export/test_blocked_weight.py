@@ -166,5 +166,10 @@ def test_inpainted_copy_with_other_holes_is_made_again_and_a_dataset_is_never_re
     assert (
         main(["inpaint", "--from", str(tiny_dataset), "--out", str(theirs), "--hole-px", "24"]) == 2
     )
+    # Nor is it once its own states were painted at those holes, or with no hole limit.
+    assert main(["states", str(theirs), "--hole-px", "24"]) == 0
+    for holes in (24, None):
+        with pytest.raises(ValueError, match="no inpainted copy"):
+            inpainted_copy(tiny_dataset, theirs, max_hole_px=holes)
     with pytest.raises(SystemExit):
         main(["inpaint", "--from", str(tiny_dataset), "--out", str(copy), "--hole-px", "0"])

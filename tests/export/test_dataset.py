@@ -244,6 +244,21 @@ def test_states_skips_clusters_without_a_full_order(tiny_dataset, tmp_path):
     assert len(json.loads(path.read_text())["states"]) == 1
 
 
+def test_states_records_the_hole_size_it_painted_with(tiny_dataset, tmp_path):
+    from export.dataset import main
+
+    src = tmp_path / "cvat" / "ann.xml"
+    export_annotations(tiny_dataset, "cvat", src)
+    out = tmp_path / "real"
+    assert import_annotations("cvat", src, out) == []
+    manifest = out / "dataset.json"
+    assert "inpaint_max_hole_px" not in json.loads(manifest.read_text())  # no states yet
+    assert main(["states", str(out), "--hole-px", "24"]) == 0
+    assert json.loads(manifest.read_text())["inpaint_max_hole_px"] == 24
+    build_states(out)  # painted again at full resolution
+    assert json.loads(manifest.read_text())["inpaint_max_hole_px"] is None
+
+
 def test_yolo_import_reads_what_supervision_writes(tmp_path):
     sv = pytest.importorskip("supervision")
     image = str(tmp_path / "row3.jpg")

@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 BASELINE_NAMES = {
@@ -100,8 +101,10 @@ def test_harvests_without_a_new_image_are_scored_with_the_cards_prior(
     import dataclasses
     import shutil
 
-    from export.evaluate import service_inpaint_scores
+    from export.evaluate import harvest_walk, service_inpaint_scores
     from service.card import HarvestPrior, ModelCard
+    from service.harvest import uncovered_share
+    from service.ranker import Ranker
 
     plain = service_inpaint_scores(exported_weights / "glseqnet.onnx", tiny_dataset, holes=(24,))
     assert "without_prior" not in plain["24"]  # the tiny export's card has no prior
@@ -113,3 +116,15 @@ def test_harvests_without_a_new_image_are_scored_with_the_cards_prior(
     assert lifted["without_prior"] == {k: plain["24"][k] for k in ("top1", "pmr")}
     # The first photos are scored as they are; only the states after a pick change.
     assert lifted["after_pick_clear"] == plain["24"]["after_pick_clear"]
+    # At this weight the fruit with the largest share of the last pick's painting goes first
+    # in every state after a pick that reached one.
+    ranker = Ranker.from_files(weights / "glseqnet.onnx")
+    hits, reached = [], 0
+    for st in harvest_walk(ranker, tiny_dataset, 24):
+        shares = np.array([uncovered_share(b, st.picked[-1]) for b in st.boxes]) if st.step else 0
+        if st.step and shares.max() > 0:
+            reached += 1
+            hits.append(st.ranks[int(np.argmax(shares))] == 1)
+        else:
+            hits.append(st.ranks[int(np.argmax(st.scores))] == 1)
+    assert reached > 0 and lifted["top1"] == pytest.approx(np.mean(hits))

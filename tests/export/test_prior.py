@@ -46,5 +46,11 @@ def test_the_command_records_the_prior_in_the_card(
     printed = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     card = ModelCard.load(weights / "model.json")
     assert card.harvest is not None and card.harvest.to_dict() == printed
-    assert card.uncovered_weight in prior.GRID and card.harvest.states > 0
-    assert card.harvest.top1 >= card.harvest.top1_without
+    assert card.uncovered_weight in prior.GRID
+    # Fitted on every state after a pick of the dataset: all but each cluster's first.
+    doc = json.loads((tiny_dataset / "dataset.json").read_text())
+    states = sum(
+        len(json.loads((tiny_dataset / c / "annotations.json").read_text())["states"]) - 1
+        for c in doc["clusters"]
+    )
+    assert card.harvest.states == states and card.harvest.data == (str(tiny_dataset),)

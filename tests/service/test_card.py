@@ -127,6 +127,20 @@ def test_the_harvest_prior_loads_typed_and_saves_back(tmp_path):
     assert json.loads(path.read_text())["harvest"] == raw["harvest"]
 
 
+@pytest.mark.parametrize(
+    "harvest",
+    [
+        {"uncovered_weight": float("nan")},
+        {"uncovered_weight": -1},
+        {"uncovered_weight": 1, "data": "a"},
+    ],
+)
+def test_a_harvest_prior_that_would_break_the_scores_is_refused(tmp_path, harvest):
+    raw = {**_raw(), "harvest": {"states": 1, "top1": 0.5, "top1_without": 0.5, **harvest}}
+    with pytest.raises(ModelCardError, match="unreadable: harvest"):
+        ModelCard.load(_write(tmp_path, raw))
+
+
 def test_a_missing_card_is_refused(tmp_path):
     with pytest.raises(ModelCardError, match=r"model card .* not found"):
         ModelCard.load(tmp_path / "model.json")

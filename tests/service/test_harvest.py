@@ -241,10 +241,17 @@ def test_a_pick_without_a_photo_names_the_neighbours_it_may_have_uncovered(picke
 BEHIND = {"a": [10, 10, 40, 40], "b": [88, 10, 118, 40], "c": [60, 10, 90, 40]}
 
 
-@pytest.mark.parametrize("weight", [0.0, 6.0])
-def test_the_card_prior_lifts_the_fruit_a_pick_without_a_photo_uncovered(weight):
+@pytest.fixture
+def weighted():
+    """A picker whose ranker's card has a harvest prior of 6."""
     store = SqliteStore(":memory:", ttl_s=60, max_sessions=10)
-    picker = Picker(FakeRanker(weight), store, LIMITS)
+    yield Picker(FakeRanker(6.0), store, LIMITS)
+    store.close()
+
+
+@pytest.mark.parametrize("weight", [0.0, 6.0])
+def test_the_card_prior_lifts_the_fruit_a_pick_without_a_photo_uncovered(weight, picker, weighted):
+    picker = weighted if weight else picker
     view, _ = picker.open(photo(BEHIND), time.perf_counter(), "client")
     assert view.order == ["a", "c", "b"]  # leftmost first
     after = step(picker, view.session_id, "c", 0, "picked")
@@ -254,11 +261,26 @@ def test_the_card_prior_lifts_the_fruit_a_pick_without_a_photo_uncovered(weight)
     assert scores["a"] == pytest.approx(1 - 10 / 1000)  # a's box meets none of c's
     assert after.order == (["b", "a"] if weight else ["a", "b"])
     # A new photo shows what the pick uncovered: the prior is not added to its scores.
-    fresh = step(
-        picker, view.session_id, "a", 1, "failed", photo({"a": BEHIND["a"], "b": BEHIND["b"]})
-    )
-    assert {f.id: f.score for f in fresh.answer.fruits}["b"] == pytest.approx(1 - 88 / 1000)
-    store.close()
+    fresh = photo({"a": BEHIND["a"], "b": BEHIND["b"]})
+    again = step(picker, view.session_id, "a", 1, "failed", fresh)
+    assert {f.id: f.score for f in again.answer.fruits}["b"] == pytest.approx(1 - 88 / 1000)
+
+
+def test_the_prior_follows_the_last_pick_and_does_not_build_up(weighted):
+    # d lies under both c's and b's painting; after the second pick only b's counts.
+    boxes = {**BEHIND, "d": [86, 30, 116, 60]}
+    view, _ = weighted.open(photo(boxes), time.perf_counter(), "client")
+    sid = view.session_id
+    first = step(weighted, sid, "c", 0, "picked")
+    second = step(weighted, sid, "b", 1, "picked")
+    scores = {f.id: f.score for f in second.answer.fruits}
+    # b's painting reaches 1.8 px past its box: x 86.2 to 119.8, y 8.2 to 41.8.
+    share = (116 - 86.2) * (41.8 - 30) / (30 * 30)  # of d's box inside it
+    assert scores["d"] == pytest.approx(1 - 86 / 1000 + 6 * share)
+    assert {f.id: f.score for f in first.answer.fruits}["a"] == scores["a"]  # reached by neither
+    # A failed pick paints nothing out: the scores stay those of the last painting.
+    failed = step(weighted, sid, "a", 2, "failed")
+    assert {f.id: f.score for f in failed.answer.fruits} == scores
 
 
 def test_a_new_photo_clears_what_earlier_picks_may_have_uncovered(picker):
