@@ -18,7 +18,7 @@ INIT ?= runs/shipped/glseqnet.pt
 THREADS ?=  # torch threads of a training run (empty: torch's default); 1 runs two side by side
 TRAIN_THREADS = $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 train14 train15 data24 export prior evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 train14 train15 train16 data24 export prior evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -246,6 +246,13 @@ train15: $(VENV)/.all runs/shipped-9/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX24) --out $(RUN)-15 --epochs 1 --lr 2e-4 \
 		--blocked-weight 1 $(ARCH) --init runs/shipped-9/glseqnet.pt $(TRAIN_THREADS) \
 		$(if $(wildcard $(RUN)-15/last.pt),--resume)
+
+# Phase 16: phase 15 with the shipped harvest prior (weights/model.json, 7.25) added to the
+# scores of the inpainted states after a pick, so the network learns what the prior leaves.
+train16: $(VENV)/.all runs/shipped-9/glseqnet.pt
+	$(BIN)/python -m export.train $(RULE2_MIX24) --out $(RUN)-16 --epochs 1 --lr 2e-4 \
+		--blocked-weight 1 $(ARCH) --init runs/shipped-9/glseqnet.pt $(TRAIN_THREADS) \
+		--harvest-prior 7.25 $(if $(wildcard $(RUN)-16/last.pt),--resume)
 
 # Phase 5's weights, shipped from 2026-12-17 until phase 7, from git history.
 runs/shipped-5/glseqnet.onnx:

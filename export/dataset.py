@@ -40,6 +40,10 @@ class State:
     # [N] bool, whether each fruit is blocked by the picking rule: exact for synthetic data
     # (written by the generator), None where a dataset does not say (imported annotations).
     blocked: np.ndarray | None = None
+    # [4] in an inpainted copy (``inpainted_copy``), the box of the fruit painted out last
+    # before this state, in the image's pixels: what a harvest without a new image adds a
+    # prior for (``service.harvest.uncovered_prior``); None for a first or an exact state.
+    picked: np.ndarray | None = None
 
 
 def read_manifest(root: Path) -> dict:
@@ -56,10 +60,13 @@ def load_states(root: str | Path) -> list[State]:
     """Every state of every cluster listed in ``dataset.json``, in order."""
     root = Path(root)
     states = []
-    for cid in read_manifest(root)["clusters"]:
+    manifest = read_manifest(root)
+    inpainted = str(manifest.get("source", "")).startswith("inpainted from")
+    for cid in manifest["clusters"]:
         ann = json.loads((root / cid / "annotations.json").read_text())
-        for st in ann["states"]:
+        for k, st in enumerate(ann["states"]):
             fruits = st["fruits"]
+            picked = _painted_before(ann["states"], k) if inpainted else None
             states.append(
                 State(
                     cluster_id=cid,
@@ -69,9 +76,19 @@ def load_states(root: str | Path) -> list[State]:
                     boxes=np.array([f["box"] for f in fruits], np.float32).reshape(-1, 4),
                     ranks=np.array([f["rank"] for f in fruits], np.int64),
                     blocked=_blocked_flags(fruits),
+                    picked=picked,
                 )
             )
     return states
+
+
+def _painted_before(states: list[dict], k: int) -> np.ndarray | None:
+    """The box of the fruit harvested just before state ``k`` (in state ``k - 1``)."""
+    if k == 0:
+        return None
+    before = states[k - 1]
+    found = [f["box"] for f in before["fruits"] if f["id"] == before.get("harvested")]
+    return np.array(found[0], np.float64) if found else None
 
 
 def _blocked_flags(fruits: list[dict]) -> np.ndarray | None:

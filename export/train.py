@@ -34,6 +34,7 @@ from export.losses import LOSSES, blocked_pair_weights, distill_loss, ranknet_lo
 from export.metrics import ranking_metrics
 from export.model import GLSeqNet, GLSeqNetConfig
 from export.synth import dataset_rule
+from service.harvest import uncovered_prior
 from service.preprocess import PreprocessConfig, crop_all, global_boxes, normalize
 
 log = logging.getLogger(__name__)
@@ -56,6 +57,10 @@ class TrainConfig:
     blocked_weight: float = 1.0
     # RankNet weight of a pair of two blocked fruit: their order is most of what PMR misses.
     both_blocked_weight: float = 1.0
+    # The harvest prior's weight (``service.harvest.uncovered_prior``), added to the scores of
+    # an inpainted copy's states after a pick before the loss, as the service adds it: the
+    # network learns what the prior leaves to it. 0: none.
+    harvest_prior: float = 0.0
     global_size: int = 112  # side of the global view, px
     local_size: int = 56  # side of each fruit's crop, px
     streams: str = "both"  # "both", "global" or "local" (the paper's ablation)
@@ -184,6 +189,17 @@ def blocked_tensor(states: list[State], n: int) -> torch.Tensor:
     for k, st in enumerate(states):
         if st.blocked is not None:
             out[k, : len(st.blocked)] = torch.from_numpy(st.blocked.astype(np.int64))
+    return out
+
+
+def prior_tensor(states: list[State], n: int, weight: float) -> torch.Tensor:
+    """[len(states), n] what the harvest prior adds to each fruit's score (0 for padding and
+    for states without a painted pick), padded like ``collate`` pads."""
+    out = torch.zeros(len(states), n)
+    for k, st in enumerate(states):
+        if st.picked is not None:
+            add = uncovered_prior(weight, st.boxes.astype(np.float64), st.picked)
+            out[k, : len(add)] = torch.from_numpy(add.astype(np.float32))
     return out
 
 
@@ -374,6 +390,7 @@ def run_meta(config: TrainConfig, sources: list[dict], val_states: list[State], 
         "loss": config.loss,
         "blocked_weight": config.blocked_weight,
         "both_blocked_weight": config.both_blocked_weight,
+        "harvest_prior": config.harvest_prior,
         "train_data": sources[0] if len(sources) == 1 else sources,
         "val_data": {
             "path": str(val_path),
@@ -485,12 +502,16 @@ def train_epoch(run: Run, epoch: int, progress: Progress) -> float:
         g = g.contiguous(memory_format=torch.channels_last)
         with bf16_autocast(run.bf16):
             scores = model(g, loc, mask, boxes)
+        ranked = scores.float()
+        batch_states = [run.train_set.states[int(i)] for i in idx]
+        if config.harvest_prior:
+            ranked = ranked + prior_tensor(batch_states, mask.shape[1], config.harvest_prior)
         if pair_weighted(config):
-            flags = blocked_tensor([run.train_set.states[int(i)] for i in idx], mask.shape[1])
+            flags = blocked_tensor(batch_states, mask.shape[1])
             weight = blocked_pair_weights(flags, config.blocked_weight, config.both_blocked_weight)
-            loss = ranknet_loss(scores.float(), ranks, mask, weight)
+            loss = ranknet_loss(ranked, ranks, mask, weight)
         else:
-            loss = run.loss_fn(scores.float(), ranks, mask)
+            loss = run.loss_fn(ranked, ranks, mask)
         if run.teacher is not None:
             with torch.no_grad(), bf16_autocast(run.bf16):
                 target = run.teacher(g, loc, mask, boxes)
@@ -647,6 +668,11 @@ def parse_args(argv: list[str] | None = None) -> TrainConfig:
         "--both-blocked-weight",
         type=float,
         help="RankNet weight of each pair of two blocked fruit against 1 for other pairs",
+    )
+    ap.add_argument(
+        "--harvest-prior",
+        type=float,
+        help="the harvest prior's weight, added to the scores of inpainted states after a pick",
     )
     ap.add_argument("--global-size", type=int)
     ap.add_argument("--local-size", type=int)
