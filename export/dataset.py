@@ -400,7 +400,7 @@ def _harvested_fruit(f: dict, rank: int, blocked: dict) -> dict:
 def inpainted_copy(src: Path, dst: Path, max_hole_px: int | None = None) -> Path:
     """``src`` rebuilt from its first states by inpainting, with the exact ranks kept as
     annotator overrides (so only the images differ from the exact renders); ``max_hole_px``
-    as ``build_states`` takes it, recorded in its dataset.json."""
+    as ``build_states`` takes and records it."""
     import shutil
 
     made = dst / "dataset.json"
@@ -436,9 +436,8 @@ def inpainted_copy(src: Path, dst: Path, max_hole_px: int | None = None) -> Path
         ann.pop("scene", None)
         (dst / cid / "annotations.json").write_text(json.dumps(ann))
     doc["source"] = f"inpainted from {src.name}"
-    doc["inpaint_max_hole_px"] = max_hole_px
     (dst / "dataset.json").write_text(json.dumps(doc, indent=1))
-    build_states(dst, max_hole_px)
+    build_states(dst, max_hole_px)  # records the holes in dataset.json
     return dst
 
 

@@ -127,11 +127,10 @@ def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) ->
             scores = st.scores
             if st.step > 0:
                 scores = scores + uncovered_prior(weight, st.boxes, st.picked[-1])
-            pairs.append((scores, st.ranks))
-            plain.append((st.scores, st.ranks))
-            if st.step > 0:
                 named = any(repainted(b, p) for b in st.boxes for p in st.picked)
                 split["named" if named else "clear"].append((scores, st.ranks))
+            pairs.append((scores, st.ranks))
+            plain.append((st.scores, st.ranks))
         m = ranking_metrics(pairs)
         row = {"top1": m["top1"], "pmr": m["pmr"], "states": m["n"]}
         for kind, part in split.items():

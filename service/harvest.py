@@ -114,8 +114,7 @@ def working_image(
 def repainted(box, picked) -> bool:
     """Whether painting the fruit in box ``picked`` out reaches into ``box``: their areas
     meet, with ``picked`` grown to what ``remove_fruit`` paints (touching edges do not)."""
-    p = painted_bounds(picked)
-    return min(box[2], p[2]) > max(box[0], p[0]) and min(box[3], p[3]) > max(box[1], p[1])
+    return uncovered_share(box, picked) > 0
 
 
 def uncovered_share(box, picked) -> float:

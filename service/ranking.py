@@ -16,10 +16,13 @@ class Scorer(Protocol):
     """What the core needs of ``service.ranker.Ranker`` (the core's tests pass a fake)."""
 
     cfg: PreprocessConfig  # the model's input sizes and crop margin
-    uncovered_weight: float  # the card's harvest prior (0: none), service.harvest
 
     @property
     def info(self) -> dict:  # name, version, backend
+        ...
+
+    @property
+    def uncovered_weight(self) -> float:  # the card's harvest prior (0: none), service.harvest
         ...
 
     def load_cluster(
