@@ -14,7 +14,7 @@ from __future__ import annotations
 import os
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -145,7 +145,23 @@ def import_openvino():
     return openvino
 
 
-class OpenVinoBackend:
+class _OpenVinoRequest:
+    """Runs one infer request of a compiled model (``request``, ``output``)."""
+
+    input_names: tuple[str, ...]
+    request: Any
+    output: Any
+
+    def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
+        # OpenVINO reads the caller's arrays in place and writes into its own output tensor,
+        # which the next run reuses, so the scores are copied out (2 % off a run's p50 against
+        # copying the inputs in, docs/latency.md).
+        feeds = _feeds(self.input_names, inputs)
+        out = self.request.infer(feeds, share_inputs=True, share_outputs=True)
+        return np.array(out[self.output], dtype=np.float32)
+
+
+class OpenVinoBackend(_OpenVinoRequest):
     """OpenVINO on the CPU, from an ONNX file or an OpenVINO IR (.xml); ``precision="bf16"``
     runs on AMX / AVX512-BF16 where present. An int8 IR (``export.quantize``) runs its
     quantized layers in int8 (AMX / VNNI) whatever ``precision``, the rest in ``precision``."""
@@ -190,14 +206,6 @@ class OpenVinoBackend:
         except Exception as exc:  # openvino raises RuntimeError and its own types
             raise BackendError(f"cannot compile {self.path} with OpenVINO: {exc}") from exc
 
-    def run(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
-        # OpenVINO reads the caller's arrays in place and writes into its own output tensor,
-        # which the next run reuses, so the scores are copied out (2 % off a run's p50 against
-        # copying the inputs in, docs/latency.md).
-        feeds = _feeds(self.input_names, inputs)
-        out = self.request.infer(feeds, share_inputs=True, share_outputs=True)
-        return np.array(out[self.output], dtype=np.float32)
-
     def lanes(self, n: int) -> list[Backend]:
         """n streams of one thread each, from one model compiled for throughput. (n models
         compiled apart with a thread each were pinned to the same core and ran in turn.)"""
@@ -212,15 +220,13 @@ class OpenVinoBackend:
         return [_OpenVinoLane(self.name, self.input_names, compiled) for _ in range(n)]
 
 
-class _OpenVinoLane:
+class _OpenVinoLane(_OpenVinoRequest):
     """One infer request (one stream) of a model compiled for throughput."""
 
     def __init__(self, name: str, names: tuple[str, ...], compiled):
         self.name, self.input_names = name, names
         self.request = compiled.create_infer_request()
         self.output = compiled.output(OUTPUT_NAMES[0])
-
-    run = OpenVinoBackend.run
 
     def lanes(self, n: int) -> list[Backend]:
         return []
