@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import NamedTuple
@@ -24,10 +25,13 @@ from export.baselines import BASELINES
 from export.dataset import load_states
 from export.images import decode_bgr, read_bgr
 from export.metrics import ranking_metrics
-from service.domain import Fruit
+from service.config import Settings
+from service.domain import Cluster, Fruit, Limits, Report, SessionView
 from service.harvest import repainted, uncovered_prior
 from service.inpaint import remove_fruit
+from service.picking import Picker
 from service.ranker import Ranker
+from service.sessions import SqliteStore
 
 
 def jitter_boxes(boxes: np.ndarray, fraction: float, rng: np.random.Generator) -> np.ndarray:
@@ -77,22 +81,30 @@ def evaluate(
 
 
 class HarvestState(NamedTuple):
-    """One state of a harvest without a new image, as ``harvest_walk`` makes it."""
+    """One state of a harvest without a new image, as ``harvest_walk`` or ``session_walk``
+    makes it. The service answers ``scores + prior``."""
 
     step: int  # 0: the first photo
     scores: np.ndarray  # the model's, on the painted image, without the prior
     boxes: np.ndarray  # as annotated in the first state
     ranks: np.ndarray
     picked: list[list[float]]  # the boxes painted out so far, the last pick last
+    prior: np.ndarray  # what the card's harvest prior adds to each score (0 at step 0)
+
+
+def _prior(ranker: Ranker, boxes: np.ndarray, picked: list[list[float]]) -> np.ndarray:
+    if not picked:
+        return np.zeros(len(boxes))
+    return uncovered_prior(ranker.uncovered_weight, boxes, picked[-1])
 
 
 def harvest_walk(
     ranker: Ranker, test: Path, hole: int | None, clusters: int | None = None
 ) -> Iterator[HarvestState]:
-    """Every state of ``test`` (its first ``clusters``) made as a harvest without a new
-    image makes it: the first state's image with every harvested fruit removed by
-    ``service.inpaint`` at ``max_hole_px`` ``hole`` (None: full resolution), boxes as
-    annotated in the first state."""
+    """Every state of ``test`` (its first ``clusters``) with every harvested fruit removed
+    from the first state's whole image by ``service.inpaint`` at ``max_hole_px`` ``hole``
+    (None: full resolution), boxes as annotated in the first state. A session paints its
+    working image instead, scaled down to what the model reads: ``session_walk``."""
     doc = json.loads((test / "dataset.json").read_text())
     for cid in doc["clusters"][:clusters]:
         ann = json.loads((test / cid / "annotations.json").read_text())
@@ -105,28 +117,76 @@ def harvest_walk(
                 image = remove_fruit(image, picked[-1], max_hole_px=hole)
             boxes = np.array([first[f["id"]] for f in st["fruits"]], np.float64)
             ranks = np.array([f["rank"] for f in st["fruits"]])
-            yield HarvestState(k, ranker.score(image, boxes), boxes, ranks, list(picked))
+            scores = ranker.score(image, boxes)
+            yield HarvestState(k, scores, boxes, ranks, list(picked), _prior(ranker, boxes, picked))
 
 
-def service_inpaint_scores(model: Path, test: Path, holes=(None, 48, 24, 16)) -> dict:
-    """Top-1 / PMR when each state is made as a harvest without a new image makes it
-    (``harvest_walk``), with the model card's prior for what each pick uncovered added to
-    the scores after it, as the service adds it (``service.harvest.uncovered_prior``; where
-    the card has one, ``without_prior`` gives the same states' figures without it).
+def session_walk(
+    ranker: Ranker, test: Path, clusters: int | None = None, limits: Limits | None = None
+) -> Iterator[HarvestState]:
+    """Every state of ``test`` (its first ``clusters``) as a picking session answers it: the
+    first state's image and boxes open a session (``service.picking.Picker``, as ``POST
+    /sessions`` does), then each harvested fruit is reported picked without a new photo (as
+    ``POST /sessions/{id}/harvest`` does), under ``limits`` (default: the service's
+    settings). Scores are each answer's, less the prior the service added."""
+    limits = limits or Settings().limits()
+    picker = Picker(ranker, SqliteStore(":memory:", ttl_s=3600.0, max_sessions=1), limits)
+    doc = json.loads((test / "dataset.json").read_text())
+    for cid in doc["clusters"][:clusters]:
+        ann = json.loads((test / cid / "annotations.json").read_text())
+        opening = ann["states"][0]
+        fruits = [Fruit(f["id"], np.array(f["box"], np.float64)) for f in opening["fruits"]]
+        cluster = Cluster((test / cid / opening["image"]).read_bytes(), fruits, None)
+        view, _ = picker.open(cluster, time.perf_counter(), "evaluate")
+        picked: list[list[float]] = []
+        for k, st in enumerate(ann["states"]):
+            if k > 0:
+                fid = ann["states"][k - 1]["harvested"]
+                answer = picker.harvest(
+                    view.session_id, Report(fid, k - 1, "picked"), time.perf_counter()
+                )
+                assert isinstance(answer, SessionView)  # a new step, not a retry
+                view = answer
+                picked.append(picker.store.get(view.session_id).state.fruits[fid].box)
+            state = picker.store.get(view.session_id).state
+            ids = [f["id"] for f in st["fruits"]]
+            served = {f.id: f.score for f in view.answer.fruits}
+            boxes = np.array([state.fruits[i].box for i in ids], np.float64)
+            prior = _prior(ranker, boxes, picked)
+            scores = np.array([served[i] for i in ids]) - prior
+            ranks = np.array([f["rank"] for f in st["fruits"]])
+            yield HarvestState(k, scores, boxes, ranks, list(picked), prior)
+        picker.delete(view.session_id)
+
+
+def service_inpaint_scores(
+    model: Path, test: Path, holes: tuple[int | str | None, ...] = (None, 48, 24, 16)
+) -> dict:
+    """Top-1 / PMR when each state is made as a harvest without a new image makes it, by
+    hole: ``"session"``, a picking session's own answers (``session_walk``); a number or
+    None, the whole first image painted at that largest hole side (``harvest_walk``). Scores
+    after a pick include the model card's prior for what each pick uncovered, as the service
+    adds it (``service.harvest.uncovered_prior``; where the card has one, ``without_prior``
+    gives the same states' figures without it).
 
     The states after a pick are also split as a session's answer splits them: ``named``,
     where painting out a picked fruit reached some fruit left (the answer's ``uncovered``,
     ``service.harvest.uncovered``), and ``clear``, where it reached none."""
     ranker = Ranker.from_files(model)
-    weight, fitted = ranker.uncovered_weight, ranker.card.harvest is not None
+    fitted = ranker.card.harvest is not None
     out = {}
     for hole in holes:
         pairs, plain = [], []
         split: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {"named": [], "clear": []}
-        for st in harvest_walk(ranker, test, hole):
-            scores = st.scores
+        if hole == "session":
+            walk = session_walk(ranker, test)
+        elif hole is None or isinstance(hole, int):
+            walk = harvest_walk(ranker, test, hole)
+        else:
+            raise ValueError(f"hole: expected a side in pixels, None or 'session', not {hole!r}")
+        for st in walk:
+            scores = st.scores + st.prior
             if st.step > 0:
-                scores = scores + uncovered_prior(weight, st.boxes, st.picked[-1])
                 named = any(repainted(b, p) for b in st.boxes for p in st.picked)
                 split["named" if named else "clear"].append((scores, st.ranks))
             pairs.append((scores, st.ranks))

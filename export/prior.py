@@ -9,9 +9,9 @@ freed, so that fruit still looks hidden and its score stays low, while the picki
 puts it first more often than not. The service adds ``uncovered_weight`` times the share of
 each remaining box that painting out the pick reached (``service.harvest.uncovered_prior``).
 The weight is the one of a grid (``GRID``) that orders the most states after a pick of the
-given training clusters right first (the smallest of equals), with their harvests made as
-the service makes them (24 px holes, ``export.evaluate.harvest_walk``). Prints one line per
-weight, then as its last line one JSON object: the card's section.
+given training clusters right first (the smallest of equals), with their harvests made by a
+picking session, as the service makes them (``export.evaluate.session_walk``). Prints one
+line per weight, then as its last line one JSON object: the card's section.
 """
 
 from __future__ import annotations
@@ -24,10 +24,9 @@ from pathlib import Path
 
 import numpy as np
 
-from export.evaluate import harvest_walk
+from export.evaluate import session_walk
 from service.card import HarvestPrior, ModelCard
 from service.harvest import uncovered_share
-from service.inpaint import MAX_HOLE_PX
 from service.ranker import Ranker
 
 GRID = tuple(float(w) for w in np.round(np.arange(0.0, 20.001, 0.25), 2))
@@ -37,9 +36,10 @@ Sample = tuple[np.ndarray, np.ndarray, np.ndarray]
 
 
 def samples(ranker: Ranker, data: Path, clusters: int | None) -> list[Sample]:
-    """The states after a pick of ``data``'s first ``clusters``, as the service makes them."""
+    """The states after a pick of ``data``'s first ``clusters``, as a session answers them
+    (the scores without the card's prior)."""
     out = []
-    for st in harvest_walk(ranker, data, MAX_HOLE_PX, clusters):
+    for st in session_walk(ranker, data, clusters):
         if st.step > 0:
             shares = np.array([uncovered_share(b, st.picked[-1]) for b in st.boxes])
             out.append((st.scores, shares, st.ranks))

@@ -11,9 +11,11 @@ distribution does not hold, besides the default generator's own held-out seed:
   concrete backgrounds), never used in training (seed 4245).
 - ``classic``: the first generator's look on its held-out seed (4242, 150 clusters).
 - ``hard/<family>``: the hard cases of ``export.hardcases`` (seed 7).
-- ``inpainted``: the greenhouse and classic sets' harvests made as the service makes a
-  harvest without a new image (``service.inpaint`` on the first image, at each hole size;
-  ``inpainted_full``: the greenhouse set inpainted at full resolution, as training data is).
+- ``inpainted``: the greenhouse and classic sets' harvests without a new image, as a
+  picking session answers them (``session``: ``export.evaluate.session_walk``, the
+  service's own path, which paints its working image) and with the whole first image
+  painted at full resolution (``full``); ``inpainted_full``: the greenhouse set inpainted at
+  full resolution, as training data is.
 
 For every set: Top-1, PMR and the blocked-before-free pair accuracy (the fraction of
 (blocked, free) fruit pairs of a state where the free fruit scores higher), for every model
@@ -161,7 +163,7 @@ def score_set(rankers: dict[str, Ranker], root: Path) -> dict:
     return {name: _summary(pairs[name], bpairs[name]) for name in methods}
 
 
-def run(models: dict[str, Path], data: Path, holes=(None, 24)) -> dict:
+def run(models: dict[str, Path], data: Path, holes=(None, "session")) -> dict:
     sets = build_sets(data)
     rankers = {name: Ranker.from_files(path) for name, path in models.items()}
     out: dict[str, dict] = {"models": {k: str(v) for k, v in models.items()}, "sets": {}}
@@ -196,14 +198,14 @@ def markdown(result: dict) -> str:
             bb = "n/a" if r["blocked_order_pairs"] == 0 else f"{r['blocked_order_acc']:.3f}"
             lines.append(f"| {method} | {r['top1']:.3f} | {r['pmr']:.3f} | {acc} | {bb} |")
         lines.append("")
-    lines += ["### harvest without a new image (service inpainting, by largest hole side)", ""]
+    lines += ["### harvest without a new image (`session`: as a picking session answers it)", ""]
     lines += [
         "States after a pick split as the session's answer splits them: `named`, painting "
         "out a picked fruit reached some fruit left (the answer's `uncovered`), or `clear`. "
         "Scores after a pick include the model card's prior for what it uncovered, as the "
         "service adds it; `without prior`: the same states without it (n/a: the card has none).",
         "",
-        "| model | set | hole | Top-1 | PMR | states | after a pick, named: Top-1 (states) "
+        "| model | set | painted | Top-1 | PMR | states | after a pick, named: Top-1 (states) "
         "| clear: Top-1 (states) | without prior: Top-1 |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]

@@ -13,7 +13,6 @@ from service.api import docs, health, rank, sessions
 from service.api.openapi import ServiceApp
 from service.backends import BackendError
 from service.config import Settings, get_settings
-from service.domain import Limits
 from service.metrics import Metrics
 from service.middleware import (
     ApiKey,
@@ -47,17 +46,7 @@ def build_picker(s: Settings) -> Picker:
     store = open_store(
         s.store_url, s.session_ttl_s, s.max_sessions, s.max_sessions_per_client, s.session_sync
     )
-    limits = Limits(
-        s.max_fruits,
-        s.max_image_bytes,
-        s.max_image_pixels,
-        s.session_steps_per_fruit,
-        s.session_image_max_side,
-        s.max_image_aspect,
-        s.max_failures_per_fruit,
-        s.max_field_bytes,
-    )
-    return Picker(ranker, store, limits)
+    return Picker(ranker, store, s.limits())
 
 
 @asynccontextmanager

@@ -10,6 +10,8 @@ from typing import Literal
 from pydantic import Field, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from service.domain import Limits
+
 REPO_WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
 
 
@@ -158,6 +160,19 @@ class Settings(BaseSettings):
     @property
     def card_path(self) -> Path:
         return self.model_card or self.model_path.parent / "model.json"
+
+    def limits(self) -> Limits:
+        """What one request may hold and how far a session may go, under these settings."""
+        return Limits(
+            self.max_fruits,
+            self.max_image_bytes,
+            self.max_image_pixels,
+            self.session_steps_per_fruit,
+            self.session_image_max_side,
+            self.max_image_aspect,
+            self.max_failures_per_fruit,
+            self.max_field_bytes,
+        )
 
     @model_validator(mode="after")
     def _files_exist(self) -> Settings:

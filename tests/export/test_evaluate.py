@@ -128,3 +128,44 @@ def test_harvests_without_a_new_image_are_scored_with_the_cards_prior(
         else:
             hits.append(st.ranks[int(np.argmax(st.scores))] == 1)
     assert reached > 0 and lifted["top1"] == pytest.approx(np.mean(hits))
+
+
+def test_the_session_walk_scores_what_a_robots_session_answers(tmp_path):
+    """The proxy's harvests without a new image are the answers of POST /sessions and
+    POST /sessions/{id}/harvest, prior included, on the shipped weights."""
+    from fastapi.testclient import TestClient
+
+    from export.evaluate import session_walk
+    from export.synth import SynthParams, generate
+    from service.app import create_app
+    from service.ranker import Ranker
+    from tests.live import WEIGHTS, make_settings
+
+    data = tmp_path / "clusters"
+    generate(data, clusters=3, seed=57, params=SynthParams(), workers=1)
+    ranker = Ranker.from_files(WEIGHTS / "glseqnet.onnx", backend="onnxruntime")
+    assert ranker.uncovered_weight > 0  # the shipped card's prior is part of what is compared
+    walked = list(session_walk(ranker, data))
+    answers = []
+    with TestClient(create_app(make_settings())) as client:
+        for cid in json.loads((data / "dataset.json").read_text())["clusters"]:
+            states = json.loads((data / cid / "annotations.json").read_text())["states"]
+            fruits = [{"id": f["id"], "box": f["box"]} for f in states[0]["fruits"]]
+            jpeg = (data / cid / states[0]["image"]).read_bytes()
+            r = client.post(
+                "/sessions",
+                files={"image": ("c.jpg", jpeg, "image/jpeg")},
+                data={"fruits": json.dumps(fruits)},
+            )
+            assert r.status_code == 201
+            body = r.json()
+            for k, st in enumerate(states):
+                if k > 0:
+                    report = {"fruit_id": states[k - 1]["harvested"], "step": k - 1}
+                    body = client.post(f"/sessions/{body['session_id']}/harvest", json=report)
+                    body = body.json()
+                served = {f["id"]: f["score"] for f in body["fruits"]}
+                answers.append([served[f["id"]] for f in st["fruits"]])
+    assert len(walked) == len(answers) and any(st.prior.max() > 0 for st in walked)
+    for st, served in zip(walked, answers, strict=True):
+        assert st.scores + st.prior == pytest.approx(served, abs=1e-9)
