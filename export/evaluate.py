@@ -86,7 +86,7 @@ class HarvestState(NamedTuple):
 
     step: int  # 0: the first photo
     scores: np.ndarray  # the model's, on the painted image, without the prior
-    boxes: np.ndarray  # as annotated in the first state
+    boxes: np.ndarray  # as annotated in the first state (in a session: as it clipped them)
     ranks: np.ndarray
     picked: list[list[float]]  # the boxes painted out so far, the last pick last
     prior: np.ndarray  # what the card's harvest prior adds to each score (0 at step 0)
