@@ -18,7 +18,7 @@ INIT ?= runs/shipped/glseqnet.pt
 THREADS ?=  # torch threads of a training run (empty: torch's default); 1 runs two side by side
 TRAIN_THREADS = $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 train14 train15 train16 data24 export prior evaluate proxy variants bench lint typecheck install-serve install-all redis-server
+.PHONY: serve test data train train2 train3 train4 average train6 average7 train8 train9 train10 train11 train12 train13 train14 train15 train16 train17 data24 export prior evaluate proxy variants bench lint typecheck install-serve install-all redis-server
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -196,6 +196,14 @@ train9: $(VENV)/.all runs/shipped-7/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-9 --epochs 1 --lr 2e-4 \
 		--blocked-weight 1 $(ARCH) \
 		--init runs/shipped-7/glseqnet.pt $(if $(wildcard $(RUN)-9/last.pt),--resume)
+
+# Phase 17, from phase 9: one epoch with the fruit crops at 80 px instead of the paper's 56
+# (the backbones pool globally, so every tensor carries over): whether the crop's resolution
+# is what limits the order of mostly hidden fruit (docs/training.md).
+train17: $(VENV)/.all runs/shipped-9/glseqnet.pt
+	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-17 --epochs 1 --lr 2e-4 \
+		--blocked-weight 1 $(ARCH) --local-size 80 --init runs/shipped-9/glseqnet.pt \
+		$(TRAIN_THREADS) $(if $(wildcard $(RUN)-17/last.pt),--resume)
 
 # Phase 9's weights, shipped from 2026-12-18, from git history.
 runs/shipped-9/glseqnet.pt:

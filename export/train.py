@@ -20,7 +20,7 @@ import logging
 import random
 import time
 from collections.abc import Callable
-from dataclasses import MISSING, dataclass, field, fields
+from dataclasses import MISSING, dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -374,8 +374,16 @@ def build_model(config: TrainConfig, pcfg: PreprocessConfig) -> GLSeqNet:
     if not config.init:
         return model
     init, init_pcfg, _ = load_checkpoint(config.init)
-    if init_pcfg != pcfg:
+    # Another input size is allowed: the backbones pool globally, so every tensor carries
+    # over; crop margin, normalization and channel order must be the checkpoint's.
+    sizes = {"global_size": pcfg.global_size, "local_size": pcfg.local_size}
+    if replace(init_pcfg, **sizes) != pcfg:
         raise SystemExit(f"--init {config.init} was trained with other preprocessing")
+    if (init_pcfg.global_size, init_pcfg.local_size) != (pcfg.global_size, pcfg.local_size):
+        log.info(
+            "--init: trained at %d / %d px, going on at %d / %d px",
+            init_pcfg.global_size, init_pcfg.local_size, pcfg.global_size, pcfg.local_size,
+        )  # fmt: skip
     if init.cfg == cfg:
         return init.train()
     # A new architecture starts from the matching parts of the old one.

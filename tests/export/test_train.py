@@ -240,3 +240,27 @@ def test_resume_refuses_another_teacher(tiny_run, tiny_dataset, tmp_path):
     train(TrainConfig(**base, teacher=tiny_run / "best.pt"))
     with pytest.raises(SystemExit, match="teacher"):
         train(TrainConfig(**base, resume=True))
+
+
+def test_init_goes_on_at_another_crop_size_and_refuses_another_normalization(
+    tiny_run, tiny_dataset, tmp_path
+):
+    """--init with --local-size 80: every tensor carries over (the backbones pool
+    globally) and the run's checkpoint records the new size; another crop margin is
+    other preprocessing, refused before anything is written."""
+    from export.train import TrainConfig, train
+
+    old, _, _ = load_checkpoint(tiny_run / "best.pt")
+    common = dict(
+        data=[tiny_dataset], val=tiny_dataset, epochs=1, max_steps=1, batch_size=4, threads=1,
+        quiet=True, init=tiny_run / "best.pt", lr=0.0, weight_decay=0.0,
+    )  # fmt: skip
+    train(TrainConfig(out=tmp_path / "big", local_size=80, **common))
+    new, pcfg, _ = load_checkpoint(tmp_path / "big" / "last.pt")
+    assert pcfg.local_size == 80
+    # At lr 0 a step moves only batch-norm statistics: every weight is the checkpoint's.
+    params = dict(new.named_parameters())
+    assert all(torch.equal(v, params[k]) for k, v in old.named_parameters())
+    with pytest.raises(SystemExit, match="other preprocessing"):
+        train(TrainConfig(out=tmp_path / "margin", box_margin=0.3, **common))
+    assert not (tmp_path / "margin").exists()
