@@ -376,8 +376,7 @@ def build_model(config: TrainConfig, pcfg: PreprocessConfig) -> GLSeqNet:
     init, init_pcfg, _ = load_checkpoint(config.init)
     # Another input size is allowed: the backbones pool globally, so every tensor carries
     # over; crop margin, normalization and channel order must be the checkpoint's.
-    sizes = {"global_size": pcfg.global_size, "local_size": pcfg.local_size}
-    if replace(init_pcfg, **sizes) != pcfg:
+    if replace(init_pcfg, global_size=pcfg.global_size, local_size=pcfg.local_size) != pcfg:
         raise SystemExit(f"--init {config.init} was trained with other preprocessing")
     if (init_pcfg.global_size, init_pcfg.local_size) != (pcfg.global_size, pcfg.local_size):
         log.info(
