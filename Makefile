@@ -199,11 +199,13 @@ train9: $(VENV)/.all runs/shipped-7/glseqnet.pt
 
 # Phase 17, from phase 9: one epoch with the fruit crops at 80 px instead of the paper's 56
 # (the backbones pool globally, so every tensor carries over): whether the crop's resolution
-# is what limits the order of mostly hidden fruit (docs/training.md).
+# is what limits the order of mostly hidden fruit (docs/training.md). A step took 4.2 s here
+# on 2026-12-23 (phase 9's, at 56 px: 0.73 s on 2026-12-18); MAX_STEPS=N stops it early.
 train17: $(VENV)/.all runs/shipped-9/glseqnet.pt
 	$(BIN)/python -m export.train $(RULE2_MIX) --out $(RUN)-17 --epochs 1 --lr 2e-4 \
 		--blocked-weight 1 $(ARCH) --local-size 80 --init runs/shipped-9/glseqnet.pt \
-		$(TRAIN_THREADS) $(if $(wildcard $(RUN)-17/last.pt),--resume)
+		$(TRAIN_THREADS) $(if $(MAX_STEPS),--max-steps $(MAX_STEPS)) \
+		$(if $(wildcard $(RUN)-17/last.pt),--resume)
 
 # Phase 9's weights, shipped from 2026-12-18, from git history.
 runs/shipped-9/glseqnet.pt:
