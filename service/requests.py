@@ -82,9 +82,18 @@ def parse_box(value, field: str, box_format: str = "xyxy") -> np.ndarray:
         v = np.array([v[0] - v[2] / 2, v[1] - v[3] / 2, v[0] + v[2] / 2, v[1] + v[3] / 2])
     if not np.all(np.isfinite(v)):  # a width of 1e308 added to x
         raise BadInput(f"{field}: must be finite numbers")
+    if base == "xyxy" and (v[2] < v[0] or v[3] < v[1]):
+        raise BadInput(_corners_reversed(field, normalized))
     if v[2] <= v[0] or v[3] <= v[1]:
         raise BadInput(f"{field}: must have positive width and height")
     return v
+
+
+def _corners_reversed(field: str, normalized: bool) -> str:
+    """The message for corners in the wrong order: almost always a COCO [x, y, w, h] box (a
+    small box far from the origin) sent without box_format, so it names the fix."""
+    fix = "xywhn" if normalized else "xywh"
+    return f"{field}: x2 < x1 or y2 < y1; if these are [x, y, w, h], send box_format={fix}"
 
 
 def _object(value, field: str, keys: str) -> dict:

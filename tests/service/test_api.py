@@ -172,7 +172,11 @@ def png_claiming(width: int, height: int) -> bytes:
 
 BAD_BOXES = [
     ([0, 0, 0, 10], "fruits[0].box: must have positive width and height"),
-    ([30, 30, 10, 40], "fruits[0].box: must have positive width and height"),
+    # A COCO [x, y, w, h] box sent as xyxy: its corners come out reversed.
+    (
+        [30, 30, 10, 40],
+        "fruits[0].box: x2 < x1 or y2 < y1; if these are [x, y, w, h], send box_format=xywh",
+    ),
     ([5000, 5000, 5100, 5100], "fruits[0].box: entirely outside the image"),
     ([1, 2, 3], "fruits[0].box: expected 4 numbers [x1, y1, x2, y2]"),
     (["a", 2, 3, 4], "fruits[0].box: expected 4 numbers [x1, y1, x2, y2]"),

@@ -175,6 +175,26 @@ REFUSED = [
         "fruits[0].box: must have positive width and height",
     ),
     (
+        {"fruits": [{"box": [300, 40, 60, 50]}]},
+        "fruits[0].box: x2 < x1 or y2 < y1; if these are [x, y, w, h], send box_format=xywh",
+    ),
+    (
+        {"fruits": [{"box": [40, 300, 60, 50]}]},
+        "fruits[0].box: x2 < x1 or y2 < y1; if these are [x, y, w, h], send box_format=xywh",
+    ),
+    (
+        {"box_format": "xyxyn", "fruits": [{"box": [0.6, 0.1, 0.2, 0.3]}]},
+        "fruits[0].box: x2 < x1 or y2 < y1; if these are [x, y, w, h], send box_format=xywhn",
+    ),
+    (
+        {"fruits": [{"box": [40, 40, 40, 80]}]},
+        "fruits[0].box: must have positive width and height",
+    ),
+    (
+        {"fruits": [{"box": [10, 10, 60, 60]}], "cluster_box": [200, 0, 100, 100]},
+        "cluster_box: x2 < x1 or y2 < y1; if these are [x, y, w, h], send box_format=xywh",
+    ),
+    (
         {"box_format": "xywh", "fruits": [{"box": [10, 10, 20]}]},
         "fruits[0].box: expected 4 numbers [x, y, width, height]",
     ),
