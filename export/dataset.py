@@ -468,7 +468,8 @@ def main(argv: list[str] | None = None) -> int:
         type=Path,
         default=None,
         help='order file (COCO: {"<file_name>": [annotation ids]}, YOLO: '
-        '{"<image>": [label line numbers]}, first pick first)',
+        '{"<image>": [label line numbers]}, first pick first; YOLO default: order.json beside '
+        "data.yaml, if there)",
     )
     ck = sub.add_parser("check", help="list every problem; exit 1 if any")
     ck.add_argument("dir", type=Path)

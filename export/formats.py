@@ -22,7 +22,8 @@ Each line ``class cx cy w h`` (normalized to the image's size) is a fruit, or ``
 y2 ...`` (a segment), whose box is its polygon's. YOLO labels carry neither ids nor order: a
 fruit's id is its line number (0-based, blank lines not counted) and its rank comes from an
 order file ``{"<image>": [line numbers, first pick first]}``, the image named by its path in the
-folder (``images/train/a.jpg``) or its file name. Images without fruit are left out.
+folder (``images/train/a.jpg``) or its file name; without one given, ``order.json`` beside
+``data.yaml`` (what an export writes) is read when there. Images without fruit are left out.
 
 Boxes are in the pixels of the image as displayed, its EXIF orientation applied (what the
 service, training and evaluation decode; LabelMe, and CVAT since 2022, show images that
@@ -318,6 +319,9 @@ def write_cvat(items: list[Annotated], out: Path) -> None:
 IMAGE_SUFFIXES = {".jpg", ".jpeg", ".png", ".bmp", ".tif", ".tiff", ".webp"}
 
 
+YOLO_ORDER = "order.json"  # the order file an export writes, and an import reads unasked
+
+
 def _yolo_names(src: Path) -> tuple[Path, dict[int, str]]:
     """The dataset folder and the class names of ``data.yaml`` (``src`` is it or its folder)."""
     import yaml
@@ -346,6 +350,13 @@ def _yolo_box(values: list[float], width: int, height: int) -> tuple[list, list 
     return _poly_box(poly), poly
 
 
+def _order_beside(src: Path) -> Path | None:
+    """``order.json`` beside ``data.yaml``, where ``write_yolo`` puts it: an export imports
+    back with its order without naming the file again."""
+    path = (src.parent if src.is_file() else src) / YOLO_ORDER
+    return path if path.is_file() else None
+
+
 def read_yolo(
     src: Path, category: str | None = None, order_file: Path | None = None
 ) -> list[Annotated]:
@@ -354,6 +365,7 @@ def read_yolo(
     root, names = _yolo_names(src)
     if category is not None and category not in names.values():
         raise FormatError(f"data.yaml: no class {category!r} among {sorted(names.values())}")
+    order_file = order_file or _order_beside(src)
     orders = json.loads(order_file.read_text()) if order_file else {}
     out = []
     for image in sorted(p for p in root.rglob("*") if p.suffix.lower() in IMAGE_SUFFIXES):
@@ -410,7 +422,7 @@ def write_yolo(items: list[Annotated], out: Path, category: str = "ripe_tomato")
         orders[f"images/{Path(item.name).name}"] = [n for _, n in sorted(ranked)]
     doc = {"path": ".", "train": "images", "val": "images", "names": {0: category}}
     (out / "data.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
-    (out / "order.json").write_text(json.dumps(orders, indent=1))
+    (out / YOLO_ORDER).write_text(json.dumps(orders, indent=1))
 
 
 READERS = {"coco": read_coco, "labelme": read_labelme, "cvat": read_cvat, "yolo": read_yolo}

@@ -104,19 +104,37 @@ def test_states_remove_each_pick_by_inpainting(tiny_dataset, tmp_path):
     assert check(tmp_path / "real") == []
 
 
-def test_yolo_export_import_round_trips_boxes_and_ranks(tiny_dataset, tmp_path):
-    export_annotations(tiny_dataset, "yolo", tmp_path / "yolo")
-    back = tmp_path / "back"
-    assert (
-        import_annotations("yolo", tmp_path / "yolo", back, order=tmp_path / "yolo/order.json")
-        == []
-    )
-    # YOLO labels carry no ids: a fruit comes back named by its label line.
-    want = {
+def by_line(root):
+    """``root``'s first states as a YOLO round trip gives them back: YOLO labels carry no
+    ids, so a fruit is named by its label line."""
+    return {
         cid: [(str(n), box, rank) for n, (_, box, rank) in enumerate(fruits)]
-        for cid, fruits in first_states(tiny_dataset).items()
+        for cid, fruits in first_states(root).items()
     }
-    assert first_states(back) == want
+
+
+def test_yolo_export_import_round_trips_boxes_and_ranks_without_order(tiny_dataset, tmp_path):
+    from export.dataset import main
+
+    yolo, back = tmp_path / "yolo", tmp_path / "back"
+    assert main(["export", str(tiny_dataset), "--to", "yolo", "--out", str(yolo)]) == 0
+    # No --order: the order.json the export wrote beside data.yaml is read.
+    assert main(["import", str(yolo), "--from", "yolo", "--out", str(back)]) == 0
+    assert first_states(back) == by_line(tiny_dataset)
+    # data.yaml itself named as the source finds it too.
+    assert import_annotations("yolo", yolo / "data.yaml", tmp_path / "again") == []
+    assert first_states(tmp_path / "again") == by_line(tiny_dataset)
+
+
+def test_yolo_import_order_option_wins_over_the_order_beside(tiny_dataset, tmp_path):
+    yolo = tmp_path / "yolo"
+    export_annotations(tiny_dataset, "yolo", yolo)
+    beside = json.loads((yolo / "order.json").read_text())
+    (yolo / "order.json").write_text(json.dumps({k: v[::-1] for k, v in beside.items()}))
+    given = tmp_path / "given.json"
+    given.write_text(json.dumps(beside))
+    assert import_annotations("yolo", yolo, tmp_path / "back", order=given) == []
+    assert first_states(tmp_path / "back") == by_line(tiny_dataset)
 
 
 def write_label(path, lines):
