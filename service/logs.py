@@ -14,6 +14,7 @@ import time
 from contextvars import ContextVar
 
 request_id: ContextVar[str | None] = ContextVar("glseq_request_id", default=None)
+refusals = logging.getLogger("service.refusals")
 
 # What a client's X-Request-ID may be, else the service makes one: bounded, and safe to put
 # in a log line and a header as it is.
@@ -31,6 +32,32 @@ def client_request_id(value: bytes | None) -> str:
         if REQUEST_ID.match(text):
             return text
     return new_request_id()
+
+
+MAX_LOGGED_DETAIL = 300  # ours are far shorter; one quoting a client's id is cut here
+
+
+def one_line(text: str) -> str:
+    """``text``, bounded, with control characters escaped: some details quote a client's id or
+    a session id from the path (decoded, so %0A is a newline), which must not forge a line."""
+    if len(text) > MAX_LOGGED_DETAIL:
+        text = text[:MAX_LOGGED_DETAIL] + "..."
+    return "".join(c if c.isprintable() else ascii(c)[1:-1] for c in text)
+
+
+def log_refusal(status: int, detail: str | None, method: str = "-", route: str = "-") -> None:
+    """One INFO line for a refused request (4xx), access log or not: a client's "why 422?" is
+    the question an operator gets first. It carries what the client was answered (``detail``)
+    and the route's template, never the request's body, headers or path."""
+    shown = "-" if detail is None else one_line(detail)
+    refusals.info(
+        "refused %s %s %d: %s",
+        method,
+        route,
+        status,
+        shown,
+        extra={"method": method, "route": route, "status": status, "detail": shown},
+    )
 
 
 class RequestIdFilter(logging.Filter):

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import asyncio
 import hmac
+import json
 import logging
 import re
 import time
@@ -19,7 +20,7 @@ from fastapi.responses import JSONResponse
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.errors import ServiceError, SlowBody, TooLarge
-from service.logs import client_request_id, request_id
+from service.logs import client_request_id, log_refusal, request_id
 from service.metrics import Metrics
 from service.server import request_start
 from service.warmup import is_warmup
@@ -66,10 +67,30 @@ class RouteLabels:
         return self.OTHER
 
 
+MAX_DETAIL_BODY = 4096  # an error answer of ours is a short {"detail": ...}; more is not one
+
+
+def is_refusal(status: int | None) -> bool:
+    return status is not None and 400 <= status < 500
+
+
+def answered_detail(body: bytes) -> str | None:
+    """The ``detail`` of a JSON error answer (every refusal of ours, and Starlette's), else
+    None: read from the answer, so every refusal is logged alike wherever it was made."""
+    if len(body) > MAX_DETAIL_BODY:
+        return None
+    try:
+        doc = json.loads(body)
+    except ValueError:
+        return None
+    detail = doc.get("detail") if isinstance(doc, dict) else None
+    return detail if isinstance(detail, str) else None
+
+
 class Observe:
     """Counts and times every answer by route and status, tags it with the worker and with
     its request id (the client's ``X-Request-ID``, or a new one), which every log record of
-    the request carries (service.logs).
+    the request carries (service.logs). A refusal (4xx) is logged with its ``detail``.
 
     The edge of the application: an unexpected error is logged once and answered 500 with
     ``Connection: close`` (what the connection holds after it is unknown); a client that went
@@ -89,6 +110,7 @@ class Observe:
             return await self.app(scope, receive, send)
         t0 = time.perf_counter()
         status, gone, recorded = None, False, False
+        answer = bytearray()  # a refusal's body, for its detail
         rid = client_request_id(dict(scope.get("headers") or []).get(b"x-request-id"))
         token = request_id.set(rid)
         self.metrics.in_flight.inc()
@@ -104,6 +126,8 @@ class Observe:
             self.metrics.latency.labels(label).observe(seconds)
             if not gone and (status or 500) >= 400:
                 self.metrics.errors.labels(label, code).inc()
+            if not gone and is_refusal(status):
+                log_refusal(int(code), answered_detail(bytes(answer)), scope["method"], label)
             if self.access_log_of():
                 # The route's template, not the path: no session id or client text in logs.
                 access.info(
@@ -128,10 +152,13 @@ class Observe:
                 status = message["status"]
                 tags = [(b"x-worker", self.worker), (b"x-request-id", rid.encode())]
                 message["headers"] = [*message.get("headers", []), *tags]
-            elif not message.get("more_body", False) and not recorded:
-                # Counted before its last byte goes: a client that has its answer and
-                # scrapes /metrics at once (any worker) finds it counted.
-                record()
+            else:
+                if is_refusal(status) and len(answer) <= MAX_DETAIL_BODY:
+                    answer.extend(message.get("body", b""))
+                if not message.get("more_body", False) and not recorded:
+                    # Counted before its last byte goes: a client that has its answer and
+                    # scrapes /metrics at once (any worker) finds it counted.
+                    record()
             await send(message)
 
         try:

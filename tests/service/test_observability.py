@@ -118,6 +118,65 @@ def test_json_log_lines_carry_the_fields():
     assert re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z", line["time"])
 
 
+# ---------------------------------------------------------------------------------- refusals
+
+KEY = "refusal-test-key-0123456789"
+
+
+@pytest.fixture(scope="module")
+def quiet():
+    """The service as it ships: no access log; an API key, so a 401 can be tried too."""
+    with TestClient(create_app(make_settings(api_key=KEY)), headers={"X-API-Key": KEY}) as c:
+        yield c
+
+
+def refused(caplog) -> list[logging.LogRecord]:
+    return [r for r in caplog.records if r.name == "service.refusals"]
+
+
+def test_a_refusal_is_logged_with_its_status_and_detail_without_the_access_log(quiet, caplog):
+    caplog.set_level(logging.INFO, logger="service")
+    image = RANK["image"]
+    body = {"image": image, "fruits": [{"id": "private-fruit-7", "box": [30, 10, 20, 40]}]}
+    r = quiet.post("/rank", json=body)
+    detail = "fruits[0].box: x2 < x1 or y2 < y1; if these are [x, y, w, h], send box_format=xywh"
+    assert (r.status_code, r.json()["detail"]) == (422, detail)
+    [line] = refused(caplog)
+    assert line.levelno == logging.INFO
+    assert line.getMessage() == f"refused POST /rank 422: {detail}"
+    assert (line.status, line.detail, line.route) == (422, detail, "/rank")  # JSON log fields
+    assert not [r for r in caplog.records if r.name == "service.access"]
+    for record in caplog.records:  # never the request's body
+        assert "private-fruit-7" not in record.getMessage()
+        assert image[:40] not in record.getMessage()
+
+
+def test_every_refusal_is_logged_and_an_answer_is_not(quiet, caplog):
+    caplog.set_level(logging.INFO, logger="service")
+    assert quiet.post("/rank", json=RANK).status_code == 200
+    assert quiet.get("/healthz").status_code == 200
+    assert refused(caplog) == []
+    answers = [
+        quiet.get("/model", headers={"X-API-Key": "wrong"}),  # ApiKey
+        quiet.get("/nowhere"),  # Starlette's 404
+        quiet.get("/rank"),  # 405
+        quiet.get("/sessions/s0123"),  # a domain error
+        quiet.post("/rank", content=b"{", headers={"content-type": "application/json"}),
+    ]
+    got = [(r.status, r.detail) for r in refused(caplog)]
+    assert got == [(a.status_code, a.json()["detail"]) for a in answers]
+    assert [s for s, _ in got] == [401, 404, 405, 404, 422]
+
+
+def test_a_refusal_quoting_the_path_cannot_forge_a_log_line(quiet, caplog):
+    caplog.set_level(logging.INFO, logger="service")
+    r = quiet.get("/sessions/x%0A2026-01-01 INFO service forged")
+    assert r.status_code == 404
+    [line] = refused(caplog)
+    assert "\n" in r.json()["detail"]  # decoded from the path: the client sees what it sent
+    assert "\n" not in line.getMessage() and "x\\n2026" in line.getMessage()
+
+
 # ----------------------------------------------------------------------------------- metrics
 
 
