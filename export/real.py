@@ -3,7 +3,7 @@ r"""The real-photo benchmark: hand-annotated clusters of real photos, ranked as 
     python -m export.real --model weights/glseqnet.onnx \
         --clusters ../shared/real/tomato_plant/clusters.json --json runs/real.json \
         --sheet docs/real_misses.jpg
-    python -m export.real --fold-models runs/real-cv --clusters ...   # cross-validated models
+    python -m export.real --fold-scores runs/real-cv/scores.json --clusters ...  # cross-validated
 
 Each cluster is cut out of its photo as a robot's camera frames it, JPEG-encoded and ranked
 through the service's own path (``Ranker.load_cluster`` and ``Ranker.score``) on every
@@ -220,15 +220,13 @@ def baseline_outcomes(vs: list[View], folds: list[int]) -> dict[str, list[Outcom
     return out
 
 
-def fold_rankers(folder: Path, folds: list[int]) -> dict[int, Ranker]:
-    """fp32 onnxruntime Rankers of a cross-validated run: ``folder``/fold-K/glseqnet.onnx."""
-    out = {}
-    for k in sorted(set(folds)):
-        path = folder / f"fold-{k}" / "glseqnet.onnx"
-        if not path.is_file():
-            raise SystemExit(f"{path}: missing (export.realtune writes one per fold)")
-        out[k] = Ranker.from_files(path, backend="onnxruntime")
-    return out
+def fold_scores(path: Path, clusters: list[RealCluster], folds: list[int]) -> list[np.ndarray]:
+    """A cross-validated run's scores (``export.realtune --folds K`` writes scores.json): each
+    cluster scored by the model of the fold that never saw its photo."""
+    doc = json.loads(path.read_text())
+    if doc["folds"] != folds or len(doc["scores"]) != len(clusters):
+        raise SystemExit(f"{path}: scored other clusters or folds than --clusters gives")
+    return [np.asarray(s, np.float64) for s in doc["scores"]]
 
 
 def disagreement(scores: list[np.ndarray], ref: list[np.ndarray], vs: list[View]) -> dict:
@@ -247,7 +245,7 @@ def disagreement(scores: list[np.ndarray], ref: list[np.ndarray], vs: list[View]
 def benchmark(
     clusters: list[RealCluster],
     model: Path | None = None,
-    fold_models: Path | None = None,
+    cv_scores: Path | None = None,
     kinds: tuple[str, ...] = BACKENDS,
     k: int = FOLDS,
 ) -> dict:
@@ -259,11 +257,8 @@ def benchmark(
     if model is not None:
         for kind, ranker in installed_rankers(model, kinds).items():
             scores[f"model ({kind})"] = [service_scores(ranker, v) for v in vs]
-    if fold_models is not None:
-        rankers = fold_rankers(fold_models, folds)
-        scores["model (cross-validated)"] = [
-            service_scores(rankers[f], v) for v, f in zip(vs, folds, strict=True)
-        ]
+    if cv_scores is not None:
+        scores["model (cross-validated)"] = fold_scores(cv_scores, clusters, folds)
     models = {
         name: [outcome(v.cluster, s) for v, s in zip(vs, ss, strict=True)]
         for name, ss in scores.items()
@@ -408,7 +403,7 @@ def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--clusters", type=Path, required=True, help="a clusters.json file")
     p.add_argument("--model", type=Path, help="an fp32 ONNX model with model.json beside it")
-    p.add_argument("--fold-models", type=Path, help="a cross-validated run of export.realtune")
+    p.add_argument("--fold-scores", type=Path, help="scores.json of export.realtune --folds K")
     p.add_argument("--backends", nargs="+", default=list(BACKENDS), help="backends to try")
     p.add_argument("--limit", type=int, default=None, help="only the first N clusters")
     p.add_argument("--json", type=Path, help="write every figure and outcome here")
@@ -416,7 +411,7 @@ def main(argv: list[str] | None = None) -> None:
     args = p.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     clusters = load_clusters(args.clusters, args.limit)
-    result = benchmark(clusters, args.model, args.fold_models, tuple(args.backends))
+    result = benchmark(clusters, args.model, args.fold_scores, tuple(args.backends))
     print(f"{result['clusters']} clusters in {result['photos']} photos, {FOLDS} folds by photo")
     print(format_table(result))
     if args.json:

@@ -136,11 +136,11 @@ class StateSet:
         g, locs = crop_all(image, boxes, self.pcfg)
         gbox = global_boxes(image.shape, boxes)
         if aug is not None:
-            g, locs, gbox = _photometric(g, locs, gbox, rng, aug)
+            g, locs, gbox = photometric(g, locs, gbox, rng, aug)
         return g, locs, st.ranks, gbox
 
 
-def _photometric(g: np.ndarray, locs: np.ndarray, gbox: np.ndarray, rng, aug: Augment):
+def photometric(g: np.ndarray, locs: np.ndarray, gbox: np.ndarray, rng, aug: Augment):
     """One colour change and one optional flip, applied alike to all views of a state."""
     j = aug.color_jitter
     gain = rng.uniform(1 - j, 1 + j) * rng.uniform(1 - j / 2, 1 + j / 2, 3)

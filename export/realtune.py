@@ -1,0 +1,345 @@
+r"""Fine-tune on hand-annotated real clusters, mixed with synthetic states, cross-validated.
+
+    python -m export.realtune --init weights/glseqnet.pt \
+        --clusters ../shared/real/tomato_plant/clusters.json --synthetic data/gh-tune \
+        --out runs/real-cv --folds 5          # one model per fold, scored on its held-out photos
+    python -m export.realtune ... --out runs/real-all --folds 0   # every cluster: the weights
+
+A real cluster has no full order, only what a person could tell from the photo, so its loss
+is RankNet on those pairs alone: [front, back] (``before``), [riper, less ripe]
+(``ripe_before``) and each free candidate before each blocked one. Every step also takes a
+batch of synthetic states (exact full orders, plain RankNet), so what the generator taught
+(the hard occlusion families, harvests) is not forgotten while the real photos teach their
+look. A real cluster is cut from its photo with the crop moved and scaled a little each time
+(a robot never frames a cluster twice alike), its boxes jittered, colours and mirror as in
+``export.train``.
+
+With ``--folds K`` the clusters are split by photo (``export.realdata.photo_folds``, the folds
+of every real-photo figure); fold k trains on the other folds and scores its own clusters
+with the service's crops (``scores.json``: ``python -m export.real --fold-scores`` reads it).
+Resumable: a fold that finished is skipped, one cut short continues from its ``last.pt``
+(saved after every epoch, one pass over the fold's real training clusters).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import math
+import time
+from dataclasses import MISSING, asdict, dataclass, fields
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from export.checkpoint import load_checkpoint, save_checkpoint
+from export.dataset import load_states
+from export.images import read_bgr
+from export.losses import ranknet_loss
+from export.model import GLSeqNet
+from export.real import View, views
+from export.realdata import FOLDS, RealCluster, load_clusters, photo_folds
+from export.train import (
+    Augment,
+    StateSet,
+    bf16_autocast,
+    bf16_supported,
+    collate,
+    photometric,
+    seed_everything,
+)
+from service.preprocess import PreprocessConfig, crop_all, global_boxes, model_inputs
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class TuneConfig:
+    """One fine-tuning run; ``python -m export.realtune`` builds it from its options."""
+
+    init: Path  # the checkpoint to start from
+    clusters: list[Path]  # clusters.json files of real photos
+    out: Path  # run folder: fold-K/ (or all/) with last.pt, metrics.json; scores.json
+    synthetic: list[Path]  # synthetic dataset folders mixed into every step ([] for none)
+    folds: int = FOLDS  # 0: train on every cluster (the weights to ship)
+    epochs: int = 40  # passes over the real training clusters
+    real_batch: int = 8  # real clusters per step
+    synth_batch: int = 8  # synthetic states per step
+    synth_weight: float = 1.0  # weight of the synthetic loss against the real one
+    occlusion_weight: float = 2.0  # a [front, back] pair, the order a gripper needs
+    ripeness_weight: float = 1.0  # a [riper, less ripe] pair
+    free_weight: float = 1.0  # a (free, blocked) pair
+    lr: float = 3e-4  # peak AdamW learning rate (cosine decay after a short warm-up)
+    weight_decay: float = 1e-4
+    freeze_bn: bool = True  # keep batch-norm statistics as trained (a few real photos a step)
+    crop_jitter: float = 0.08  # each crop edge moves by up to this fraction of the crop side
+    box_jitter: float = 0.05  # each box edge moves by up to this fraction of the box side
+    color_jitter: float = 0.2
+    seed: int = 1024
+    threads: int = 0  # torch threads (0: torch's default)
+
+
+@dataclass
+class RealSample:
+    """A real cluster's crop, its candidates' boxes in it and its weighted pairs."""
+
+    cluster: RealCluster
+    photo: np.ndarray
+    pairs: list[tuple[int, int, float]]  # (first, second, weight)
+
+
+def weighted_pairs(c: RealCluster, cfg: TuneConfig) -> list[tuple[int, int, float]]:
+    """(first, second, weight) index pairs; a pair listed twice keeps its largest weight."""
+    out: dict[tuple[int, int], float] = {}
+    for pairs, w in (
+        (c.free_pairs, cfg.free_weight),
+        (c.ripe_before, cfg.ripeness_weight),
+        (c.before, cfg.occlusion_weight),
+    ):
+        for a, b in pairs:
+            key = (c.index(a), c.index(b))
+            out[key] = max(out.get(key, 0.0), w)
+    return [(i, j, w) for (i, j), w in sorted(out.items())]
+
+
+def jittered_view(s: RealSample, rng: np.random.Generator, jitter: float):
+    """(crop, boxes in it): the cluster's crop with each edge moved by up to ``jitter`` of
+    its side, kept inside the photo."""
+    x1, y1, x2, y2 = (float(v) for v in s.cluster.crop)
+    side = np.array([x2 - x1, y2 - y1, x2 - x1, y2 - y1])
+    box = np.array([x1, y1, x2, y2]) + rng.uniform(-jitter, jitter, 4) * side
+    h, w = s.photo.shape[:2]
+    bx1, by1 = int(np.clip(box[0], 0, w - 2)), int(np.clip(box[1], 0, h - 2))
+    bx2, by2 = int(np.clip(box[2], bx1 + 2, w)), int(np.clip(box[3], by1 + 2, h))
+    crop = s.photo[by1:by2, bx1:bx2]
+    boxes = s.cluster.boxes - np.array([bx1, by1, bx1, by1], np.float64)
+    boxes[:, [0, 2]] = boxes[:, [0, 2]].clip(0, bx2 - bx1)
+    boxes[:, [1, 3]] = boxes[:, [1, 3]].clip(0, by2 - by1)
+    return crop, boxes
+
+
+def real_sample(s: RealSample, pcfg: PreprocessConfig, rng: np.random.Generator, cfg: TuneConfig):
+    """(global, locals, dummy ranks, global boxes) as ``collate`` takes them."""
+    crop, boxes = jittered_view(s, rng, cfg.crop_jitter)
+    wh = np.tile(boxes[:, 2:] - boxes[:, :2], 2)
+    boxes = boxes + rng.uniform(-cfg.box_jitter, cfg.box_jitter, boxes.shape) * wh
+    g, locs = crop_all(crop, boxes, pcfg)
+    gbox = global_boxes(crop.shape, boxes)
+    aug = Augment(box_jitter=0.0, color_jitter=cfg.color_jitter)
+    g, locs, gbox = photometric(g, locs, gbox, rng, aug)
+    return g, locs, np.zeros(len(boxes), np.int64), gbox
+
+
+def pair_loss(scores: torch.Tensor, batch: list[RealSample]) -> torch.Tensor:
+    """Weighted RankNet over each sample's annotated pairs (scores [B, N])."""
+    terms, weights = [], []
+    for k, s in enumerate(batch):
+        for i, j, w in s.pairs:
+            terms.append(F.softplus(-(scores[k, i] - scores[k, j])) * w)
+            weights.append(w)
+    if not terms:
+        return scores.sum() * 0.0
+    return torch.stack(terms).sum() / sum(weights)
+
+
+def freeze_batch_norm(model: torch.nn.Module) -> None:
+    for m in model.modules():
+        if isinstance(m, torch.nn.modules.batchnorm._BatchNorm):
+            m.eval()
+
+
+@torch.no_grad()
+def score_views(model: GLSeqNet, pcfg: PreprocessConfig, views: list[View]) -> list[list[float]]:
+    """Each view's scores, from the inputs the service builds for its decoded JPEG."""
+    model.eval()
+    out = []
+    for v in views:
+        x = model_inputs(v.image, v.boxes, pcfg, None, model.cfg.needs_boxes)
+        t = {k: torch.from_numpy(a) for k, a in x.items()}
+        out.append(model(t["global"], t["local"], t["mask"], t.get("boxes"))[0].float().tolist())
+    return out
+
+
+class Tuner:
+    """One fine-tuning of ``init`` on some real clusters (and the synthetic sets)."""
+
+    def __init__(self, cfg: TuneConfig, train: list[RealCluster], photos, folder: Path):
+        self.cfg, self.folder = cfg, folder
+        self.model, self.pcfg, _ = load_checkpoint(cfg.init)
+        self.samples = [RealSample(c, photos[c.photo], weighted_pairs(c, cfg)) for c in train]
+        states = [st for p in cfg.synthetic for st in load_states(p)]
+        self.synth = StateSet(states, self.pcfg) if states else None
+        self.steps_per_epoch = math.ceil(len(self.samples) / cfg.real_batch)
+        self.total = self.steps_per_epoch * cfg.epochs
+        self.opt = torch.optim.AdamW(
+            self.model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay
+        )
+        warm = max(1, self.total // 20)
+        self.sched = torch.optim.lr_scheduler.LambdaLR(
+            self.opt,
+            lambda t: min(1.0, (t + 1) / warm) * 0.5 * (1 + math.cos(math.pi * t / self.total)),
+        )
+        self.rng = np.random.default_rng(cfg.seed)
+        self.bf16 = bf16_supported()
+        self.epoch = 0
+        self.history: list[dict] = []
+        self._resume()
+
+    def _resume(self) -> None:
+        path = self.folder / "last.pt"
+        if not path.is_file():
+            return
+        ckpt = torch.load(path, map_location="cpu", weights_only=False)
+        self.model.load_state_dict(ckpt["model"])
+        self.opt.load_state_dict(ckpt["optimizer"])
+        self.sched.load_state_dict(ckpt["scheduler"])
+        self.rng.bit_generator.state = ckpt["rng"]
+        self.epoch, self.history = ckpt["epoch"], ckpt["history"]
+        log.info("%s: resumed after epoch %d", self.folder, self.epoch)
+
+    def _save(self) -> None:
+        meta = {
+            "optimizer": self.opt.state_dict(),
+            "scheduler": self.sched.state_dict(),
+            "rng": self.rng.bit_generator.state,
+            "epoch": self.epoch,
+            "history": self.history,
+            "tune": {k: str(v) for k, v in asdict(self.cfg).items()},
+            "loss": "ranknet on annotated real pairs + synthetic ranknet",
+        }
+        save_checkpoint(self.folder / "last.pt", self.model, self.pcfg, meta)
+        (self.folder / "metrics.json").write_text(json.dumps(self.history, indent=1))
+
+    def step(self, batch: list[RealSample]) -> tuple[float, float]:
+        cfg = self.cfg
+        self.model.train()
+        if cfg.freeze_bn:
+            freeze_batch_norm(self.model)
+        g, loc, mask, _, boxes = collate(
+            [real_sample(s, self.pcfg, self.rng, cfg) for s in batch], self.pcfg
+        )
+        with bf16_autocast(self.bf16):
+            scores = self.model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
+        real = pair_loss(scores.float(), batch)
+        synth = real * 0.0
+        if self.synth is not None and cfg.synth_batch:
+            idx = self.rng.integers(0, len(self.synth), cfg.synth_batch)
+            aug = Augment(color_jitter=cfg.color_jitter)
+            samples = [self.synth.sample(int(i), self.rng, aug) for i in idx]
+            g, loc, mask, ranks, boxes = collate(samples, self.pcfg)
+            with bf16_autocast(self.bf16):
+                s = self.model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
+            synth = ranknet_loss(s.float(), ranks, mask)
+        loss = real + cfg.synth_weight * synth
+        self.opt.zero_grad(set_to_none=True)
+        loss.backward()
+        self.opt.step()
+        self.sched.step()
+        return real.item(), synth.item()
+
+    def run(self) -> GLSeqNet:
+        while self.epoch < self.cfg.epochs:
+            t0 = time.perf_counter()
+            perm = self.rng.permutation(len(self.samples))
+            losses = []
+            for k in range(self.steps_per_epoch):
+                idx = perm[k * self.cfg.real_batch : (k + 1) * self.cfg.real_batch]
+                losses.append(self.step([self.samples[int(i)] for i in idx]))
+            self.epoch += 1
+            real, synth = np.mean(losses, 0)
+            self.history.append(
+                {
+                    "epoch": self.epoch,
+                    "real_loss": float(real),
+                    "synth_loss": float(synth),
+                    "seconds": round(time.perf_counter() - t0, 1),
+                }
+            )
+            log.info(
+                "%s epoch %d: real %.4f synth %.4f (%.0f s)",
+                self.folder.name,
+                self.epoch,
+                real,
+                synth,
+                time.perf_counter() - t0,
+            )
+            self._save()
+        return self.model.eval()
+
+
+def tune(cfg: TuneConfig) -> dict:
+    """Runs every fold (or the one run on all clusters) and writes ``scores.json``."""
+    seed_everything(cfg.seed)
+    if cfg.threads:
+        torch.set_num_threads(cfg.threads)
+    clusters = [c for path in cfg.clusters for c in load_clusters(path)]
+    photos = {c.photo: read_bgr(c.photo) for c in clusters}
+    cfg.out.mkdir(parents=True, exist_ok=True)
+    if cfg.folds == 0:
+        folder = cfg.out / "all"
+        folder.mkdir(exist_ok=True)
+        Tuner(cfg, clusters, photos, folder).run()
+        return {"clusters": len(clusters)}
+    folds = photo_folds(clusters, cfg.folds)
+    test_views = views(clusters)
+    scores: list[list[float] | None] = [None] * len(clusters)
+    for k in range(cfg.folds):
+        folder = cfg.out / f"fold-{k}"
+        folder.mkdir(exist_ok=True)
+        done = folder / "scores.json"
+        test = [i for i, f in enumerate(folds) if f == k]
+        if not done.is_file():
+            train = [c for c, f in zip(clusters, folds, strict=True) if f != k]
+            tuner = Tuner(cfg, train, photos, folder)
+            model = tuner.run()
+            done.write_text(
+                json.dumps(score_views(model, tuner.pcfg, [test_views[i] for i in test]))
+            )
+        for i, s in zip(test, json.loads(done.read_text()), strict=True):
+            scores[i] = s
+    result = {
+        "clusters": [str(p) for p in cfg.clusters],
+        "folds": folds,
+        "scores": scores,
+        "config": {k: str(v) for k, v in asdict(cfg).items()},
+    }
+    (cfg.out / "scores.json").write_text(json.dumps(result, indent=1))
+    return result
+
+
+def parse_args(argv: list[str] | None = None) -> TuneConfig:
+    """The command line as a TuneConfig; an option not given keeps the dataclass default."""
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--init", type=Path, required=True)
+    p.add_argument("--clusters", type=Path, nargs="+", required=True)
+    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--synthetic", type=Path, nargs="*", default=[])
+    p.add_argument("--freeze-bn", action=argparse.BooleanOptionalAction, default=None)
+    skip = {"init", "clusters", "out", "synthetic", "freeze_bn"}
+    for f in fields(TuneConfig):
+        if f.name not in skip:
+            p.add_argument("--" + f.name.replace("_", "-"), type=type(f.default), default=None)
+    args = vars(p.parse_args(argv))
+    given = {k: v for k, v in args.items() if v is not None}
+    defaults = {f.name: f.default for f in fields(TuneConfig) if f.default is not MISSING}
+    return TuneConfig(**(defaults | given))
+
+
+def main(argv: list[str] | None = None) -> None:
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(message)s")
+    cfg = parse_args(argv)
+    result = tune(cfg)
+    log.info("done: %s", cfg.out)
+    if "scores" in result:
+        log.info(
+            "python -m export.real --clusters %s --fold-scores %s/scores.json",
+            " ".join(result["clusters"]),
+            cfg.out,
+        )
+
+
+if __name__ == "__main__":
+    main()
