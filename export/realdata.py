@@ -101,7 +101,9 @@ def parse_cluster(entry: dict, root: Path, where: str) -> RealCluster:
 
 
 def load_clusters(path: str | Path, limit: int | None = None) -> list[RealCluster]:
-    """The clusters of a clusters file (``probes`` or ``clusters`` list, or a bare list)."""
+    """The clusters of a clusters file (``probes`` or ``clusters`` list, or a bare list);
+    image paths are relative to the file's folder, or to its ``root`` (itself relative to the
+    file's folder) where it names one: a project's own annotations of photos kept elsewhere."""
     path = Path(path)
     if not path.is_file():
         raise RealDataError(f"{path}: no such clusters file")
@@ -109,7 +111,8 @@ def load_clusters(path: str | Path, limit: int | None = None) -> list[RealCluste
     entries = doc if isinstance(doc, list) else doc.get("clusters", doc.get("probes"))
     if not isinstance(entries, list):
         raise RealDataError(f"{path}: no list of clusters")
-    clusters = [parse_cluster(e, path.parent, f"{path}: [{k}]") for k, e in enumerate(entries)]
+    root = path.parent / (doc.get("root", ".") if isinstance(doc, dict) else ".")
+    clusters = [parse_cluster(e, root, f"{path}: [{k}]") for k, e in enumerate(entries)]
     return clusters[:limit] if limit else clusters
 
 
