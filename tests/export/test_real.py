@@ -1,0 +1,139 @@
+"""The real-photo benchmark and the fine-tuning on real clusters (export.real, export.realtune).
+
+The tests that read photos use ``../shared/real`` beside the repository and skip where it is
+absent; the scoring rules are checked on clusters written here."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from export.featurebase import fit_pairs
+from export.real import benchmark, format_table, main, outcome, random_outcome
+from export.realdata import RealCluster, RealDataError, load_clusters, photo_folds
+
+ROOT = Path(__file__).resolve().parents[2]
+REAL = ROOT.parent / "shared" / "real"
+CLUSTERS = REAL / "tomato_plant" / "clusters.json"
+MODEL = ROOT / "weights" / "glseqnet.onnx"
+
+needs_real = pytest.mark.skipif(
+    not CLUSTERS.is_file(), reason=f"{CLUSTERS} is absent: the real photos are not here"
+)
+
+
+def cluster(**kw) -> RealCluster:
+    base = dict(
+        photo=Path("p.jpg"),
+        crop=(0, 0, 100, 100),
+        ids=("r1", "r2", "r3"),
+        boxes=np.array([[0, 0, 40, 40], [30, 0, 70, 40], [60, 50, 90, 90]], np.float64),
+        blocked={"r2": ("r1",)},
+        first_in=frozenset({"r1", "r3"}),
+        before=(("r1", "r2"),),
+        ripe_before=(("r3", "r1"),),
+    )
+    return RealCluster(**(base | kw))  # type: ignore[arg-type]
+
+
+def test_outcome_scores_first_pick_and_each_pair():
+    c = cluster()
+    right = outcome(c, np.array([2.0, 1.0, 3.0]))
+    assert (right.first, right.occlusion, right.ripeness) == (1.0, [1.0], [1.0])
+    wrong = outcome(c, np.array([1.0, 3.0, 0.0]))  # the blocked r2 first, r1 before r3
+    assert (wrong.first, wrong.occlusion, wrong.ripeness) == (0.0, [0.0], [0.0])
+    assert wrong.free == [0.0, 0.0]  # r1 and r3 are both after the blocked r2
+
+
+def test_outcome_counts_a_tie_as_half():
+    got = outcome(cluster(), np.array([1.0, 1.0, 1.0]))
+    assert got.first == pytest.approx(2 / 3) and got.occlusion == [0.5]
+
+
+def test_random_outcome_is_the_free_share():
+    got = random_outcome(cluster())
+    assert got.first == pytest.approx(2 / 3) and got.pairs == [0.5, 0.5]
+
+
+def test_photo_folds_keep_every_cluster_of_a_photo_together():
+    clusters = [cluster(photo=Path(f"{k % 7}.jpg"), crop=(k, 0, 100, 100)) for k in range(20)]
+    folds = photo_folds(clusters, 3)
+    by_photo: dict[str, set[int]] = {}
+    for c, f in zip(clusters, folds, strict=True):
+        by_photo.setdefault(c.photo.name, set()).add(f)
+    assert all(len(v) == 1 for v in by_photo.values())
+    assert set(folds) == {0, 1, 2}
+
+
+def test_fitted_baseline_learns_which_feature_orders_the_pairs():
+    rng = np.random.default_rng(0)
+    feats = [rng.normal(size=(4, 3)) for _ in range(30)]
+    pairs = [[(i, j) for i in range(4) for j in range(4) if f[i, 1] > f[j, 1]] for f in feats]
+    fit = fit_pairs(feats, pairs)
+    test = rng.normal(size=(6, 3))
+    assert list(np.argsort(fit.score(test))) == list(np.argsort(test[:, 1]))
+
+
+def test_load_clusters_refuses_a_pair_of_unknown_candidates(tmp_path):
+    entry = {
+        "image": "x.jpg",
+        "crop": [0, 0, 10, 10],
+        "fruits": [{"id": "r1", "box": [0, 0, 5, 5]}, {"id": "r2", "box": [4, 4, 9, 9]}],
+        "first_in": ["r1"],
+        "blocked": {"r2": ["r1"]},
+        "before": [["r1", "r9"]],
+    }
+    path = tmp_path / "clusters.json"
+    path.write_text(json.dumps({"clusters": [entry]}))
+    with pytest.raises(RealDataError, match=r"before\[0\]"):
+        load_clusters(path)
+
+
+@needs_real
+def test_benchmark_scores_a_few_real_clusters_through_the_service():
+    clusters = load_clusters(CLUSTERS, limit=8)
+    result = benchmark(clusters, MODEL, kinds=("onnxruntime",), k=3)
+    methods = result["methods"]
+    assert {"model (onnxruntime)", "largest_first", "random (expected)"} <= methods.keys()
+    assert any(name.startswith("fitted") for name in methods)
+    pairs = sum(len(c.before) + len(c.ripe_before) for c in clusters)
+    for figs in methods.values():
+        assert figs["first"]["n"] == 8 and figs["pairs"]["n"] == pairs
+        lo, hi = figs["pairs"]["ci95"]
+        assert 0 <= lo <= figs["pairs"]["rate"] <= hi <= 1
+    assert "gain over" in format_table(result)
+
+
+@needs_real
+def test_real_command_writes_figures_and_a_contact_sheet(tmp_path, capsys):
+    out, sheet = tmp_path / "real.json", tmp_path / "misses.jpg"
+    main(
+        ["--clusters", str(CLUSTERS), "--model", str(MODEL), "--backends", "onnxruntime",
+         "--limit", "6", "--json", str(out), "--sheet", str(sheet)]
+    )  # fmt: skip
+    printed = capsys.readouterr().out
+    assert "| model (onnxruntime) |" in printed
+    assert json.loads(out.read_text())["clusters"] == 6
+    assert "got wrong somewhere" in printed
+
+
+@needs_real
+def test_realtune_trains_each_fold_scores_its_photos_and_resumes(tmp_path):
+    from export.realtune import TuneConfig, tune
+
+    doc = json.loads(CLUSTERS.read_text())
+    small = tmp_path / "clusters.json"
+    small.write_text(json.dumps({"root": str(CLUSTERS.parent), "clusters": doc["probes"][:6]}))
+    cfg = TuneConfig(
+        init=ROOT / "weights" / "glseqnet.pt", clusters=[small], out=tmp_path / "run",
+        synthetic=[], folds=2, epochs=1, real_batch=3, threads=1,
+    )  # fmt: skip
+    result = tune(cfg)
+    assert len(result["scores"]) == 6 and all(len(s) >= 2 for s in result["scores"])
+    assert (tmp_path / "run" / "fold-0" / "last.pt").is_file()
+    stamp = (tmp_path / "run" / "fold-1" / "last.pt").stat().st_mtime_ns
+    assert tune(cfg)["scores"] == result["scores"]  # finished folds are not trained again
+    assert (tmp_path / "run" / "fold-1" / "last.pt").stat().st_mtime_ns == stamp
