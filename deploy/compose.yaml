@@ -7,6 +7,7 @@ name: glseqnet
 services:
   redis:
     image: redis:7.2
+    networks: [glseq]
     # AOF fsynced before each reply: a step the service acknowledged survives a crash or
     # restart of Redis (docs/deployment.md, Scale-out). No RDB snapshots: the AOF is the data.
     command: ["redis-server", "--appendonly", "yes", "--appendfsync", "always", "--save", ""]
@@ -26,9 +27,12 @@ services:
     environment:
       GLSEQ_SESSION_STORE: redis://redis:6379/0
       GLSEQ_API_KEY: ${GLSEQ_API_KEY:?set GLSEQ_API_KEY (16 or more characters)}
-      # The per-client session cap counts the robot's address, as nginx forwards it.
-      FORWARDED_ALLOW_IPS: "*"
+      # The per-client session cap counts the robot's address as nginx forwards it, taken
+      # from nginx (lb, its fixed address below) only: trusting every peer ("*") let a client
+      # name itself in X-Forwarded-For and open sessions past its cap (docs/deployment.md).
+      FORWARDED_ALLOW_IPS: "172.30.0.10"
     command: ["python", "-m", "service", "--host", "0.0.0.0", "--port", "8000"]
+    networks: [glseq]
     expose:
       - "8000"
     depends_on:
@@ -51,8 +55,17 @@ services:
       - ./nginx.conf:/etc/nginx/nginx.conf:ro
     ports:
       - "8000:80"
+    networks:
+      glseq:
+        ipv4_address: 172.30.0.10  # the one address api trusts for X-Forwarded-For
     depends_on:
       - api
+
+networks:
+  glseq:
+    ipam:
+      config:
+        - subnet: 172.30.0.0/24
 
 volumes:
   redis-data:

@@ -5,15 +5,19 @@ Secret."""
 
 from __future__ import annotations
 
+import ipaddress
 import re
 from pathlib import Path
 
 import pytest
 import yaml
+from fastapi.testclient import TestClient
 from pydantic import ValidationError
+from uvicorn.middleware.proxy_headers import ProxyHeadersMiddleware
 
 from service.app import create_app
 from service.config import Settings
+from service.schemas import RANK_EXAMPLES
 from tests.live import make_settings
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -111,3 +115,94 @@ def test_the_secrets_empty_placeholder_stops_the_start():
     """The shipped Secret has no key: a service given it refuses to start, loudly."""
     with pytest.raises(ValidationError, match="api_key"):
         Settings(model_path=ROOT / "weights" / "glseqnet.onnx", api_key="")
+
+
+# ------------------------------------------------------------------ whose address counts
+
+KEY = "proxy-test-key-0123456789"  # the deployed services need one
+
+
+def forwarded_allow_ips() -> dict[str, str]:
+    """FORWARDED_ALLOW_IPS as each deployment sets it."""
+    compose = yaml.safe_load((DEPLOY / "compose.yaml").read_text())
+    pod = yaml.safe_load((DEPLOY / "k8s" / "deployment.yaml").read_text())["spec"]["template"]
+    (api,) = pod["spec"]["containers"]
+    env = {e["name"]: e.get("value") for e in api["env"]}
+    return {
+        "compose": compose["services"]["api"]["environment"]["FORWARDED_ALLOW_IPS"],
+        "k8s": env["FORWARDED_ALLOW_IPS"],
+    }
+
+
+def test_no_deployed_file_trusts_every_peer():
+    for name in (
+        *(str(p.relative_to(ROOT)) for p in DEPLOY.rglob("*") if p.is_file()),
+        "Dockerfile",
+    ):
+        text = (ROOT / name).read_text()
+        assert not re.search(r"FORWARDED_ALLOW_IPS\W+\*|forwarded-allow-ips\W+\*", text), name
+    allowed = forwarded_allow_ips()
+    for where, value in allowed.items():
+        for entry in value.split(","):
+            net = ipaddress.ip_network(entry.strip())
+            assert net.is_private and net.num_addresses == 1, (where, entry)  # one host, ours
+    # Compose: the address trusted is nginx's own, fixed on the network the services share.
+    compose = yaml.safe_load((DEPLOY / "compose.yaml").read_text())
+    services = compose["services"]
+    lb = services["lb"]["networks"]
+    ((network, settings),) = lb.items()
+    assert allowed["compose"] == settings["ipv4_address"]
+    (subnet,) = compose["networks"][network]["ipam"]["config"]
+    assert ipaddress.ip_address(allowed["compose"]) in ipaddress.ip_network(subnet["subnet"])
+    assert all(network in services[s]["networks"] for s in ("api", "redis"))
+
+
+def test_nginx_overwrites_the_forwarded_address_rather_than_appending():
+    conf = (DEPLOY / "nginx.conf").read_text()
+    headers = dict(re.findall(r"^\s*proxy_set_header\s+(\S+)\s+([^;]+);", conf, re.M))
+    assert headers["X-Forwarded-For"] == "$remote_addr"
+    assert headers["X-Real-IP"] == "$remote_addr"
+    assert "$proxy_add_x_forwarded_for" not in conf
+
+
+@pytest.fixture(scope="module")
+def capped():
+    """The service with a per-client cap of 3, started once; ``behind`` puts uvicorn's proxy
+    header handling (what ``python -m service`` runs it under) in front of it."""
+    app = create_app(make_settings(api_key=KEY, max_sessions_per_client=3))
+    with TestClient(app):  # runs the lifespan; the clients below share its state
+        yield app
+
+
+def behind(app, trusted: str, peer: str) -> TestClient:
+    proxied = ProxyHeadersMiddleware(app, trusted_hosts=trusted)
+    return TestClient(proxied, client=(peer, 40000), headers={"X-API-Key": KEY})
+
+
+def spoofed_opens(client: TestClient, robot: str, n: int = 4) -> list[int]:
+    """Statuses of ``n`` session opens by one robot naming a new address each time, as nginx
+    appending to X-Forwarded-For passed them on (the robot's text, then its real address)."""
+    cluster = RANK_EXAMPLES["xyxy"]["value"]
+    return [
+        client.post(
+            "/sessions", json=cluster, headers={"X-Forwarded-For": f"66.6.6.{i}, {robot}"}
+        ).status_code
+        for i in range(n)
+    ]
+
+
+@pytest.mark.parametrize("deployment", ["compose", "k8s"])
+def test_a_spoofed_forwarded_address_does_not_escape_the_session_cap(capped, deployment):
+    trusted = forwarded_allow_ips()[deployment]
+    proxy = trusted.split(",")[0].strip()
+    robot = {"compose": "10.0.0.7", "k8s": "10.0.0.8"}[deployment]  # one count each
+    # Through the trusted proxy: the robot's real address, which the proxy wrote, counts.
+    assert spoofed_opens(behind(capped, trusted, proxy), robot) == [201, 201, 201, 429]
+    # Straight from an untrusted peer: its header is ignored, the peer counts.
+    stranger = {"compose": "10.0.9.1", "k8s": "10.0.9.2"}[deployment]
+    assert spoofed_opens(behind(capped, trusted, stranger), robot) == [201, 201, 201, 429]
+
+
+def test_trusting_every_peer_let_a_client_escape_the_session_cap(capped):
+    """What FORWARDED_ALLOW_IPS="*" did: each open counted as a new client, none refused."""
+    assert spoofed_opens(behind(capped, "*", "10.0.9.3"), "10.0.0.9") == [201] * 4

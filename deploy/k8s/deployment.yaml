@@ -28,8 +28,11 @@ spec:
                 secretKeyRef:
                   name: glseqnet-api-key
                   key: api-key
-            - name: FORWARDED_ALLOW_IPS  # the robot's address, as the ingress forwards it
-              value: "*"
+            # Whose X-Forwarded-For counts: no proxy here (the Service passes a client's own
+            # address), so none. Behind an ingress, name its controller's pods only (their
+            # CIDR), never "*": any peer could then name itself (docs/deployment.md).
+            - name: FORWARDED_ALLOW_IPS
+              value: "127.0.0.1"
           # Ready once the model is loaded and warmed up; alive while the process answers.
           readinessProbe:
             httpGet:
