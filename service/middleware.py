@@ -29,25 +29,33 @@ log = logging.getLogger("service")
 access = logging.getLogger("service.access")
 
 
-def _route_paths(app: FastAPI) -> list[str | None]:
+def _routes(app: FastAPI) -> list[tuple[str | None, set[str]]]:
+    """(path, methods) of every route of ``app``."""
     try:  # FastAPI 0.16x keeps an included router as one lazy entry of app.routes
         from fastapi.routing import iter_route_contexts
     except ImportError:
-        return [getattr(r, "path", None) for r in app.routes]
-    return [rc.path for rc in iter_route_contexts(app.routes)]
+        return [_path_methods(r) for r in app.routes]
+    return [_path_methods(rc) for rc in iter_route_contexts(app.routes)]
+
+
+def _path_methods(route: object) -> tuple[str | None, set[str]]:
+    return getattr(route, "path", None), set(getattr(route, "methods", None) or ())
 
 
 class RouteLabels:
-    """Metric label of a request path: the template of the route it names (``/sessions/{id}``
-    rather than a session id), or ``other``, so a scanner cannot grow the label set. The
-    routes are read from the app once, when it is built."""
+    """Metric labels of a request: the template of the route its path names
+    (``/sessions/{id}`` rather than a session id) and its method if some route serves it, else
+    ``other``, so a scanner cannot grow the label sets. The routes are read from the app
+    once, when it is built."""
 
     OTHER = "other"
 
     def __init__(self, app: FastAPI):
         self.fixed: set[str] = set()
         self.templates: dict[str, re.Pattern] = {}  # label: the paths it stands for
-        for path in _route_paths(app):
+        self.methods: set[str] = set()  # what some route serves (HEAD with GET: Starlette's)
+        for path, methods in _routes(app):
+            self.methods |= methods
             if path is None:
                 continue
             parts = re.split(r"\{[^}]*\}", path)
@@ -65,6 +73,11 @@ class RouteLabels:
             if pattern.match(path):
                 return label
         return self.OTHER
+
+    def method(self, method: str) -> str:
+        """The method label: any token is a valid HTTP method, so each new one a client
+        sends ("FOO") would be a new series; and it goes in log lines as it is."""
+        return method if method in self.methods else self.OTHER
 
 
 MAX_DETAIL_BODY = 4096  # an error answer of ours is a short {"detail": ...}; more is not one
@@ -118,25 +131,25 @@ class Observe:
         def record() -> None:
             nonlocal recorded
             recorded = True
-            label = self.label_of(scope["path"])
+            label, method = self.label_of(scope["path"]), self.label_of.method(scope["method"])
             code = "499" if gone else str(status or 500)
             seconds = time.perf_counter() - t0
             self.metrics.in_flight.dec()
-            self.metrics.requests.labels(label, scope["method"], code).inc()
+            self.metrics.requests.labels(label, method, code).inc()
             self.metrics.latency.labels(label).observe(seconds)
             if not gone and (status or 500) >= 400:
                 self.metrics.errors.labels(label, code).inc()
             if not gone and is_refusal(status):
-                log_refusal(int(code), answered_detail(bytes(answer)), scope["method"], label)
+                log_refusal(int(code), answered_detail(bytes(answer)), method, label)
             if self.access_log_of():
                 # The route's template, not the path: no session id or client text in logs.
                 access.info(
                     "%s %s %s %.1f ms",
-                    scope["method"],
+                    method,
                     label,
                     code,
                     seconds * 1e3,
-                    extra={"method": scope["method"], "route": label, "status": int(code)},
+                    extra={"method": method, "route": label, "status": int(code)},
                 )
 
         async def watched_receive():

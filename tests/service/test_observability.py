@@ -193,6 +193,19 @@ def test_metric_names_follow_prometheus_conventions(client):
     assert "process_cpu_seconds_total" in text and "process_resident_memory_bytes" in text
 
 
+def test_a_method_no_route_serves_is_counted_as_other(client):
+    before = client.get("/metrics").text
+    for method in ("FOO", "PROPFIND", "BREW-COFFEE"):
+        assert client.request(method, "/rank").status_code == 405
+    assert client.request("FOO", "/healthz").status_code == 405
+    text = client.get("/metrics").text
+    methods = set(re.findall(r'^glseq_requests_total\{[^}]*method="([^"]*)"', text, re.M))
+    assert methods <= {"GET", "HEAD", "POST", "DELETE", "other"}, methods
+    other = total(text, "glseq_requests_total", method="other", status="405")
+    assert other - total(before, "glseq_requests_total", method="other", status="405") == 4
+    assert total(text, "glseq_requests_total", method="GET", route="/metrics") >= 1
+
+
 def test_model_info_names_model_version_backend_and_replica(client):
     model = client.get("/model").json()
     info = samples(client.get("/metrics").text, "glseq_model_info")
