@@ -13,8 +13,16 @@ Completeness: the file is walked up to its end marker (JPEG EOI, PNG IEND); what
 it (a motion photo's video) is ignored, a file that stops before it is refused. A JPEG cut
 short and given an end marker back decodes without an error (libjpeg fills the missing
 blocks with grey), so its restart markers are counted and, when the stored image's last
-block is that grey or the file has several scans, it is decoded again with filler where the
-scan ended: only a scan that stopped early reads the filler, and changes.
+block is that grey or the grey cannot tell (several scans, four components, a last restart
+interval of one MCU: see Layout.grey_if_cut), it is decoded again with filler where the scan
+ended: only a scan that stopped early reads the filler, and changes. A scan may end with one
+restart marker more than its intervals need (some phone cameras write one after the last
+interval, which libjpeg reads past): only a whole scan can hold it.
+
+Coding: only Huffman-coded baseline, extended and progressive JPEGs are accepted. Arithmetic
+(SOF9-SOF15), lossless (SOF3) and hierarchical (SOF5-SOF7) frames are refused by name: the
+checks above rest on Huffman coding, and libjpeg decodes a Huffman scan under an arithmetic
+frame header without an error, into noise.
 """
 
 from __future__ import annotations
@@ -34,12 +42,16 @@ JPEG_MAGIC = b"\xff\xd8\xff"
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 _SOF = {0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF}
 _SEQUENTIAL_HUFFMAN = {0xC0, 0xC1}  # baseline and extended: the last-block test holds
-_PROGRESSIVE = {0xC2, 0xC6, 0xCA, 0xCE}
+_PROGRESSIVE = 0xC2  # the one progressive coding accepted (Huffman, not hierarchical)
+_CHECKED = _SEQUENTIAL_HUFFMAN | {_PROGRESSIVE}  # the codings the truncation checks verify
 _ALL = (1 << 64) - 1  # coefficients 0..63 of a block
 _SCAN_END = re.compile(rb"\xff(?=[^\x00\xd0-\xd7\xff])")  # the marker after a scan's data
 _RESTART = re.compile(rb"\xff[\xd0-\xd7]")
 _FILLER = bytes(np.random.default_rng(12).integers(0, 255, 512, dtype=np.uint8))  # no 0xFF
 CORRUPT = "image is corrupt or truncated"
+UNCHECKED_CODING = (
+    "image must be a baseline or progressive JPEG (not arithmetic, lossless or hierarchical)"
+)
 IMAGE_FRAME = "exif-oriented"  # the frame of every box, in requests and answers
 
 
@@ -60,7 +72,10 @@ class Layout:
     height: int
     orientation: int = 1  # EXIF orientation 1..8; 5 to 8 swap width and height
     end: int = 0  # offset just past the end marker; 0: not walked that far
-    single_scan: bool = True  # JPEG: one sequential Huffman scan (most cameras' output)
+    # JPEG: a cut shows as a flat grey last block. So for one sequential Huffman scan of one
+    # or three components (most cameras' output), unless its last restart interval is one MCU
+    # (decoded from zero bits when cut); a missing CMYK block decodes to another grey.
+    grey_if_cut: bool = True
 
     @property
     def size(self) -> tuple[int, int]:
@@ -103,11 +118,31 @@ def _scan_units(sof: bytes, scan_components: list[int]) -> int:
     return _ceil(_ceil(w * hi, hmax), 8) * _ceil(_ceil(h * vi, vmax), 8)
 
 
+def _restarts_whole(data: bytes, start: int, stop: int, units: int, interval: int) -> bool:
+    """Whether the scan data ``data[start:stop]`` holds a restart marker between every two of
+    its ``units`` MCUs' intervals. A JPEG cut just before a marker and given an end marker back
+    has fewer, and the filler probe cannot see that cut: libjpeg skips filler where it expects
+    a marker."""
+    expected = _ceil(units, interval) - 1
+    found = len(_RESTART.findall(data, start, stop))
+    if found == expected:
+        return True
+    # Some phone cameras (issue 30) write one more marker after the last interval, right
+    # before the end marker, and libjpeg reads past it. A file cut short keeps only the
+    # markers before its cut: one more than expected, closing the scan, is a whole scan.
+    last = stop
+    while last > start and data[last - 1] == 0xFF:  # fill bytes before the next marker
+        last -= 1
+    at_end = last - start >= 2 and data[last - 2] == 0xFF and 0xD0 <= data[last - 1] <= 0xD7
+    return found == expected + 1 and at_end
+
+
 def _jpeg_layout(data: bytes, header_only: bool) -> Layout:
     n = len(data)
     i, frame, coding, orientation, restart, scans, exif_seen = 2, b"", 0, 1, 0, 0, False
     components: set[int] = set()
     scanned: set[int] = set()
+    lone_last = False  # the last restart interval is one MCU
     final: dict[int, int] = {}  # coefficients sent in full (a bit mask), per component id
     while i + 2 <= n:
         if data[i] != 0xFF:  # stray bytes between segments, which libjpeg skips too
@@ -123,11 +158,12 @@ def _jpeg_layout(data: bytes, header_only: bool) -> Layout:
         if marker in (0xD8, 0xD9):
             if marker == 0xD8 or not scans or not components <= scanned:
                 break
-            if coding in _PROGRESSIVE and any(final.get(c) != _ALL for c in components):
+            if coding == _PROGRESSIVE and any(final.get(c) != _ALL for c in components):
                 break  # a scan is missing: cut between two, and an end marker appended
             h, w = struct.unpack(">HH", frame[1:5])
-            single = scans == 1 and coding in _SEQUENTIAL_HUFFMAN
-            return Layout("jpeg", w, h, orientation, i + 2, single)
+            grey = scans == 1 and coding in _SEQUENTIAL_HUFFMAN and len(components) in (1, 3)
+            grey = grey and not lone_last
+            return Layout("jpeg", w, h, orientation, i + 2, grey)
         if i + 4 > n:
             break
         (length,) = struct.unpack(">H", data[i + 2 : i + 4])
@@ -139,6 +175,8 @@ def _jpeg_layout(data: bytes, header_only: bool) -> Layout:
                 break
             if not all(1 <= f >> 4 <= 4 and 1 <= f & 15 <= 4 for f in seg[7 : 6 + 3 * seg[5] : 3]):
                 break  # sampling factors outside 1..4
+            if marker not in _CHECKED:
+                raise BadInput(UNCHECKED_CODING)
             frame, coding = seg, marker
             components = {seg[6 + 3 * k] for k in range(seg[5])}
             if header_only:
@@ -163,9 +201,12 @@ def _jpeg_layout(data: bytes, header_only: bool) -> Layout:
             found = _SCAN_END.search(data, start)
             if found is None:
                 break
-            restarts = len(_RESTART.findall(data, start, found.start()))
-            if restart and restarts != _ceil(_scan_units(frame, ids), restart) - 1:
+            units = _scan_units(frame, ids)
+            if restart and not _restarts_whole(data, start, found.start(), units, restart):
                 break  # restart intervals missing: cut at one, and an end marker appended
+            # libjpeg decodes the first MCU past a cut from zero bits, not grey: a cut at the
+            # last marker before a one-MCU interval leaves no grey block.
+            lone_last = bool(restart) and (units - 1) % restart == 0
             i = found.start()
             continue
         i += 2 + length
@@ -286,7 +327,7 @@ def _cut_short(data: bytes, lay: Layout, img: np.ndarray, reduce: int) -> bool:
     decoded again with filler before the end marker, only such a scan reads it and changes.
     A cut inside the last refinement scans of a progressive JPEG goes unseen: the picture
     is whole, less sharp where that scan stops."""
-    if lay.single_scan and not _last_block_grey(img, lay, reduce):
+    if lay.grey_if_cut and not _last_block_grey(img, lay, reduce):
         return False
     flags = cv2.IMREAD_REDUCED_COLOR_8 | cv2.IMREAD_IGNORE_ORIENTATION
     scan = data[: lay.end - 2].rstrip(b"\xff")  # fill bytes, or half a stuffed 0xFF 0x00
