@@ -11,7 +11,12 @@ A gate can only be measured where the reduced precision runs: weights exported o
 without bf16 record the bf16 gate as not run. Gate them again on the machine that will
 serve them, which rewrites only the gates it measured::
 
-    python -m export.gates --weights weights --data data/gh-val
+    python -m export.gates --weights weights --data data/gh-val \
+        --real-clusters ../shared/real/tomato_plant/clusters.json
+
+With ``--real-clusters`` a gate also ranks those real clusters through the service's path and
+passes only where it changed no first pick and flipped no annotated pair against fp32: on
+synthetic states alone, backends that answered real photos differently passed.
 """
 
 from __future__ import annotations
@@ -189,13 +194,81 @@ def precision_gates(
     return out
 
 
-def regate(weights: Path, data: Path, kinds=None) -> tuple[ModelCard, dict[str, str]]:
+REAL_RULE = "on real clusters: no first pick changed, no annotated pair flipped"
+
+
+def synthetic_passed(gate: PrecisionGate) -> bool:
+    """Whether ``gate``'s synthetic measures meet ``GATE_RULE`` (whatever the real check said)."""
+    values = (gate.top1_agreement, gate.top1, gate.top1_fp32, gate.pmr, gate.pmr_fp32)
+    if any(v is None for v in values):
+        return False
+    agree, top1, top1_ref, pmr, pmr_ref = (float(v) for v in values)  # type: ignore[arg-type]
+    return (
+        agree >= GATE_AGREEMENT
+        and abs(top1 - top1_ref) <= GATE_MAX_DELTA
+        and abs(pmr - pmr_ref) <= GATE_MAX_DELTA
+    )
+
+
+def real_checks(card: ModelCard, onnx_path: Path, clusters: Path, kinds) -> dict[str, dict]:
+    """Each reduced-precision backend of ``kinds`` against fp32 onnxruntime on the real
+    clusters of ``clusters``, ranked through the service's path (``export.real``): first
+    picks changed and annotated pairs flipped. A backend not installed or not computing its
+    reduced precision on this CPU is left out."""
+    from export.real import disagreement, service_scores, views
+    from export.realdata import load_clusters
+    from service.ranker import Ranker
+
+    vs = views(load_clusters(clusters))
+    ref_ranker = Ranker(card, OnnxRuntimeBackend(onnx_path))
+    ref = [service_scores(ref_ranker, v) for v in vs]
+    out = {}
+    for kind in kinds:
+        try:
+            backend = load_backend(kind, onnx_path)
+        except BackendError:
+            continue
+        if _not_reduced(kind, backend):
+            continue
+        ranker = Ranker(card, backend)
+        d = disagreement([service_scores(ranker, v) for v in vs], ref, vs)
+        passed = d["first_picks_changed"] == 0 and d["pairs_flipped"] == 0
+        out[kind] = {
+            "clusters": len(vs),
+            **d,
+            "file": clusters.name,
+            "rule": REAL_RULE,
+            "passed": passed,
+        }
+        log.info("real gate %s: %s", kind, out[kind])
+    return out
+
+
+def with_real_checks(card: ModelCard, onnx_path: Path, clusters: Path) -> ModelCard:
+    """``card`` with each gate it records checked on real clusters too: a gate passes only if
+    it meets ``GATE_RULE`` and changed nothing there (``REAL_RULE``)."""
+    checks = real_checks(card, onnx_path, clusters, list(card.precision_gates))
+    gates = dict(card.precision_gates)
+    for kind, real in checks.items():
+        gate = gates[kind]
+        gates[kind] = dataclasses.replace(
+            gate,
+            real=real,
+            passed=synthetic_passed(gate) and real["passed"],
+        )
+    return dataclasses.replace(card, precision_gates=gates)
+
+
+def regate(
+    weights: Path, data: Path, kinds=None, real: Path | None = None
+) -> tuple[ModelCard, dict[str, str]]:
     """Runs the precision gates of the card in ``weights`` on ``data`` on this machine and
     writes the card back. A gate this machine cannot measure (``_not_reduced``, backend not
     installed) keeps the card's earlier result when that one was measured. ``kinds``: the
     gates the card records (default; ``REDUCED_PRECISION`` when it records none). Every file
-    the card has a digest for must match it. Returns the card and, per gate, what happened
-    ("measured", "kept" or "not run")."""
+    the card has a digest for must match it. With ``real`` (a clusters file), each gate is
+    also checked on those real clusters (``with_real_checks``). Returns the card and, per
+    gate, what happened ("measured", "kept" or "not run")."""
     card_path = weights / "model.json"
     card = ModelCard.load(card_path)
     for name, want in card.sha256.items():
@@ -217,6 +290,8 @@ def regate(weights: Path, data: Path, kinds=None) -> tuple[ModelCard, dict[str, 
             gates[kind] = gate
             what[kind] = "measured" if gate.states is not None else "not run"
     card = dataclasses.replace(card, precision_gates=gates)
+    if real is not None:
+        card = with_real_checks(card, onnx_path, real)
     card.save(card_path)
     return card, what
 
@@ -231,10 +306,15 @@ def main(argv: list[str] | None = None) -> None:
         choices=[*REDUCED_PRECISION, OPENVINO_INT8],
         help="a backend to gate, repeatable (default: the card's gates)",
     )
+    ap.add_argument(
+        "--real-clusters",
+        type=Path,
+        help="a clusters.json of real photos: a gate also needs no change on them",
+    )
     args = ap.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     try:
-        card, what = regate(args.weights, args.data, args.kind)
+        card, what = regate(args.weights, args.data, args.kind, args.real_clusters)
     except ValueError as exc:  # ModelCardError included
         ap.error(str(exc))
     for kind, done in what.items():

@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -44,8 +45,10 @@ from export.realdata import (
 )
 from service.backends import BackendError
 from service.card import ModelCard
-from service.domain import Fruit
+from service.config import Settings
+from service.domain import Cluster, Fruit
 from service.ranker import Ranker
+from service.ranking import rank
 from service.selection import load_backend, not_reduced
 
 log = logging.getLogger(__name__)
@@ -125,11 +128,15 @@ def views(clusters: list[RealCluster]) -> list[View]:
     return out
 
 
+LIMITS = Settings().limits()  # the service's default limits
+
+
 def service_scores(ranker: Ranker, view: View) -> np.ndarray:
-    """Scores exactly as POST /rank computes them for the view's JPEG and boxes."""
-    fruits = [Fruit(fid, b) for fid, b in zip(view.cluster.ids, view.boxes, strict=True)]
-    image, scale, _, _ = ranker.load_cluster(view.blob, fruits)
-    return np.asarray(ranker.score(image, np.stack([f.box for f in fruits]) * scale), np.float64)
+    """Scores exactly as POST /rank computes them for the view's JPEG and boxes, without a
+    cluster box (the crop is the cluster image), in the cluster's candidate order."""
+    fruits = [Fruit(fid, b.copy()) for fid, b in zip(view.cluster.ids, view.boxes, strict=True)]
+    got = rank(ranker, LIMITS, Cluster(view.blob, fruits, None), time.perf_counter())
+    return np.array([got.scores[fid] for fid in view.cluster.ids], np.float64)
 
 
 def installed_rankers(model: Path, kinds: tuple[str, ...] = BACKENDS) -> dict[str, Ranker]:

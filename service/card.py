@@ -149,7 +149,17 @@ class PrecisionGate:
     top1_fp32: float | None = field(default=None, metadata=OMIT_NONE)
     pmr_fp32: float | None = field(default=None, metadata=OMIT_NONE)
     rule: str | None = field(default=None, metadata=OMIT_NONE)
+    # The same against fp32 on hand-annotated real clusters (``export.gates.real_checks``):
+    # clusters, first_picks_changed, pairs_flipped, pairs, file, passed (none changed).
+    real: dict | None = field(default=None, metadata=OMIT_NONE)
     extra: dict = field(default_factory=dict)
+
+    @property
+    def serves(self) -> bool:
+        """Whether ``auto`` may serve it: passed, and measured on real photos, where it changed
+        no first pick and flipped no annotated pair (synthetic states alone let through
+        backends that answered real clusters differently)."""
+        return self.passed and self.real is not None and bool(self.real.get("passed"))
 
     def to_dict(self) -> dict:
         return _dump(self)

@@ -1,8 +1,9 @@
 """Which backend serves: build one by name, or choose the fastest the model card allows.
 
 ``GLSEQ_BACKEND=auto`` times fp32 onnxruntime and every reduced-precision backend that is
-installed and passed its precision gate in the card, and keeps the fastest (fp32
-onnxruntime alone is served untimed).
+installed and passed its precision gate in the card, on synthetic states and on real
+clusters (``PrecisionGate.serves``), and keeps the fastest (fp32 onnxruntime alone is served
+untimed).
 
 Every ONNX kind is named by the fp32 ONNX file; its reduced-precision model lies beside it
 (``int8_path``, ``openvino_int8_path``)."""
@@ -96,7 +97,9 @@ def auto_candidates(
     candidates: list[Backend] = [OnnxRuntimeBackend(onnx_path, intra_threads=threads, spin=spin)]
     for kind in (*REDUCED_PRECISION, OPENVINO_INT8):
         gate = card.gate(kind)
-        if gate is None or not gate.passed:
+        if gate is None or not gate.serves:
+            if gate is not None and gate.passed:
+                log.info("auto: %s left out: not gated on real clusters without a change", kind)
             continue
         try:
             backend = load_backend(kind, onnx_path, threads, spin)
@@ -115,9 +118,20 @@ def auto_backend(card: ModelCard, onnx_path: Path, threads: int, spin: str = "ru
     when it is the only one (the serving install, or no gate passed)."""
     candidates = auto_candidates(card, onnx_path, threads, spin)
     if len(candidates) == 1:
+        log.info("auto chose onnxruntime: no reduced-precision backend passed its gates here")
         return candidates[0]
     x = card.dummy_inputs()
-    return min(candidates, key=lambda b: median_ms(b, x, AUTO_RUNS, AUTO_WARMUP))
+    timings = {b.name: median_ms(b, x, AUTO_RUNS, AUTO_WARMUP) for b in candidates}
+    chosen = min(candidates, key=lambda b: timings[b.name])
+    # Backends that passed every gate answer alike, but a timing race may pick another one at
+    # the next start: the log says which served and why, and GLSEQ_BACKEND pins it.
+    log.info(
+        "auto chose %s (median ms: %s); set GLSEQ_BACKEND=%s to keep it",
+        chosen.name,
+        ", ".join(f"{k} {v:.2f}" for k, v in timings.items()),
+        chosen.name,
+    )
+    return chosen
 
 
 def open_backend(

@@ -115,12 +115,20 @@ def test_a_card_without_openvino_int8_writes_none_of_its_keys():
     assert ModelCard.from_dict(d) == card
 
 
+REAL_OK = {"clusters": 35, "first_picks_changed": 0, "pairs_flipped": 0, "passed": True}
+
+
+def serving(gate: PrecisionGate, passed: bool = True) -> PrecisionGate:
+    """``gate`` passed (or not) on synthetic states and on real clusters alike."""
+    return dataclasses.replace(gate, passed=passed, real=REAL_OK if passed else None)
+
+
 def test_auto_considers_openvino_int8_only_when_its_gate_passed(quantized):
     card = ModelCard.load(quantized / "model.json")
     onnx = quantized / "glseqnet.onnx"
     gates = card.precision_gates
     for passed in (False, True):
-        gate = dataclasses.replace(gates[OPENVINO_INT8], passed=passed)
+        gate = serving(gates[OPENVINO_INT8], passed)
         trial = dataclasses.replace(card, precision_gates={**gates, OPENVINO_INT8: gate})
         names = [b.name for b in auto_candidates(trial, onnx, 1)]
         assert names[0] == "onnxruntime"  # the reference is always a candidate
@@ -134,10 +142,7 @@ def test_auto_considers_openvino_int8_only_when_its_gate_passed(quantized):
 def test_auto_times_only_when_it_has_a_choice(quantized, monkeypatch):
     """One candidate (no gate passed) is served untimed; two are timed and the faster kept."""
     card = ModelCard.load(quantized / "model.json")
-    gates = {
-        k: dataclasses.replace(g, passed=k == OPENVINO_INT8)
-        for k, g in card.precision_gates.items()
-    }
+    gates = {k: serving(g, k == OPENVINO_INT8) for k, g in card.precision_gates.items()}
     card = dataclasses.replace(card, precision_gates=gates)  # candidates: fp32 and int8 IR
     onnx = quantized / "glseqnet.onnx"
     timed: list[str] = []
@@ -157,10 +162,33 @@ def test_auto_times_only_when_it_has_a_choice(quantized, monkeypatch):
     assert auto_backend(alone, onnx, 1).name == "onnxruntime" and timed == []
 
 
+def test_auto_leaves_out_a_gate_passed_on_synthetic_states_only(quantized):
+    """A gate that passed on synthetic states but was never measured on real clusters (or
+    changed an answer there) is not served: only the fp32 reference is left."""
+    card = ModelCard.load(quantized / "model.json")
+    changed = {**REAL_OK, "first_picks_changed": 1, "passed": False}
+    for real in (None, changed):
+        gate = dataclasses.replace(card.precision_gates[OPENVINO_INT8], passed=True, real=real)
+        trial = dataclasses.replace(card, precision_gates={OPENVINO_INT8: gate})
+        assert [b.name for b in auto_candidates(trial, quantized / "glseqnet.onnx", 1)] == [
+            "onnxruntime"
+        ]
+
+
+def test_the_shipped_card_serves_fp32_where_reduced_precision_changed_real_answers():
+    """The shipped gates were measured on real clusters (make gates); a backend that changed a
+    first pick or flipped an annotated pair there is refused whatever the synthetic figures."""
+    card = ModelCard.load(REPO_WEIGHTS / "model.json")
+    for kind, gate in card.precision_gates.items():
+        if gate.real is not None:
+            changed = gate.real["first_picks_changed"] + gate.real["pairs_flipped"]
+            assert gate.serves is (changed == 0 and gate.passed), kind
+
+
 def test_a_passed_gate_without_the_ir_file_is_skipped_by_auto(tmp_path):
     shutil.copy(REPO_WEIGHTS / "glseqnet.onnx", tmp_path / "glseqnet.onnx")
     card = ModelCard.load(REPO_WEIGHTS / "model.json")
-    gate = PrecisionGate(installed=True, passed=True, states=1)
+    gate = serving(PrecisionGate(installed=True, passed=True, states=1))
     card = dataclasses.replace(card, precision_gates={OPENVINO_INT8: gate})
     assert [b.name for b in auto_candidates(card, tmp_path / "glseqnet.onnx", 1)] == ["onnxruntime"]
     with pytest.raises(BackendError, match="no OpenVINO int8 model"):
@@ -169,14 +197,14 @@ def test_a_passed_gate_without_the_ir_file_is_skipped_by_auto(tmp_path):
 
 @pytest.mark.parametrize("computes_in", ["bf16", "f32"])
 def test_auto_leaves_out_bf16_where_the_cpu_computes_it_in_f32(computes_in, monkeypatch):
-    """The shipped card's bf16 gate passed (on a CPU with AMX); on a CPU without native bf16
-    OpenVINO would run that request in f32, which is neither what the gate measured nor worth
-    timing at every start."""
+    """A bf16 gate that passed (on a CPU with native bf16); on a CPU without it OpenVINO
+    would run that request in f32, which is neither what the gate measured nor worth timing
+    at every start."""
     from service.backends import OpenVinoBackend
 
-    card = ModelCard.load(REPO_WEIGHTS / "model.json")
-    gate = card.gate("openvino-bf16")
-    assert gate is not None and gate.passed
+    shipped = ModelCard.load(REPO_WEIGHTS / "model.json")
+    gates = {k: serving(g) for k, g in shipped.precision_gates.items()}
+    card = dataclasses.replace(shipped, precision_gates=gates)
 
     def fake(self):  # what this CPU would make of a bf16 request; f32 stays f32
         return computes_in if self.precision == "bf16" else self.precision

@@ -137,3 +137,20 @@ def test_realtune_trains_each_fold_scores_its_photos_and_resumes(tmp_path):
     stamp = (tmp_path / "run" / "fold-1" / "last.pt").stat().st_mtime_ns
     assert tune(cfg)["scores"] == result["scores"]  # finished folds are not trained again
     assert (tmp_path / "run" / "fold-1" / "last.pt").stat().st_mtime_ns == stamp
+
+
+@needs_real
+def test_gates_on_real_clusters_record_changes_and_refuse_any():
+    from export.gates import synthetic_passed, with_real_checks
+    from service.card import ModelCard
+
+    card = ModelCard.load(ROOT / "weights" / "model.json")
+    checked = with_real_checks(card, MODEL, CLUSTERS)
+    measured = {k: g for k, g in checked.precision_gates.items() if g.real is not None}
+    assert measured, "no reduced-precision backend could be measured here"
+    for gate in measured.values():
+        real = gate.real or {}
+        assert real["clusters"] == len(load_clusters(CLUSTERS))
+        unchanged = real["first_picks_changed"] == 0 and real["pairs_flipped"] == 0
+        assert gate.passed is (synthetic_passed(gate) and unchanged)
+        assert gate.serves is gate.passed
