@@ -44,9 +44,10 @@ def jitter_boxes(boxes: np.ndarray, fraction: float, rng: np.random.Generator) -
 def score_encoded(ranker: Ranker, blob: bytes, ids, boxes: np.ndarray):
     """(scores, clipped boxes) for an encoded image, exactly as POST /rank computes them."""
     fruits = [Fruit(fid, b) for fid, b in zip(ids, boxes, strict=True)]
-    image, scale, _, _ = ranker.load_cluster(blob, fruits)
+    image, scale, cb, _ = ranker.load_cluster(blob, fruits)
     boxes = np.stack([f.box for f in fruits])
-    return ranker.score(image, boxes * scale), boxes
+    # A camera frame's cluster box (service.preprocess.frame_cluster), as /rank reads it.
+    return ranker.score(image, boxes * scale, None if cb is None else cb * scale), boxes
 
 
 def evaluate(

@@ -129,7 +129,8 @@ class Ranking:
     timing: Timing
     image: np.ndarray  # as decoded, maybe at reduced scale
     scale: float  # decoded pixels per client pixel
-    cluster_box: np.ndarray | None  # client pixels
+    cluster_box: np.ndarray | None  # client pixels: the one sent, or the frame's (framed)
+    framed: bool = False  # no cluster box was sent; preprocess.frame_cluster chose this one
 
     def ranked(self) -> list[RankedFruit]:
         """Every fruit, best first."""
@@ -181,6 +182,9 @@ class HarvestState:
     model: dict  # name, version, backend that ranked it
     # Fruit picked and painted out of the working image since the client's last photo.
     painted: list[str] = field(default_factory=list)
+    # The cluster box was framed (preprocess.frame_cluster), not sent: a new photo is framed
+    # anew, since this box is in the last photo's pixels; a sent box holds for later photos.
+    framed: bool = False
 
     def ranked(self) -> list[RankedFruit]:
         """The fruit still on the truss, best first."""
@@ -213,11 +217,19 @@ class StepAnswer:
     # service.harvest.uncovered and next_touches; None in an answer stored before them.
     uncovered: list[str] | None = None
     next_touches: list[str] | None = None
+    # The cluster box the step was ranked with (client pixels): sent, or framed; None for
+    # the whole image, and in an answer stored before it.
+    cluster_box: list[float] | None = None
 
-    def later_fields(self) -> dict[str, list[str]]:
-        """``uncovered`` and ``next_touches`` where this answer has them: an answer stored
-        before them is given again without them."""
-        pairs = (("uncovered", self.uncovered), ("next_touches", self.next_touches))
+    def later_fields(self) -> dict[str, list[str] | list[float]]:
+        """``uncovered``, ``next_touches`` and ``cluster_box`` where this answer has them: an
+        answer stored before them is given again without them, one of the whole image has no
+        cluster box."""
+        pairs = (
+            ("uncovered", self.uncovered),
+            ("next_touches", self.next_touches),
+            ("cluster_box", self.cluster_box),
+        )
         return {key: value for key, value in pairs if value is not None}
 
 

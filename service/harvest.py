@@ -157,7 +157,8 @@ def next_touches(state: HarvestState) -> list[str]:
 
 def answer_of(state: HarvestState, expires_at: float, timing: Timing | None) -> StepAnswer:
     """The answer of ``state``, as a step stores it."""
-    return StepAnswer(state.ranked(), expires_at, timing, uncovered(state), next_touches(state))
+    cb = None if state.cluster_box is None else [round(v, 2) for v in state.cluster_box]
+    return StepAnswer(state.ranked(), expires_at, timing, uncovered(state), next_touches(state), cb)
 
 
 def first_state(ranker: Scorer, r: Ranking, limits: Limits) -> tuple[HarvestState, bytes]:
@@ -173,6 +174,7 @@ def first_state(ranker: Scorer, r: Ranking, limits: Limits) -> tuple[HarvestStat
         size=[round(r.image.shape[1] / r.scale), round(r.image.shape[0] / r.scale)],
         cluster_box=None if r.cluster_box is None else r.cluster_box.tolist(),
         model=ranker.info,
+        framed=r.framed,
     )
     return state, encode_working_image(work)
 
@@ -298,16 +300,19 @@ def rerank_new_image(
     else:
         live = [Fruit(k, np.array(fruits[k].box)) for k in remaining]
     cb = photo.cluster_box
-    if cb is None and state.cluster_box is not None:
-        cb = np.array(state.cluster_box)
+    if cb is None and state.cluster_box is not None and not state.framed:
+        cb = np.array(state.cluster_box)  # the client's box holds for its later photos
+    # A framed box is not carried over: it is in the last photo's pixels, and the new one's
+    # fruit boxes say where the cluster is now; it is framed anew, as POST /rank would.
     d = decode(ranker, limits, photo.image, live, cb)
     if photo.fruits is None and list(d.size) != state.size:
         raise BadInput("fruits: required when the new image has another size")
-    r = score(ranker, d.image, d.scale, live, d.cluster_box, d.ms, t_start)
+    r = score(ranker, d.image, d.scale, live, d.cluster_box, d.ms, t_start, framed=d.framed)
     for f in live:
         fs = fruits[f.id]
         fs.box, fs.clipped, fs.score = f.box.tolist(), f.clipped, r.scores[f.id]
     state.size = list(d.size)
     state.cluster_box = None if d.cluster_box is None else [float(v) for v in d.cluster_box]
+    state.framed = d.framed
     work, state.scale, state.origin = working_image(ranker.cfg, r, limits.image_max_side)
     return [f.id for f in live], encode_working_image(work), r.timing

@@ -42,6 +42,7 @@ class Decoded(NamedTuple):
     cluster_box: np.ndarray | None  # clipped to the image, client pixels
     size: tuple[int, int]  # (width, height) of the image as sent
     ms: float
+    framed: bool  # the client sent no cluster box: ``cluster_box`` is the frame_cluster's
 
 
 def decode(
@@ -53,7 +54,8 @@ def decode(
     image, scale, cb, size = ranker.load_cluster(
         data, fruits, cluster_box, limits.max_image_bytes, limits.max_image_pixels
     )
-    return Decoded(image, scale, cb, size, ms_since(t0))
+    framed = cluster_box is None and cb is not None
+    return Decoded(image, scale, cb, size, ms_since(t0), framed)
 
 
 def score(
@@ -65,6 +67,7 @@ def score(
     decode_ms: float,
     t_start: float,
     origin=(0.0, 0.0),
+    framed: bool = False,
 ) -> Ranking:
     """Scores for boxes in client pixels; ``image`` pixel = (client - origin) * scale."""
     shift = np.array([*origin, *origin], np.float64)
@@ -78,10 +81,12 @@ def score(
         "total": ms_since(t_start),
     }
     by_id = {f.id: float(s) for f, s in zip(fruits, scores, strict=True)}
-    return Ranking(fruits, by_id, timing, image, scale, cluster_box)
+    return Ranking(fruits, by_id, timing, image, scale, cluster_box, framed)
 
 
 def rank(ranker: Scorer, limits: Limits, cluster: Cluster, t_start: float) -> Ranking:
     """What POST /rank answers: the cluster's fruit scored, on the image as decoded."""
     d = decode(ranker, limits, cluster.image, cluster.fruits, cluster.cluster_box)
-    return score(ranker, d.image, d.scale, cluster.fruits, d.cluster_box, d.ms, t_start)
+    return score(
+        ranker, d.image, d.scale, cluster.fruits, d.cluster_box, d.ms, t_start, framed=d.framed
+    )

@@ -181,12 +181,27 @@ class Timing(BaseModel):
     total: float
 
 
+# Answers name the region the global view was cut from, whether the client sent it or the
+# service framed a camera frame (service.preprocess.frame_cluster).
+ClusterBoxOut = Annotated[
+    Box | None,
+    Field(
+        description="the region the global view was cut from, [x1, y1, x2, y2] pixels: the "
+        "request's cluster_box clipped to the image or, for a camera frame sent without one "
+        "(its largest fruit box under 5 % of the image's longer side), the union of the "
+        "fruit boxes grown by the model card's box_margin on each side; absent when the "
+        "global view is the whole image",
+    ),
+]
+
+
 class RankResponse(BaseModel):
     order: list[str] = Field(..., description="fruit ids, best first")
     next: str
     fruits: list[FruitOut]
     model: ModelInfo
     image_frame: ImageFrame = "exif-oriented"
+    cluster_box: ClusterBoxOut = None
     timing_ms: Timing
 
 
@@ -225,6 +240,7 @@ class SessionState(BaseModel):
     expires_at: float = Field(..., description="unix time")
     model: ModelInfo
     image_frame: ImageFrame = "exif-oriented"
+    cluster_box: ClusterBoxOut = None
     timing_ms: Timing | None = None
 
 

@@ -400,6 +400,8 @@ def dump_state(state: HarvestState) -> str:
         "model": state.model,
         "painted": state.painted,
     }
+    if state.framed:  # written only when set: other sessions' documents read as before
+        doc["framed"] = True
     return json.dumps(doc)
 
 
@@ -423,6 +425,7 @@ def load_state(text: str | bytes) -> HarvestState:
         # None in older stores, which do not say which picks came with a photo: every
         # harvested fruit counts as painted out, naming too many fruit rather than too few.
         painted=doc.get("painted", doc["harvested"]),
+        framed=doc.get("framed", False),  # older stores framed nothing
     )
 
 
@@ -448,8 +451,13 @@ def load_answer(text: str | bytes) -> StepAnswer:
         RankedFruit(f["id"], f["box"], f["score"], f["rank"], f["clipped"], f["failed_picks"])
         for f in doc["fruits"]
     ]
-    # No "uncovered" or "next_touches" in answers stored before them: a retry of such a
-    # step gets the answer it got then, without them.
+    # No "uncovered", "next_touches" or "cluster_box" in answers stored before them: a retry
+    # of such a step gets the answer it got then, without them.
     return StepAnswer(
-        fruits, doc["expires_at"], doc["timing_ms"], doc.get("uncovered"), doc.get("next_touches")
+        fruits,
+        doc["expires_at"],
+        doc["timing_ms"],
+        doc.get("uncovered"),
+        doc.get("next_touches"),
+        doc.get("cluster_box"),
     )

@@ -26,6 +26,11 @@ def _fruit(f: RankedFruit) -> dict:
 
 def rank_answer(r: Ranking, model: dict) -> RankResponse:
     fruits = r.ranked()
+    # An answer of the whole image has no cluster_box (json_answer leaves unset fields out),
+    # so it reads as it did before the field.
+    cb = {}
+    if r.cluster_box is not None:
+        cb = {"cluster_box": [round(float(v), 2) for v in r.cluster_box]}
     return RankResponse.model_validate(
         {
             "order": [f.id for f in fruits],
@@ -33,6 +38,7 @@ def rank_answer(r: Ranking, model: dict) -> RankResponse:
             "fruits": [_fruit(f) for f in fruits],
             "model": model,
             "image_frame": IMAGE_FRAME,
+            **cb,
             "timing_ms": r.timing,
         }
     )
@@ -40,8 +46,8 @@ def rank_answer(r: Ranking, model: dict) -> RankResponse:
 
 def session_answer(v: SessionView) -> SessionState:
     order, a = v.order, v.answer
-    # A retry of a step answered before uncovered and next_touches gets the answer as it
-    # was given (json_answer leaves unset fields out).
+    # A retry of a step answered before uncovered, next_touches and cluster_box gets the
+    # answer as it was given (json_answer leaves unset fields out).
     return SessionState.model_validate(
         {
             **a.later_fields(),

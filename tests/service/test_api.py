@@ -17,11 +17,15 @@ from fastapi.testclient import TestClient
 from export.evaluate import score_encoded
 from export.synth import SynthParams, generate
 from service.app import create_app
+from service.domain import Fruit
 from service.harvest import repainted
+from service.preprocess import frame_cluster, grown_union
 from service.ranker import Ranker
 from tests.live import make_settings
 
-WEIGHTS = Path(__file__).resolve().parents[2] / "weights"
+ROOT = Path(__file__).resolve().parents[2]
+WEIGHTS = ROOT / "weights"
+REAL_CLUSTERS = ROOT.parent / "shared" / "real" / "tomato_plant" / "clusters.json"
 
 
 @pytest.fixture(scope="module")
@@ -149,6 +153,170 @@ def test_rank_with_cluster_box_cuts_global_view(client, clusters):
     )
     assert r.status_code == 200
     assert set(r.json()["order"]) == {f["id"] for f in c["fruits"]}
+
+
+# --------------------------------------------------------------------- whole camera frames
+
+CAMERA = (4000, 3000)  # a phone camera's frame, width x height
+CAMERA_FRUIT_PX = 80  # its fruit, as issue 30 found them
+# The frame's fruit boxes at an even offset, so preprocess's rounding of half pixels falls
+# the same way in the frame as in the crop.
+AT = (1800, 1400)
+# A frame's scores against its crop's: the crop is cut out to whole, even pixels around the
+# framed box, which lies at fractions of one, so its global view spans up to 2 px more of a
+# 150 to 600 px cluster. Seen: at most 0.13 over 34 real clusters and the 4 synthetic ones,
+# while the closest two scores of a cluster are 0.06 apart (with the whole frame as the
+# global view, as before framing, up to 8.4 off the crop's and 11 of 35 real orders changed).
+FRAME_TOLERANCE = 0.25
+BOX_MARGIN = 0.15  # the shipped card's box_margin (test_card_margin_is_the_one_frames_use)
+
+
+def png_bytes(image: np.ndarray) -> bytes:
+    return cv2.imencode(".png", image)[1].tobytes()
+
+
+def post_png(c, image: np.ndarray, boxes: dict, path: str = "/rank", **fields):
+    """``image`` as a PNG file part, ``boxes`` {id: box} as fruits, ``fields`` beside them
+    (a string as it is, anything else as JSON)."""
+    fruits = [{"id": k, "box": [float(v) for v in b]} for k, b in boxes.items()]
+    extra = {k: v if isinstance(v, str) else json.dumps(v) for k, v in fields.items()}
+    data = {"fruits": json.dumps(fruits), **extra}
+    return c.post(path, files={"image": ("f.png", png_bytes(image), "image/png")}, data=data)
+
+
+def camera_frame(photo: np.ndarray, boxes: dict, at=AT):
+    """(frame, its boxes, crop, the crop's boxes) for a cluster photo and its fruit boxes:
+    the photo scaled so its median fruit is 80 px and put at ``at`` in a black 4000 x 3000
+    frame; the crop is the region the service frames there (``grown_union``, out to even
+    pixels), and the frame keeps that region only (black around it: what the crop alone is
+    letterboxed with, so that only the framing differs)."""
+    b = np.array(list(boxes.values()), np.float64)
+    s = CAMERA_FRUIT_PX / np.median(np.maximum(b[:, 2] - b[:, 0], b[:, 3] - b[:, 1]))
+    small = cv2.resize(photo, None, fx=s, fy=s, interpolation=cv2.INTER_AREA)
+    canvas = np.zeros((CAMERA[1], CAMERA[0], 3), np.uint8)
+    canvas[at[1] : at[1] + small.shape[0], at[0] : at[0] + small.shape[1]] = small
+    in_frame = np.add(b * s, [*at, *at])
+    g = grown_union(in_frame, BOX_MARGIN)
+    x0, y0 = (int(v) // 2 * 2 for v in np.floor(g[:2]))  # even, as the frame's offsets
+    x1, y1 = (int(v) for v in np.ceil(g[2:]))
+    frame = np.zeros_like(canvas)
+    frame[y0:y1, x0:x1] = crop = canvas[y0:y1, x0:x1]
+    in_crop = np.subtract(in_frame, [x0, y0, x0, y0])
+    ids = list(boxes)
+    return frame, dict(zip(ids, in_frame, strict=True)), crop, dict(zip(ids, in_crop, strict=True))
+
+
+def scores_of(body) -> dict[str, float]:
+    return {f["id"]: f["score"] for f in body["fruits"]}
+
+
+def assert_frame_ranks_as_its_crop(client, cases, label: str) -> int:
+    """Each (photo, boxes) as a camera frame without cluster_box and as its crop alone: the
+    same order and scores within FRAME_TOLERANCE; the frame's answer names the box it was
+    cut at. Prints the scores once (pytest -s). Returns the clusters compared."""
+    compared = 0
+    for name, photo, boxes in cases:
+        frame, frame_boxes, crop, crop_boxes = camera_frame(photo, boxes)
+        if frame_cluster(list(frame_boxes.values()), *CAMERA, BOX_MARGIN) is None:
+            continue  # a fruit far larger than the median: not a frame by the rule
+        whole, alone = post_png(client, frame, frame_boxes), post_png(client, crop, crop_boxes)
+        assert whole.status_code == alone.status_code == 200, whole.text
+        w, a = whole.json(), alone.json()
+        assert "cluster_box" not in a  # the crop is a cluster photo
+        want = frame_cluster(list(frame_boxes.values()), *CAMERA, BOX_MARGIN)
+        assert w["cluster_box"] == pytest.approx(want.tolist(), abs=0.01)
+        sw, sa = scores_of(w), scores_of(a)
+        print(
+            f"{label} {name}: frame {[round(sw[k], 3) for k in a['order']]} "
+            f"crop {[round(sa[k], 3) for k in a['order']]} "
+            f"max diff {max(abs(sw[k] - sa[k]) for k in sa):.4f}"
+        )
+        assert w["order"] == a["order"], name
+        assert sw == {k: pytest.approx(v, abs=FRAME_TOLERANCE) for k, v in sa.items()}, name
+        compared += 1
+    return compared
+
+
+def test_card_margin_is_the_one_frames_use():
+    assert Ranker.from_files(WEIGHTS / "glseqnet.onnx").cfg.box_margin == BOX_MARGIN
+
+
+def test_camera_frame_without_cluster_box_ranks_as_its_crop_synthetic(client, clusters):
+    cases = []
+    for i, c in enumerate(clusters):
+        photo = cv2.imdecode(np.frombuffer(c["jpeg"], np.uint8), cv2.IMREAD_COLOR)
+        cases.append((f"cluster {i}", photo, {f["id"]: f["box"] for f in c["fruits"]}))
+    assert assert_frame_ranks_as_its_crop(client, cases, "synthetic") == len(clusters)
+
+
+def test_camera_frame_without_cluster_box_ranks_as_its_crop_real(client):
+    """Issue 30 item 3: the hand-annotated clusters of the real plant photos, each scaled to
+    80 px fruit and put on a 4000 x 3000 frame, rank as their crops do."""
+    if not REAL_CLUSTERS.is_file():
+        pytest.skip("../shared/real is absent: real photos not available")
+    probes = json.loads(REAL_CLUSTERS.read_text())["probes"]
+    cases = []
+    for p in probes:
+        photo = cv2.imread(str(REAL_CLUSTERS.parent / p["image"]))
+        cases.append((f"{p['image']} {p['crop']}", photo, {f["id"]: f["box"] for f in p["fruits"]}))
+    assert assert_frame_ranks_as_its_crop(client, cases, "real") >= 30
+
+
+def test_cluster_photo_is_not_reframed(client, clusters):
+    """Fruit that fill the image: no cluster_box in the answer, and the scores of the whole
+    image's global view, as before framing existed."""
+    ranker = Ranker.from_files(WEIGHTS / "glseqnet.onnx")
+    for c in clusters:
+        fruits = [Fruit(f["id"], np.array(f["box"], np.float64)) for f in c["fruits"]]
+        image, scale, cb, _ = ranker.load_cluster(c["jpeg"], fruits)
+        assert cb is None
+        want = ranker.score(image, np.stack([f.box for f in fruits]) * scale)
+        body = rank_json(client, c).json()
+        assert set(body) == {"order", "next", "fruits", "model", "image_frame", "timing_ms"}
+        served = scores_of(body)
+        assert [served[f.id] for f in fruits] == pytest.approx(want.tolist(), abs=1e-5)
+        st = open_session(client, c).json()
+        assert "cluster_box" not in st and scores_of(st) == pytest.approx(served, abs=1e-9)
+
+
+def test_session_on_a_camera_frame_keeps_its_box_and_frames_a_new_photo_anew(client, clusters):
+    """A session opened on a frame ranks as /rank does and names the same cluster_box; a
+    pick without a photo keeps it (the stored image is that region); a new photo, taken
+    with the camera moved, is framed anew around its own boxes, as /rank frames it."""
+    c = clusters[0]
+    photo = cv2.imdecode(np.frombuffer(c["jpeg"], np.uint8), cv2.IMREAD_COLOR)
+    boxes = {f["id"]: f["box"] for f in c["fruits"]}
+    frame, frame_boxes, _, _ = camera_frame(photo, boxes)
+    ranked = post_png(client, frame, frame_boxes).json()
+    st = post_png(client, frame, frame_boxes, "/sessions").json()
+    assert st["cluster_box"] == ranked["cluster_box"] and st["order"] == ranked["order"]
+    assert scores_of(st) == pytest.approx(scores_of(ranked), abs=1e-9)
+    sid = st["session_id"]
+    st = client.post(f"/sessions/{sid}/harvest", json={"fruit_id": st["next"], "step": 0}).json()
+    assert st["cluster_box"] == ranked["cluster_box"]
+    moved, moved_boxes, _, _ = camera_frame(photo, boxes, at=(600, 2000))
+    pick = st["next"]
+    rest = {k: moved_boxes[k] for k in st["order"] if k != pick}
+    r = post_png(client, moved, rest, f"/sessions/{sid}/harvest", fruit_id=pick, step=1)
+    assert r.status_code == 200, r.text
+    after, alone = r.json(), post_png(client, moved, rest).json()
+    assert after["cluster_box"] == alone["cluster_box"] != ranked["cluster_box"]
+    assert after["order"] == alone["order"]
+    assert scores_of(after) == pytest.approx(scores_of(alone), abs=1e-9)
+
+
+def test_session_keeps_a_sent_cluster_box_for_a_later_photo(client, clusters):
+    c = clusters[1]
+    boxes = {f["id"]: f["box"] for f in c["fruits"]}
+    image = cv2.imdecode(np.frombuffer(c["jpeg"], np.uint8), cv2.IMREAD_COLOR)
+    h, w = image.shape[:2]
+    sent = [0.0, 0.0, float(w), float(h - 10)]
+    st = post_png(client, image, boxes, "/sessions", cluster_box=sent).json()
+    assert st["cluster_box"] == sent
+    rest = {k: boxes[k] for k in st["order"][1:]}
+    sid = st["session_id"]
+    r = post_png(client, image, rest, f"/sessions/{sid}/harvest", fruit_id=st["next"], step=0)
+    assert r.status_code == 200 and r.json()["cluster_box"] == sent
 
 
 # ------------------------------------------------------------------------------- bad input

@@ -8,10 +8,13 @@ import numpy as np
 import pytest
 
 from service.preprocess import (
+    MIN_FRUIT_SIDE,
     PreprocessConfig,
     crop_all,
     crop_fruit,
     crop_global,
+    frame_cluster,
+    grown_union,
     normalize,
     prepare,
 )
@@ -128,3 +131,26 @@ def test_training_uses_the_service_preprocessing():
     assert export.train.crop_all is service.preprocess.crop_all
     assert export.train.normalize is service.preprocess.normalize
     assert export.train.PreprocessConfig is service.preprocess.PreprocessConfig
+
+
+def test_grown_union_adds_the_margin_of_the_clusters_own_width_and_height():
+    boxes = [[100, 200, 180, 260], [160, 240, 300, 300]]  # union 200 x 100
+    assert grown_union(boxes, 0.15).tolist() == [70.0, 185.0, 330.0, 315.0]
+
+
+def test_camera_frame_is_framed_around_its_fruit_clipped_to_the_image():
+    """80 px fruit in a 4000 x 3000 frame: the cluster box is their grown union; at the
+    frame's edge it stops at the image."""
+    boxes = [[1000, 1000, 1080, 1080], [1070, 1010, 1150, 1090]]
+    assert frame_cluster(boxes, 4000, 3000, 0.15).tolist() == [977.5, 986.5, 1172.5, 1103.5]
+    at_edge = [[0, 2940, 80, 3000], [70, 2920, 150, 3000]]
+    assert frame_cluster(at_edge, 4000, 3000, 0.15).tolist() == [0.0, 2908.0, 172.5, 3000.0]
+
+
+def test_cluster_photo_is_not_framed():
+    """A fruit box of 5 % of the image's longer side or more: the whole image, as before
+    (every training image's largest fruit is over 0.11 of its longer side)."""
+    side = MIN_FRUIT_SIDE * 4000
+    assert frame_cluster([[10, 10, 10 + side, 50], [900, 900, 940, 940]], 4000, 3000, 0.15) is None
+    assert frame_cluster([[10, 10, 10 + side - 1, 50]], 4000, 3000, 0.15) is not None
+    assert frame_cluster([[40, 60, 160, 150]], 400, 300, 0.15) is None  # a 30 % fruit

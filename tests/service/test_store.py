@@ -103,6 +103,15 @@ def test_document_without_painted_fruit_counts_every_harvested_one_as_painted():
     assert load_state(json.dumps(doc)).painted == ["c", "d"]
 
 
+def test_framed_cluster_box_round_trips_and_an_older_document_framed_nothing():
+    st = state(cluster_box=[10.0, 20.0, 300.0, 240.0], framed=True)
+    doc = json.loads(dump_state(st))
+    assert doc["framed"] is True and load_state(dump_state(st)) == st
+    del doc["framed"]  # a sent cluster box, or a store written before framing
+    assert load_state(json.dumps(doc)).framed is False
+    assert "framed" not in json.loads(dump_state(state()))
+
+
 def test_document_without_origin_reads_as_a_whole_image():
     doc = json.loads(dump_state(state()))
     del doc["origin"]
@@ -120,6 +129,9 @@ def test_answer_round_trips():
     old = load_answer(json.dumps(doc))
     assert (old.uncovered, old.next_touches) == (None, None)
     assert json.loads(dump_answer(old)) == doc  # kept as it was given
+    boxed = replace(named, cluster_box=[1.5, 2.0, 300.25, 200.0])
+    assert load_answer(dump_answer(boxed)) == boxed
+    assert "cluster_box" not in json.loads(dump_answer(named))  # the whole image: none
 
 
 def test_insert_get_advance(store):
