@@ -408,7 +408,7 @@ def _tile(v: View, scores: np.ndarray, wrong, first_wrong: bool) -> np.ndarray:
 
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--clusters", type=Path, required=True, help="a clusters.json file")
+    p.add_argument("--clusters", type=Path, nargs="+", required=True, help="clusters.json files")
     p.add_argument("--model", type=Path, help="an fp32 ONNX model with model.json beside it")
     p.add_argument("--fold-scores", type=Path, help="scores.json of export.realtune --folds K")
     p.add_argument("--backends", nargs="+", default=list(BACKENDS), help="backends to try")
@@ -417,7 +417,7 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--sheet", type=Path, help="a contact sheet of the model's misses (JPEG)")
     args = p.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
-    clusters = load_clusters(args.clusters, args.limit)
+    clusters = [c for path in args.clusters for c in load_clusters(path)][: args.limit]
     result = benchmark(clusters, args.model, args.fold_scores, tuple(args.backends))
     print(f"{result['clusters']} clusters in {result['photos']} photos, {FOLDS} folds by photo")
     print(format_table(result))
