@@ -87,6 +87,13 @@ class Settings(BaseSettings):
         description="a multipart text field (fruits, cluster_box, ...); more gets 413 (raise "
         "it with GLSEQ_MAX_FRUITS: fruit with Detection2D headers take about 1 KB each)",
     )
+    # A 4000 x 3000 camera frame drawn at full size was a 17 MB PNG; a browser shows less.
+    render_max_side: int = Field(
+        1600,
+        ge=64,
+        le=16384,
+        description="longest side of the image ?render=png or ?render=jpeg answers, pixels",
+    )
     body_timeout_s: float = Field(10.0, gt=0, description="longest wait for the next body chunk")
     # The per-chunk wait alone let a body trickled a byte every 8 s hold its socket forever.
     request_timeout_s: float = Field(
@@ -172,6 +179,7 @@ class Settings(BaseSettings):
             self.max_image_aspect,
             self.max_failures_per_fruit,
             self.max_field_bytes,
+            self.render_max_side,
         )
 
     @model_validator(mode="after")

@@ -36,6 +36,7 @@ class Limits:
     max_image_aspect: float = 8.0  # longest image side over its shortest
     max_failures: int = 3  # failed picks of one fruit, after which it leaves the order
     max_field_bytes: int = 1024 * 1024  # a multipart text field (fruits, cluster_box, ...)
+    render_max_side: int = 1600  # longest side of a ?render=png|jpeg answer, pixels
 
 
 # ------------------------------------------------------------------------------ a request

@@ -11,17 +11,18 @@ from starlette.concurrency import run_in_threadpool
 from service.api.answers import json_answer, rank_answer, server_timing
 from service.api.openapi import RANK_BODY, Responses
 from service.deps import MetricsDep, PickerDep
-from service.render import ranking_png
+from service.render import render_ranking
 from service.requests import read_cluster
 from service.schemas import Problem, RankResponse
 
 router = APIRouter(tags=["ranking"])
 
+MEDIA_TYPES = {"png": "image/png", "jpeg": "image/jpeg"}
 ERRORS: Responses = {
     200: {
-        "content": {"image/png": {}},
-        "description": "JSON, or with render=png the image "
-        "with each fruit's box and rank drawn on it",
+        "content": {media: {} for media in MEDIA_TYPES.values()},
+        "description": "JSON, or with render=png or render=jpeg the image with each fruit's "
+        "box and rank drawn on it, its longest side at most GLSEQ_RENDER_MAX_SIDE",
     },
     413: {"model": Problem},
     415: {"model": Problem},
@@ -41,7 +42,8 @@ async def rank(
     picker: PickerDep,
     metrics: MetricsDep,
     render: Annotated[
-        Literal["json", "png"], Query(description="png: the image with the ranking drawn on it")
+        Literal["json", "png", "jpeg"],
+        Query(description="png or jpeg: the image with the ranking drawn on it"),
     ] = "json",
 ):
     """Rank the fruit of one cluster: the first in `order` is the one to pick now."""
@@ -50,8 +52,15 @@ async def rank(
     ranked = await run_in_threadpool(picker.rank, cluster, t0)
     metrics.observe_timing(ranked.timing)
     metrics.fruits.observe(len(ranked.fruits))
-    if render == "png":
-        png = await run_in_threadpool(ranking_png, ranked.image, ranked.ranked(), ranked.scale)
+    if render != "json":
+        image = await run_in_threadpool(
+            render_ranking,
+            ranked.image,
+            ranked.ranked(),
+            ranked.scale,
+            render,
+            picker.limits.render_max_side,
+        )
         headers = {"Server-Timing": server_timing(ranked.timing)}
-        return Response(png, media_type="image/png", headers=headers)
+        return Response(image, media_type=MEDIA_TYPES[render], headers=headers)
     return json_answer(rank_answer(ranked, picker.ranker.info), timing=ranked.timing)

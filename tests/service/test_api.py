@@ -682,6 +682,35 @@ def test_rank_render_png_draws_the_ranking(client, clusters):
     assert tuple(drawn[y1, x1 + 3]) == (0, 230, 255)  # the yellow box of the first pick
 
 
+def test_render_of_a_camera_frame_is_capped_at_1600_px(client, clusters):
+    """Issue 30 item 5: a 4000 x 3000 frame is drawn at 1600 x 1200 (GLSEQ_RENDER_MAX_SIDE),
+    as PNG or, with render=jpeg, as JPEG."""
+    photo = cv2.imdecode(np.frombuffer(clusters[0]["jpeg"], np.uint8), cv2.IMREAD_COLOR)
+    frame, boxes, _, _ = camera_frame(photo, {f["id"]: f["box"] for f in clusters[0]["fruits"]})
+    for render, media in (("png", "image/png"), ("jpeg", "image/jpeg")):
+        r = post_png(client, frame, boxes, f"/rank?render={render}")
+        assert (r.status_code, r.headers["content-type"]) == (200, media)
+        drawn = cv2.imdecode(np.frombuffer(r.content, np.uint8), cv2.IMREAD_COLOR)
+        assert drawn.shape == (1200, 1600, 3)
+        print(f"render={render} of a 4000x3000 frame: {len(r.content) / 1e3:.0f} KB")
+
+
+def test_render_unknown_value_is_422(client, clusters):
+    r = client.post("/rank?render=gif", json={"image": b64(clusters[0]["jpeg"]), "fruits": []})
+    assert (r.status_code, r.json()["detail"]) == (
+        422,
+        "query.render: Input should be 'json', 'png' or 'jpeg'",
+    )
+
+
+def test_render_max_side_is_a_setting(monkeypatch):
+    monkeypatch.setenv("GLSEQ_RENDER_MAX_SIDE", "800")
+    assert make_settings().limits().render_max_side == 800
+    monkeypatch.setenv("GLSEQ_RENDER_MAX_SIDE", "10")
+    with pytest.raises(ValueError, match="render_max_side"):
+        make_settings()
+
+
 def test_torchscript_backend_serves_the_same_order(clusters):
     settings = make_settings(backend="torchscript")
     with TestClient(create_app(settings)) as c:
