@@ -14,7 +14,7 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from service.logs import log_config
+from service.logs import capture_native_stderr, log_config
 
 # Workers are started afresh (spawned): importing prometheus_client here, before the
 # variable is set, leaves theirs to read it.
@@ -103,6 +103,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.workers < 1:
         print("glseqnet: --workers must be at least 1", file=sys.stderr)
         return 2
+    if settings.log_format == "json":
+        capture_native_stderr()  # libjpeg's and libpng's own lines as JSON too (service.logs)
     logs = log_config(args.log_level, settings.log_format)
     logging.config.dictConfig(logs)
     from service.backends import BackendError

@@ -2,16 +2,25 @@
 lines or one JSON object a line (GLSEQ_LOG_FORMAT=json), for uvicorn's loggers too.
 
 The id lives in a context variable, set by service.middleware.Observe; worker threads
-(run_in_threadpool) copy the context, so their records carry it as well."""
+(run_in_threadpool) copy the context, so their records carry it as well.
+
+With JSON logs, what native libraries write straight to file descriptor 2 is made JSON too
+(``capture_native_stderr``)."""
 
 from __future__ import annotations
 
+import atexit
+import contextlib
 import json
 import logging
+import os
 import re
 import secrets
+import sys
+import threading
 import time
 from contextvars import ContextVar
+from typing import TextIO
 
 request_id: ContextVar[str | None] = ContextVar("glseq_request_id", default=None)
 refusals = logging.getLogger("service.refusals")
@@ -104,10 +113,9 @@ def log_config(level: str, fmt: str) -> dict:
     worker process): text lines, or JSON with ``fmt == "json"``."""
     formatter = {"()": JsonFormatter} if fmt == "json" else {"format": TEXT_FORMAT}
     handler = {
-        "class": "logging.StreamHandler",
+        "class": "service.logs.LogHandler",
         "formatter": "default",
         "filters": ["request_id"],
-        "stream": "ext://sys.stderr",
     }
     level = level.upper()
     return {
@@ -122,3 +130,104 @@ def log_config(level: str, fmt: str) -> dict:
             for name in ("uvicorn", "uvicorn.error", "uvicorn.access")
         },
     }
+
+
+# ------------------------------------------------------ native libraries' stderr (issue 30)
+#
+# libjpeg and libpng, inside OpenCV's decoder, write plain lines straight to file descriptor 2
+# ("Corrupt JPEG data: 509 extraneous bytes before marker 0xd9", "libpng warning: ..."), one
+# per request whose image makes them, so a JSON log stream would no longer be all JSON. No
+# Python object sits in between to reformat them: fd 2 itself is made a pipe, whose reader
+# thread turns each line into a JSON record, and the log handler writes to a copy of the
+# original fd 2. Worker processes (--workers) inherit the pipe as their fd 2: their JSON
+# records come through the reader as they are, their libraries' lines become records too.
+
+native = logging.getLogger("service.native")
+MAX_PIPE_LINE = 256 * 1024  # longer than any record of ours (a traceback's): cut into pieces
+_original_stderr: TextIO | None = None  # fd 2 as it was before capture_native_stderr
+
+
+class LogHandler(logging.StreamHandler):
+    """The service's one handler: stderr, or once ``capture_native_stderr`` has run, what
+    stderr was before (fd 2 is then the pipe this handler's records would loop through)."""
+
+    def __init__(self) -> None:
+        super().__init__(_original_stderr or sys.stderr)
+
+
+def capture_native_stderr() -> None:
+    """Makes fd 2 a pipe whose lines are logged as JSON records of ``service.native``, at
+    WARNING (those already JSON, a worker's records, are passed on as they are). Call it
+    before the JSON logging config is applied, so that its LogHandler writes where stderr
+    was; once a process. The reader is a daemon thread blocked in os.read, off the event
+    loop; at exit fd 2 is put back and what the pipe still holds is logged."""
+    global _original_stderr
+    if _original_stderr is not None:
+        return
+    sys.stderr.flush()
+    saved = os.dup(2)
+    read_end, write_end = os.pipe()
+    os.dup2(write_end, 2)  # the process's and its children's fd 2, C libraries' included
+    os.close(write_end)
+    # Line-buffered, as sys.stderr is: each record reaches the stream whole, at once.
+    _original_stderr = os.fdopen(saved, "w", 1, "utf-8", "backslashreplace")
+    reader = threading.Thread(target=_pump, args=(read_end,), name="native-stderr", daemon=True)
+    reader.start()
+    atexit.register(_restore, saved, reader)
+
+
+def _restore(saved: int, reader: threading.Thread) -> None:
+    """At exit: fd 2 back to the original, which closes this process's end of the pipe, so
+    the reader logs what is left and ends (a worker still holding the pipe delays it 2 s)."""
+    sys.stderr.flush()
+    os.dup2(saved, 2)
+    reader.join(timeout=2)
+
+
+def _pump(fd: int) -> None:
+    """The reader: the pipe, line by line, to the log, until every writer has closed it."""
+    pending = b""
+    while chunk := os.read(fd, 65536):
+        *lines, pending = (pending + chunk).split(b"\n")
+        for line in lines:
+            _forward_safely(line)
+        if len(pending) > MAX_PIPE_LINE:  # no newline in sight: never hold it all
+            _forward_safely(pending)
+            pending = b""
+    if pending:
+        _forward_safely(pending)
+    os.close(fd)
+
+
+def _forward_safely(raw: bytes) -> None:
+    """``_forward``, which must not end the reader: a pipe nobody reads fills up (64 KiB),
+    and then every thread that writes to fd 2 (libjpeg in a decode) waits forever."""
+    with contextlib.suppress(Exception):  # nowhere left to report it: the line is dropped
+        _forward(raw)
+
+
+def _forward(raw: bytes) -> None:
+    """One line from the pipe to the original stderr: a JSON object as it is, anything else
+    as a ``service.native`` record. Written to the stream directly, never through the
+    logging tree, so that no configuration (none yet, lastResort's sys.stderr) sends it back
+    into the pipe."""
+    text = raw.decode("utf-8", "backslashreplace").rstrip("\r")
+    if not text.strip() or _original_stderr is None:
+        return
+    if not _is_json_object(text):
+        if not native.isEnabledFor(logging.WARNING):
+            return
+        record = native.makeRecord(
+            native.name, logging.WARNING, "(fd 2)", 0, "%s", (one_line(text),), None
+        )
+        text = JsonFormatter().format(record)
+    _original_stderr.write(text + "\n")
+
+
+def _is_json_object(text: str) -> bool:
+    if not text.startswith("{"):
+        return False
+    try:
+        return isinstance(json.loads(text), dict)
+    except ValueError:
+        return False
