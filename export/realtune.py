@@ -48,6 +48,7 @@ from export.train import (
     bf16_autocast,
     bf16_supported,
     collate,
+    evaluate_set,
     photometric,
     seed_everything,
 )
@@ -80,6 +81,7 @@ class TuneConfig:
     color_jitter: float = 0.2
     seed: int = 1024
     threads: int = 0  # torch threads (0: torch's default)
+    val: Path | None = None  # a synthetic set scored after training (Top-1, PMR), or none
 
 
 @dataclass
@@ -241,6 +243,22 @@ class Tuner:
         return real.item(), synth.item()
 
     def run(self) -> GLSeqNet:
+        self._train()
+        if self.cfg.val is not None and "val" not in self.history[-1]:
+            data = StateSet(load_states(self.cfg.val), self.pcfg)
+            got = evaluate_set(self.model, data, ranknet_loss, self.bf16)
+            self.history[-1]["val"] = got
+            log.info(
+                "%s: %s Top-1 %.4f PMR %.4f",
+                self.folder.name,
+                self.cfg.val,
+                got["top1"],
+                got["pmr"],
+            )
+            self._save()
+        return self.model.eval()
+
+    def _train(self) -> None:
         while self.epoch < self.cfg.epochs:
             t0 = time.perf_counter()
             perm = self.rng.permutation(len(self.samples))
@@ -267,7 +285,6 @@ class Tuner:
                 time.perf_counter() - t0,
             )
             self._save()
-        return self.model.eval()
 
 
 def tune(cfg: TuneConfig) -> dict:
@@ -318,7 +335,8 @@ def parse_args(argv: list[str] | None = None) -> TuneConfig:
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--synthetic", type=Path, nargs="*", default=[])
     p.add_argument("--freeze-bn", action=argparse.BooleanOptionalAction, default=None)
-    skip = {"init", "clusters", "out", "synthetic", "freeze_bn"}
+    p.add_argument("--val", type=Path, default=None)
+    skip = {"init", "clusters", "out", "synthetic", "freeze_bn", "val"}
     for f in fields(TuneConfig):
         if f.name not in skip:
             p.add_argument("--" + f.name.replace("_", "-"), type=type(f.default), default=None)

@@ -47,6 +47,8 @@ def load_recipe(path: Path) -> dict:
 
 def tune_config(recipe: dict, out: Path, folds: int) -> TuneConfig:
     t = dict(recipe["tune"])
+    if t.get("val"):
+        t["val"] = Path(t["val"])
     return TuneConfig(
         init=Path(recipe["base"]),
         clusters=[Path(p) for p in recipe["real_clusters"]],
