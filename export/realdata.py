@@ -7,13 +7,15 @@ blocked and by what (``blocked``), the free ones (``first_in``, any of them is a
 pick), [front, back] pairs that must be picked in that order (``before``) and [riper, less
 ripe] pairs of free fruit (``ripe_before``).
 
-Folds are drawn over photos, never clusters, so no cluster of a test photo is trained on.
+Folds are drawn over photos, never clusters, so no cluster of a test photo is trained on;
+photos a file lists as one scene (``same_scene``: the same truss from nearly the same spot)
+share a fold.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import cv2
@@ -41,6 +43,13 @@ class RealCluster:
     before: tuple[tuple[str, str], ...]  # (front, back): front must be picked first
     ripe_before: tuple[tuple[str, str], ...]  # (riper, less ripe), both free
     confidence: str = "medium"
+    # Photos of one scene (the same truss from nearly the same spot) share a group, so that
+    # folds never split them; by default each photo is its own group.
+    group: str = ""
+
+    @property
+    def scene(self) -> str:
+        return self.group or self.photo.name
 
     @property
     def name(self) -> str:
@@ -113,7 +122,20 @@ def load_clusters(path: str | Path, limit: int | None = None) -> list[RealCluste
         raise RealDataError(f"{path}: no list of clusters")
     root = path.parent / (doc.get("root", ".") if isinstance(doc, dict) else ".")
     clusters = [parse_cluster(e, root, f"{path}: [{k}]") for k, e in enumerate(entries)]
+    scenes = scene_groups(doc.get("same_scene", []) if isinstance(doc, dict) else [], path)
+    clusters = [replace(c, group=scenes.get(c.photo.name, "")) for c in clusters]
     return clusters[:limit] if limit else clusters
+
+
+def scene_groups(groups, path: Path) -> dict[str, str]:
+    """{photo file name: group name} from a file's ``same_scene`` lists of photo names."""
+    out = {}
+    for k, names in enumerate(groups):
+        if not isinstance(names, list) or len(names) < 2:
+            raise RealDataError(f"{path}: same_scene[{k}] must list two or more photos")
+        for name in names:
+            out[str(name)] = "+".join(sorted(str(n) for n in names))
+    return out
 
 
 def cluster_view(cluster: RealCluster, photo: np.ndarray | None = None):
@@ -137,9 +159,10 @@ def encode_view(crop: np.ndarray) -> bytes:
 
 
 def photo_folds(clusters: list[RealCluster], k: int = FOLDS, seed: int = FOLD_SEED) -> list[int]:
-    """The fold (0..k-1) of each cluster: photos shuffled by ``seed`` and dealt round-robin,
-    so every cluster of a photo lands in the same fold."""
-    photos = sorted({c.photo.name for c in clusters})
-    order = np.random.default_rng(seed).permutation(len(photos))
-    fold_of = {photos[i]: n % k for n, i in enumerate(order)}
-    return [fold_of[c.photo.name] for c in clusters]
+    """The fold (0..k-1) of each cluster: scenes (a photo, or the photos of one scene, see
+    ``RealCluster.group``) shuffled by ``seed`` and dealt round-robin, so every cluster of a
+    photo, and of a photo of the same scene, lands in the same fold."""
+    scenes = sorted({c.scene for c in clusters})
+    order = np.random.default_rng(seed).permutation(len(scenes))
+    fold_of = {scenes[i]: n % k for n, i in enumerate(order)}
+    return [fold_of[c.scene] for c in clusters]

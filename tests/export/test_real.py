@@ -154,3 +154,20 @@ def test_gates_on_real_clusters_record_changes_and_refuse_any():
         unchanged = real["first_picks_changed"] == 0 and real["pairs_flipped"] == 0
         assert gate.passed is (synthetic_passed(gate) and unchanged)
         assert gate.serves is gate.passed
+
+
+def test_photo_folds_keep_photos_of_one_scene_together(tmp_path):
+    entry = {
+        "crop": [0, 0, 10, 10],
+        "fruits": [{"id": "r1", "box": [0, 0, 5, 5]}, {"id": "r2", "box": [4, 4, 9, 9]}],
+        "first_in": ["r1", "r2"],
+    }
+    photos = [f"{k}.jpg" for k in range(12)]
+    path = tmp_path / "clusters.json"
+    doc = {"same_scene": [["0.jpg", "5.jpg", "9.jpg"]], "clusters": []}
+    doc["clusters"] = [entry | {"image": p} for p in photos]
+    path.write_text(json.dumps(doc))
+    clusters = load_clusters(path)
+    folds = dict(zip((c.photo.name for c in clusters), photo_folds(clusters, 4), strict=True))
+    assert folds["0.jpg"] == folds["5.jpg"] == folds["9.jpg"]
+    assert len(set(folds.values())) == 4
