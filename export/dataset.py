@@ -18,10 +18,11 @@ import numpy as np
 
 from export.synth import FORMAT_NAME, FORMAT_VERSION
 
-FORMATS = ["coco", "labelme", "cvat", "yolo"]
+EXPORT_FORMATS = ["coco", "labelme", "cvat", "yolo"]
+FORMATS = [*EXPORT_FORMATS, "voc"]  # Pascal VOC is read, not written
 UNRANKED_HINT = (
-    "every fruit needs its rank in the picking order: a rank attribute (COCO, CVAT), group_id"
-    " (LabelMe) or --order FILE (COCO, YOLO); see docs/annotating.md"
+    "every fruit needs its rank in the picking order: a rank attribute (COCO, CVAT, VOC),"
+    " group_id (LabelMe) or --order FILE (COCO, YOLO, VOC); see docs/annotating.md"
 )
 
 
@@ -259,12 +260,12 @@ def import_annotations(
     category: str | None = None,
     order: Path | None = None,
 ) -> list[str]:
-    """Writes the project's format from COCO, LabelMe, CVAT or YOLO; returns check()'s
+    """Writes the project's format from COCO, LabelMe, CVAT, YOLO or Pascal VOC; returns check()'s
     problems. Only a dataset without problems is written: it replaces an earlier import at
     ``out`` whole (no state image of it is left); with problems ``out`` is left as it was."""
     import shutil
 
-    from export.formats import read_coco, read_cvat, read_labelme, read_yolo
+    from export.formats import read_coco, read_cvat, read_labelme, read_voc, read_yolo
 
     if fmt == "coco":
         items = read_coco(src, images, category, order)
@@ -274,6 +275,8 @@ def import_annotations(
         items = read_yolo(src, category, order)
     elif fmt == "labelme":
         items = read_labelme(src)
+    elif fmt == "voc":
+        items = read_voc(src, images, category, order)
     else:
         raise KeyError(fmt)
     out = Path(out)
@@ -456,20 +459,23 @@ def main(argv: list[str] | None = None) -> int:
     sub = ap.add_subparsers(dest="cmd", required=True)
     im = sub.add_parser(
         "import",
-        help="COCO, LabelMe, CVAT or YOLO -> the project's format (written only without problems)",
+        help="COCO, LabelMe, CVAT, YOLO or Pascal VOC -> the project's format (written only "
+        "without problems)",
     )
-    im.add_argument("src", type=Path, help="annotation file; LabelMe or YOLO: the folder")
+    im.add_argument(
+        "src", type=Path, help="annotation file; LabelMe or YOLO: the folder; VOC: either"
+    )
     im.add_argument("--from", dest="fmt", choices=FORMATS, required=True)
     im.add_argument("--out", type=Path, required=True, help="replaces an earlier import there")
-    im.add_argument("--images", type=Path, default=None, help="image folder (COCO, CVAT)")
-    im.add_argument("--category", default=None, help="class of ripe fruit (COCO, YOLO)")
+    im.add_argument("--images", type=Path, default=None, help="image folder (COCO, CVAT, VOC)")
+    im.add_argument("--category", default=None, help="class of ripe fruit (COCO, YOLO, VOC)")
     im.add_argument(
         "--order",
         type=Path,
         default=None,
         help='order file (COCO: {"<file_name>": [annotation ids]}, YOLO: '
-        '{"<image>": [label line numbers]}, first pick first; YOLO default: order.json beside '
-        "data.yaml, if there)",
+        '{"<image>": [label line numbers]}, VOC: {"<filename>": [object numbers]}, first pick '
+        "first; YOLO default: order.json beside data.yaml, if there)",
     )
     ck = sub.add_parser("check", help="list every problem; exit 1 if any")
     ck.add_argument("dir", type=Path)
@@ -488,7 +494,7 @@ def main(argv: list[str] | None = None) -> int:
     ip.add_argument("--hole-px", type=_positive, default=None, help=holes)
     ex = sub.add_parser("export", help="first states -> an annotation format")
     ex.add_argument("dir", type=Path)
-    ex.add_argument("--to", choices=FORMATS, required=True)
+    ex.add_argument("--to", choices=EXPORT_FORMATS, required=True)
     ex.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
     if args.cmd == "export":

@@ -25,6 +25,17 @@ order file ``{"<image>": [line numbers, first pick first]}``, the image named by
 folder (``images/train/a.jpg``) or its file name; without one given, ``order.json`` beside
 ``data.yaml`` (what an export writes) is read when there. Images without fruit are left out.
 
+Pascal VOC XML (one file per image, as VOC's ``Annotations`` folder holds them): each
+``<object>`` is a fruit, its class ``<name>``, its box ``<bndbox>`` xmin ymin xmax ymax in
+VOC's 1-based pixels with xmax and ymax the last pixels inside (turned into pixel edges from 0:
+see ``_voc_box``); ``difficult``, ``truncated``, ``occluded`` and ``pose`` are ignored. Its
+rank is the ``rank`` attribute as CVAT's VOC export writes attributes
+(``<attributes><attribute><name>rank</name><value>1</value></attribute></attributes>``) or a
+``<rank>`` child, or its position in an order file ``{"<filename>": [object numbers, first pick
+first]}``; its id the ``id`` attribute (or ``<id>``) when set, else its object number, counted
+from 0 over every ``<object>`` of the file whatever its class. The image is ``<filename>``
+beside the XML file or in the images folder given. Parsed with ``defusedxml``, as CVAT's.
+
 Boxes are in the pixels of the image as displayed, its EXIF orientation applied (what the
 service, training and evaluation decode; LabelMe, and CVAT since 2022, show images that
 way). ``dataset check`` flags a size that matches the image only turned.
@@ -425,5 +436,91 @@ def write_yolo(items: list[Annotated], out: Path, category: str = "ripe_tomato")
     (out / YOLO_ORDER).write_text(json.dumps(orders, indent=1))
 
 
-READERS = {"coco": read_coco, "labelme": read_labelme, "cvat": read_cvat, "yolo": read_yolo}
+# ------------------------------------------------------------------------------ Pascal VOC
+
+
+def _voc_attributes(obj: ET.Element) -> dict[str, str]:
+    """An ``<object>``'s attributes: its ``<rank>`` and ``<id>`` children (a file written by
+    hand or a script), then ``<attributes>`` as CVAT's VOC export writes them, which win."""
+    attrs = {tag: text.strip() for tag in ("rank", "id") if (text := obj.findtext(tag))}
+    for a in obj.findall("attributes/attribute"):
+        name, value = (a.findtext("name") or "").strip(), (a.findtext("value") or "").strip()
+        if name and value:
+            attrs[name] = value
+    return attrs
+
+
+def _voc_number(obj: ET.Element, tag: str, where: str) -> float:
+    text = obj.findtext(f"bndbox/{tag}")
+    try:
+        return float(text or "")
+    except ValueError:
+        raise FormatError(f"{where}: <bndbox> has no number <{tag}>") from None
+
+
+def _voc_box(obj: ET.Element, where: str) -> list[float]:
+    """x1 y1 x2 y2 in pixel edges from 0 (the project's, COCO's) of VOC's xmin ymin xmax ymax,
+    which number pixels from 1 and name the last pixel inside as xmax, ymax: a box from (1, 1)
+    to (W, H) is the whole image, [0, 0, W, H]. So xmin and ymin lose 1, but the shift never
+    takes them below 0: files written with pixels from 0 put a box at the image's edge at 0,
+    which stays there (a value below 0 to begin with stays, and check refuses it)."""
+    xmin, ymin, xmax, ymax = (_voc_number(obj, t, where) for t in ("xmin", "ymin", "xmax", "ymax"))
+    return [max(xmin - 1, min(xmin, 0)), max(ymin - 1, min(ymin, 0)), xmax, ymax]
+
+
+def _voc_item(
+    path: Path, root: ET.Element, images_dir: Path, category: str | None, orders: dict
+) -> Annotated:
+    name = (root.findtext("filename") or "").strip()
+    if not name:
+        raise FormatError(f"{path.name}: <annotation> has no <filename>")
+    item = Annotated(
+        name,
+        images_dir / name,
+        _int_or_none(root.findtext("size/width")),
+        _int_or_none(root.findtext("size/height")),
+        where=path.name,
+    )
+    order = orders.get(name, [])
+    for k, obj in enumerate(root.findall("object")):
+        if category is not None and (obj.findtext("name") or "").strip() != category:
+            continue
+        where = f"{path.name}: object {k}"
+        attrs = _voc_attributes(obj)
+        rank = order.index(k) + 1 if k in order else _int_or_none(attrs.get("rank"))
+        item.fruits.append(
+            Fruit(attrs.get("id") or str(k), _voc_box(obj, where), rank, where=where)
+        )
+    return item
+
+
+def read_voc(
+    src: Path,
+    images_dir: Path | None = None,
+    category: str | None = None,
+    order_file: Path | None = None,
+) -> list[Annotated]:
+    """``src``: one VOC XML file or a folder of them (not searched below)."""
+    files = sorted(src.glob("*.xml")) if src.is_dir() else [src]
+    if not files:
+        raise FormatError(f"{src}: no .xml file (a VOC folder keeps them in Annotations/)")
+    docs = [(path, _parse_xml(path)) for path in files]
+    for path, root in docs:
+        if root.tag != "annotation":
+            raise FormatError(f"{path.name}: not Pascal VOC (<{root.tag}>, not <annotation>)")
+    names = {(o.findtext("name") or "").strip() for _, root in docs for o in root.findall("object")}
+    if category is not None and category not in names:
+        # a misspelt class would import every image without fruit
+        raise FormatError(f"{src.name}: no object named {category!r} among {sorted(names)}")
+    orders = json.loads(order_file.read_text()) if order_file else {}
+    return [_voc_item(p, root, images_dir or p.parent, category, orders) for p, root in docs]
+
+
+READERS = {
+    "coco": read_coco,
+    "labelme": read_labelme,
+    "cvat": read_cvat,
+    "yolo": read_yolo,
+    "voc": read_voc,
+}
 WRITERS = {"coco": write_coco, "labelme": write_labelme, "cvat": write_cvat, "yolo": write_yolo}

@@ -197,7 +197,7 @@ def test_import_without_ranks_writes_nothing_and_says_how_to_give_them(
     assert main(["import", str(coco), "--from", "coco", "--out", str(out)]) == 1
     text = capsys.readouterr().out
     assert f"{out / 'c00000' / 'annotations.json'}: states[0]: fruits[0].rank: missing" in text
-    assert "--order FILE (COCO, YOLO); see docs/annotating.md" in text
+    assert "--order FILE (COCO, YOLO, VOC); see docs/annotating.md" in text
     last = text.strip().splitlines()[-2:]
     assert last[0] == f"nothing written to {out}" and last[1].endswith(" problem(s)")
     assert not out.exists()
@@ -296,3 +296,109 @@ def test_yolo_import_reads_what_supervision_writes(tmp_path):
         import_annotations("yolo", yolo, out, category="ripe", order=tmp_path / "order.json") == []
     )
     assert first_states(out) == {"c00000": [("0", [10.0, 20.0, 40.0, 60.5], 1)]}
+
+
+# ------------------------------------------------------------------------------ Pascal VOC
+
+
+def voc_object(name, box, extra=""):
+    xmin, ymin, xmax, ymax = box
+    return (
+        f"<object><name>{name}</name><pose>Unspecified</pose><truncated>1</truncated>"
+        f"<difficult>1</difficult><bndbox><xmin>{xmin}</xmin><ymin>{ymin}</ymin>"
+        f"<xmax>{xmax}</xmax><ymax>{ymax}</ymax></bndbox>{extra}</object>"
+    )
+
+
+def voc_rank(rank, fid=None):
+    """Attributes as CVAT's Pascal VOC export writes them."""
+    pairs = [("rank", rank)] + ([("id", fid)] if fid else [])
+    attrs = "".join(f"<attribute><name>{n}</name><value>{v}</value></attribute>" for n, v in pairs)
+    return f"<attributes>{attrs}</attributes>"
+
+
+def write_voc(path, filename, objects, size=(200, 100), head=""):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(
+        f'<?xml version="1.0"?>\n{head}<annotation><folder>VOC</folder>'
+        f"<filename>{filename}</filename><size><width>{size[0]}</width>"
+        f"<height>{size[1]}</height><depth>3</depth></size><segmented>0</segmented>"
+        + "".join(objects)
+        + "</annotation>\n"
+    )
+
+
+def test_voc_import_reads_boxes_ranks_ids_and_the_order_file(tmp_path):
+    ann, images = tmp_path / "voc" / "Annotations", tmp_path / "voc" / "JPEGImages"
+    images.mkdir(parents=True)
+    for name in ("a.jpg", "b.jpg"):
+        cv2.imwrite(str(images / name), np.zeros((100, 200, 3), np.uint8))
+    write_voc(
+        ann / "a.xml",
+        "a.jpg",
+        [
+            voc_object("ripe", (41, 41, 60, 60), voc_rank(2, "t7")),  # CVAT's attributes
+            voc_object("leaf", (1, 1, 200, 100), voc_rank(1)),  # another class: left out
+            voc_object("ripe", (0, 1, 20, 30), "<rank>1</rank>"),  # a rank child; xmin from 0
+        ],
+    )
+    write_voc(
+        ann / "b.xml",
+        "b.jpg",
+        [voc_object("ripe", b) for b in [(11, 21, 40.5, 60), (51, 11, 90, 45)]],
+    )
+    order = tmp_path / "order.json"
+    order.write_text(json.dumps({"b.jpg": [1, 0]}))  # object numbers, first pick first
+    out = tmp_path / "out"
+    assert import_annotations("voc", ann, out, images, "ripe", order) == []
+    # 1-based pixels to pixel edges from 0: xmin and ymin lose 1, never below 0
+    assert first_states(out) == {
+        "c00000": [("t7", [40.0, 40.0, 60.0, 60.0], 2), ("2", [0.0, 0.0, 20.0, 30.0], 1)],
+        "c00001": [("0", [10.0, 20.0, 40.5, 60.0], 2), ("1", [50.0, 10.0, 90.0, 45.0], 1)],
+    }
+    st = json.loads((out / "c00000" / "annotations.json").read_text())["states"][0]
+    assert (st["width"], st["height"], st["harvested"]) == (200, 100, "2")
+
+
+def test_voc_import_finds_the_image_beside_the_file_and_refuses_a_missing_rank(tmp_path, capsys):
+    from export.dataset import main
+
+    voc = tmp_path / "voc"
+    voc.mkdir()
+    cv2.imwrite(str(voc / "row3.jpg"), np.zeros((100, 200, 3), np.uint8))
+    write_voc(
+        voc / "row3.xml",
+        "row3.jpg",
+        [voc_object("ripe", (11, 11, 30, 30), voc_rank(1)), voc_object("ripe", (41, 11, 60, 30))],
+    )
+    out = tmp_path / "mine"
+    assert main(["import", str(voc / "row3.xml"), "--from", "voc", "--out", str(out)]) == 1
+    text = capsys.readouterr().out
+    assert f"{out / 'c00000' / 'annotations.json'}: states[0]: fruits[1].rank: missing" in text
+    assert "--order FILE (COCO, YOLO, VOC)" in text
+    assert f"nothing written to {out}" in text and not out.exists()
+    (tmp_path / "order.json").write_text(json.dumps({"row3.jpg": [1, 0]}))
+    argv = ["import", str(voc), "--from", "voc", "--out", str(out)]
+    assert main([*argv, "--order", str(tmp_path / "order.json")]) == 0  # the folder, this time
+    assert [f[2] for f in first_states(out)["c00000"]] == [2, 1]  # the order file wins
+
+
+def test_voc_import_refuses_entities_a_misspelt_class_and_other_xml(tmp_path):
+    from export.formats import FormatError
+
+    lol = "".join(f'<!ENTITY lol{k} "{f"&lol{k - 1};" * 10}">' for k in range(1, 10))
+    bomb = tmp_path / "bomb.xml"
+    rank = "<attributes><attribute><name>rank</name><value>&lol9;</value></attribute></attributes>"
+    head = f'<!DOCTYPE annotation [<!ENTITY lol0 "lol">{lol}]>\n'
+    write_voc(bomb, "a.jpg", [voc_object("ripe", (1, 1, 5, 5), rank)], head=head)
+    with pytest.raises(FormatError, match=r"^bomb.xml: refused, XML entities or external refer"):
+        import_annotations("voc", bomb, tmp_path / "out")
+    good = tmp_path / "voc" / "a.xml"
+    write_voc(good, "a.jpg", [voc_object("ripe", (1, 1, 5, 5), voc_rank(1))])
+    with pytest.raises(FormatError, match=r"no object named 'Ripe' among \['ripe'\]"):
+        import_annotations("voc", good.parent, tmp_path / "out", category="Ripe")
+    cvat = tmp_path / "cvat.xml"
+    cvat.write_text('<annotations><image id="0" name="a.jpg"/></annotations>')
+    with pytest.raises(FormatError, match="not Pascal VOC"):
+        import_annotations("voc", cvat, tmp_path / "out")
+    assert not (tmp_path / "out").exists()
