@@ -47,6 +47,11 @@ OPSET = 17
 MODEL_NAME = "glseqnet"
 
 
+# The card records the arithmetic at these fruit counts: the local stream's share grows with
+# each fruit, so a cluster of 16 costs several times one of 5.
+FRUIT_COUNTS = {"one": 1, "five": 5, "sixteen": 16}
+
+
 def model_input_names(model: GLSeqNet) -> tuple[str, ...]:
     """The exported model's inputs: ``boxes`` as a fourth only where the config needs it."""
     return input_names(model.cfg.needs_boxes)
@@ -162,7 +167,10 @@ def build_card(
             extra={"averaged_from": ckpt["averaged_from"]} if "averaged_from" in ckpt else {},
         ),
         validation=Validation(val["top1"], val["pmr"], val["n"]) if val is not None else None,
-        flops_gmac={"one_global_five_local": round(gmacs(model.cfg, g, loc, 5), 4)},
+        flops_gmac={
+            f"one_global_{word}_local": round(gmacs(model.cfg, g, loc, n), 4)
+            for word, n in FRUIT_COUNTS.items()
+        },
         params=sum(p.numel() for p in model.parameters()),
         artifacts=Artifacts.from_dict({kind: p.name for kind, p in files.items()}),
         quantization=quantization,

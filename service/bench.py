@@ -175,7 +175,18 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
             stats["floor_ratio"] = stats["p50_ms"] / stats["floor_ms"]
             stats["floor_precision"] = computes
         results[name] = stats
-    floor = {"gmac": gmac, "matmul_gflops": rates}
+    # The local stream runs once per fruit: fp32 onnxruntime at the card's largest recorded
+    # fruit count shows what a full cluster costs beside the paper's five.
+    big = (card.flops_gmac or {}).get("one_global_sixteen_local")
+    backend = OnnxRuntimeBackend(weights / "glseqnet.onnx", intra_threads=threads)
+    samples = time_backend(backend, card.dummy_inputs(n=16), plan.model_runs, plan.model_warmup)
+    stats = {**summarize(samples), "gate": "fp32", "_samples": samples}
+    if big:
+        stats["floor_ms"] = 2 * big / rates["fp32"] * 1e3
+        stats["floor_ratio"] = stats["p50_ms"] / stats["floor_ms"]
+        stats["floor_precision"] = "fp32"
+    results["onnxruntime-16-fruit"] = stats
+    floor = {"gmac": gmac, "gmac_16_fruit": big, "matmul_gflops": rates}
     return results, floor
 
 
@@ -519,7 +530,7 @@ def format_report(rep: dict) -> str:
         f"cpu: {rep['environment']['cpu']}, {rep['environment']['cores']} cores; "
         f"versions: {rep['environment']['versions']}",
         f"matmul rate: {rep['floor']['matmul_gflops']} GFLOP/s; model {rep['floor']['gmac']}"
-        " GMAC at 112/56 x5",
+        f" GMAC at 112/56 x5, {rep['floor'].get('gmac_16_fruit')} x16",
         f"{'row':<28}{'p50':>8}{'p90':>8}{'p99':>8}{'max':>8}{'rps':>8}{'err':>5}  vs 22.6 ms",
     ]
     for name, s in rep["model"].items():

@@ -29,6 +29,7 @@ def test_bench_quick_reports_full_schema(tmp_path, repo_env, redis_url):
     rep = json.loads(out.read_text())
     assert rep["model"]["onnxruntime"]["p50_ms"] > 0
     assert rep["model"]["onnxruntime"]["floor_ms"] > 0
+    assert rep["model"]["onnxruntime-16-fruit"]["p50_ms"] > 0  # a full cluster beside five
     card = json.loads((ROOT / "weights" / "model.json").read_text())["precision_gates"]
     int8 = card["onnxruntime-int8"]
     assert rep["model"]["onnxruntime-int8"]["gate"] == ("passed" if int8["passed"] else "failed")
