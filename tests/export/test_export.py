@@ -58,8 +58,8 @@ def test_model_card_describes_preprocess_inputs_and_digests(exported_weights):
 def test_a_fresh_card_has_the_keys_of_the_shipped_one(exported_weights):
     """The service, the tests and the robots' tooling read model.json by key."""
     card, shipped = _card(exported_weights), _card(REPO_WEIGHTS)
-    # Written by the steps after the export (make export): export.quantize --runtime openvino
-    # and export.prior.
+    # Written by the steps after the export (make weights): export.quantize --runtime
+    # openvino, export.prior, and each gate's real-cluster check (export.gates --real-clusters).
     later = {"openvino_quantization", "openvino_int8", "harvest"}
     assert list(card) == [k for k in shipped if k not in later]
     optional = {"averaged_from", *later}  # averaged_from: where export.average made them
@@ -71,7 +71,8 @@ def test_a_fresh_card_has_the_keys_of_the_shipped_one(exported_weights):
     for new, old in [*pairs, *zip(card["outputs"], shipped["outputs"], strict=True)]:
         assert list(new) == list(old)
     int8 = "onnxruntime-int8"
-    assert list(card["precision_gates"][int8]) == list(shipped["precision_gates"][int8])
+    want = [k for k in shipped["precision_gates"][int8] if k != "real"]
+    assert list(card["precision_gates"][int8]) == want
 
 
 _TS_SCRIPT = """
