@@ -12,7 +12,7 @@ without bf16 record the bf16 gate as not run. Gate them again on the machine tha
 serve them, which rewrites only the gates it measured::
 
     python -m export.gates --weights weights --data data/gh-val \
-        --real-clusters ../shared/real/tomato_plant/clusters.json
+        --real-clusters annotations/tomato_plant.json annotations/field_farm1.json
 
 With ``--real-clusters`` a gate also ranks those real clusters through the service's path and
 passes only where it changed no first pick and flipped no annotated pair against fp32: on
@@ -210,16 +210,16 @@ def synthetic_passed(gate: PrecisionGate) -> bool:
     )
 
 
-def real_checks(card: ModelCard, onnx_path: Path, clusters: Path, kinds) -> dict[str, dict]:
+def real_checks(card: ModelCard, onnx_path: Path, clusters: list[Path], kinds) -> dict[str, dict]:
     """Each reduced-precision backend of ``kinds`` against fp32 onnxruntime on the real
-    clusters of ``clusters``, ranked through the service's path (``export.real``): first
+    clusters of the ``clusters`` files, ranked through the service's path (``export.real``): first
     picks changed and annotated pairs flipped. A backend not installed or not computing its
     reduced precision on this CPU is left out."""
     from export.real import disagreement, service_scores, views
     from export.realdata import load_clusters
     from service.ranker import Ranker
 
-    vs = views(load_clusters(clusters))
+    vs = views([c for path in clusters for c in load_clusters(path)])
     ref_ranker = Ranker(card, OnnxRuntimeBackend(onnx_path))
     ref = [service_scores(ref_ranker, v) for v in vs]
     out = {}
@@ -236,7 +236,7 @@ def real_checks(card: ModelCard, onnx_path: Path, clusters: Path, kinds) -> dict
         out[kind] = {
             "clusters": len(vs),
             **d,
-            "file": clusters.name,
+            "files": [p.name for p in clusters],
             "rule": REAL_RULE,
             "passed": passed,
         }
@@ -244,7 +244,7 @@ def real_checks(card: ModelCard, onnx_path: Path, clusters: Path, kinds) -> dict
     return out
 
 
-def with_real_checks(card: ModelCard, onnx_path: Path, clusters: Path) -> ModelCard:
+def with_real_checks(card: ModelCard, onnx_path: Path, clusters: list[Path]) -> ModelCard:
     """``card`` with each gate it records checked on real clusters too: a gate passes only if
     it meets ``GATE_RULE`` and changed nothing there (``REAL_RULE``)."""
     checks = real_checks(card, onnx_path, clusters, list(card.precision_gates))
@@ -260,7 +260,7 @@ def with_real_checks(card: ModelCard, onnx_path: Path, clusters: Path) -> ModelC
 
 
 def regate(
-    weights: Path, data: Path, kinds=None, real: Path | None = None
+    weights: Path, data: Path, kinds=None, real: list[Path] | None = None
 ) -> tuple[ModelCard, dict[str, str]]:
     """Runs the precision gates of the card in ``weights`` on ``data`` on this machine and
     writes the card back. A gate this machine cannot measure (``_not_reduced``, backend not
@@ -290,7 +290,7 @@ def regate(
             gates[kind] = gate
             what[kind] = "measured" if gate.states is not None else "not run"
     card = dataclasses.replace(card, precision_gates=gates)
-    if real is not None:
+    if real:
         card = with_real_checks(card, onnx_path, real)
     card.save(card_path)
     return card, what
@@ -309,7 +309,8 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument(
         "--real-clusters",
         type=Path,
-        help="a clusters.json of real photos: a gate also needs no change on them",
+        nargs="+",
+        help="clusters.json files of real photos: a gate also needs no change on them",
     )
     args = ap.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")

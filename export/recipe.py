@@ -87,9 +87,8 @@ def make_prior(recipe: dict, weights: Path) -> None:
 
 
 def make_gates(recipe: dict, weights: Path) -> None:
-    card, _ = gates.regate(
-        weights, Path(recipe["gate_data"]), real=Path(recipe["real_clusters"][0])
-    )
+    real = [Path(p) for p in recipe["real_clusters"]]
+    card, _ = gates.regate(weights, Path(recipe["gate_data"]), real=real)
     for kind, gate in card.precision_gates.items():
         log.info("gate %s: passed %s, real %s", kind, gate.passed, gate.real)
 

@@ -145,7 +145,7 @@ def test_gates_on_real_clusters_record_changes_and_refuse_any():
     from service.card import ModelCard
 
     card = ModelCard.load(ROOT / "weights" / "model.json")
-    checked = with_real_checks(card, MODEL, CLUSTERS)
+    checked = with_real_checks(card, MODEL, [CLUSTERS])
     measured = {k: g for k, g in checked.precision_gates.items() if g.real is not None}
     assert measured, "no reduced-precision backend could be measured here"
     for gate in measured.values():
