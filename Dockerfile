@@ -18,7 +18,7 @@ ENV GLSEQ_MODEL_PATH=/app/weights/glseqnet.onnx \
     GLSEQ_SESSION_DB=/app/var/sessions.db \
     PYTHONUNBUFFERED=1
 EXPOSE 8000
-# /readyz needs no API key (service/app.py, ApiKey), so this works with GLSEQ_API_KEY set.
+# /readyz needs no API key (service/http/app.py, ApiKey), so this works with GLSEQ_API_KEY set.
 HEALTHCHECK --interval=10s --timeout=3s --start-period=20s --retries=3 \
     CMD python -c "import urllib.request,sys; sys.exit(urllib.request.urlopen('http://127.0.0.1:8000/readyz', timeout=2).status != 200)"
 CMD ["python", "-m", "service", "--host", "0.0.0.0", "--port", "8000"]

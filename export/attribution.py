@@ -25,7 +25,7 @@ from export.dataset import load_states
 from export.images import read_bgr
 from export.model import crop_box_mask
 from export.proxy import blocked_flags
-from service.preprocess import global_boxes, prepare
+from service.runtime.preprocess import global_boxes, prepare
 
 
 @torch.no_grad()

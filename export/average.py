@@ -28,7 +28,7 @@ from export.dataset import load_states
 from export.losses import LOSSES
 from export.model import GLSeqNet, GLSeqNetConfig
 from export.train import StateSet, evaluate_set
-from service.preprocess import PreprocessConfig
+from service.runtime.preprocess import PreprocessConfig
 
 # A run's facts that the export puts on the model card (export.export.build_card).
 TRAINING_FIELDS = ("loss", "train_data", "val_data", "augment", "seed", "bf16")

@@ -13,7 +13,7 @@ from pathlib import Path
 import torch
 
 from export.model import CandidateAttention, GLSeqNet, GLSeqNetConfig
-from service.preprocess import PreprocessConfig
+from service.runtime.preprocess import PreprocessConfig
 
 
 def save_checkpoint(path: Path, model: GLSeqNet, pcfg: PreprocessConfig, meta: dict) -> None:

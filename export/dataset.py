@@ -43,7 +43,7 @@ class State:
     blocked: np.ndarray | None = None
     # [4] in an inpainted copy (``inpainted_copy``), the box of the fruit painted out last
     # before this state, in the image's pixels: what a harvest without a new image adds a
-    # prior for (``service.harvest.uncovered_prior``); None for a first or an exact state.
+    # prior for (``service.core.harvest.uncovered_prior``); None for a first or an exact state.
     picked: np.ndarray | None = None
 
 
@@ -157,8 +157,8 @@ def _size_problems(st: dict, width, height, where: str) -> list[str]:
 def check(root: str | Path) -> list[str]:
     """Every problem of a dataset folder, as 'file: field: message' lines. Images are
     decoded as the service decodes them: whole files only, EXIF orientation applied."""
-    from service.errors import ServiceError
-    from service.imageio import decode_image
+    from service.core.errors import ServiceError
+    from service.runtime.imageio import decode_image
 
     root = Path(root)
     try:
@@ -317,21 +317,21 @@ def export_annotations(root: Path, fmt: str, out: Path) -> None:
 def build_states(root: str | Path, max_hole_px: int | None = None) -> dict:
     """Post-harvest states by inpainting, for clusters annotated with one full order.
 
-    State k+1 is state k with its rank-1 fruit painted out (``service.inpaint``, the service's
-    own removal: the fruit's polygon where given, else the ellipse in its box, dilated). The
-    remaining fruit keep their annotated order, unless ``ranks_override.json`` in the cluster
-    folder gives ``{"<state>": {"<fruit id>": rank, ...}}`` for that state. A fruit's
-    ``blocked`` flag is kept only where ``blocked_override.json`` gives it for that state
-    (``{"<state>": {"<fruit id>": bool}}``): a harvest can free the fruit behind.
+    State k+1 is state k with its rank-1 fruit painted out (``service.runtime.inpaint``, the
+    service's own removal: the fruit's polygon where given, else the ellipse in its box,
+    dilated). The remaining fruit keep their annotated order, unless ``ranks_override.json``
+    in the cluster folder gives ``{"<state>": {"<fruit id>": rank, ...}}`` for that state. A
+    fruit's ``blocked`` flag is kept only where ``blocked_override.json`` gives it for that
+    state (``{"<state>": {"<fruit id>": bool}}``): a harvest can free the fruit behind.
 
     ``max_hole_px``: None paints at full resolution (a training image is made once); the
-    service's ``service.inpaint.MAX_HOLE_PX`` (24) paints as a harvest without a new image
+    service's ``service.runtime.inpaint.MAX_HOLE_PX`` (24) paints as a harvest without a new image
     does (on the full image, where the service paints its scaled-down working image). It is
     recorded as ``inpaint_max_hole_px`` in ``dataset.json`` once a cluster is built."""
     import cv2
 
     from export.images import read_bgr
-    from service.inpaint import remove_fruit
+    from service.runtime.inpaint import remove_fruit
 
     root = Path(root)
     built = skipped = 0
@@ -479,7 +479,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     ck = sub.add_parser("check", help="list every problem; exit 1 if any")
     ck.add_argument("dir", type=Path)
-    from service.inpaint import MAX_HOLE_PX
+    from service.runtime.inpaint import MAX_HOLE_PX
 
     holes = (
         "fill holes wider than this at the scale that makes them this wide, as the service's "

@@ -2,8 +2,8 @@
 
     python -m export.evaluate --model weights/glseqnet.onnx --data /tmp/val [--box-jitter 0.1]
 
-Runs the service's own path (box clipping, decoding, ``service.preprocess`` and
-``service.ranker`` on onnxruntime, or TorchScript for a ``.ts`` file). Prints a table, then
+Runs the service's own path (box clipping, decoding, ``service.runtime.preprocess`` and
+``service.runtime.ranker`` on onnxruntime, or TorchScript for a ``.ts`` file). Prints a table, then
 as its last line one JSON object:
 ``{"model", "n_clusters", "n_states", "top1", "pmr", "box_jitter", "baselines": {...}}``.
 ``--box-jitter F`` moves each box edge by up to F of the box size (seeded), for the model and
@@ -26,12 +26,12 @@ from export.dataset import load_states
 from export.images import decode_bgr, read_bgr
 from export.metrics import ranking_metrics
 from service.config import Settings
-from service.domain import Cluster, Fruit, Limits, Report, SessionView
-from service.harvest import repainted, uncovered_prior
-from service.inpaint import remove_fruit
-from service.picking import Picker
-from service.ranker import Ranker
-from service.sessions import SqliteStore
+from service.core.domain import Cluster, Fruit, Limits, Report, SessionView
+from service.core.harvest import repainted, uncovered_prior
+from service.core.picking import Picker
+from service.core.sessions import SqliteStore
+from service.runtime.inpaint import remove_fruit
+from service.runtime.ranker import Ranker
 
 
 def jitter_boxes(boxes: np.ndarray, fraction: float, rng: np.random.Generator) -> np.ndarray:
@@ -46,7 +46,7 @@ def score_encoded(ranker: Ranker, blob: bytes, ids, boxes: np.ndarray):
     fruits = [Fruit(fid, b) for fid, b in zip(ids, boxes, strict=True)]
     image, scale, cb, _ = ranker.load_cluster(blob, fruits)
     boxes = np.stack([f.box for f in fruits])
-    # A camera frame's cluster box (service.preprocess.frame_cluster), as /rank reads it.
+    # A camera frame's cluster box (service.runtime.preprocess.frame_cluster), as /rank reads it.
     return ranker.score(image, boxes * scale, None if cb is None else cb * scale), boxes
 
 
@@ -103,7 +103,7 @@ def harvest_walk(
     ranker: Ranker, test: Path, hole: int | None, clusters: int | None = None
 ) -> Iterator[HarvestState]:
     """Every state of ``test`` (its first ``clusters``) with every harvested fruit removed
-    from the first state's whole image by ``service.inpaint`` at ``max_hole_px`` ``hole``
+    from the first state's whole image by ``service.runtime.inpaint`` at ``max_hole_px`` ``hole``
     (None: full resolution), boxes as annotated in the first state. A session paints its
     working image instead, scaled down to what the model reads: ``session_walk``."""
     doc = json.loads((test / "dataset.json").read_text())
@@ -126,7 +126,7 @@ def session_walk(
     ranker: Ranker, test: Path, clusters: int | None = None, limits: Limits | None = None
 ) -> Iterator[HarvestState]:
     """Every state of ``test`` (its first ``clusters``) as a picking session answers it: the
-    first state's image and boxes open a session (``service.picking.Picker``, as ``POST
+    first state's image and boxes open a session (``service.core.picking.Picker``, as ``POST
     /sessions`` does), then each harvested fruit is reported picked without a new photo (as
     ``POST /sessions/{id}/harvest`` does), under ``limits`` (default: the service's
     settings). Scores are each answer's, less the prior the service added."""
@@ -167,12 +167,12 @@ def service_inpaint_scores(
     hole: ``"session"``, a picking session's own answers (``session_walk``); a number or
     None, the whole first image painted at that largest hole side (``harvest_walk``). Scores
     after a pick include the model card's prior for what each pick uncovered, as the service
-    adds it (``service.harvest.uncovered_prior``; where the card has one, ``without_prior``
+    adds it (``service.core.harvest.uncovered_prior``; where the card has one, ``without_prior``
     gives the same states' figures without it).
 
     The states after a pick are also split as a session's answer splits them: ``named``,
     where painting out a picked fruit reached some fruit left (the answer's ``uncovered``,
-    ``service.harvest.uncovered``), and ``clear``, where it reached none."""
+    ``service.core.harvest.uncovered``), and ``clear``, where it reached none."""
     ranker = Ranker.from_files(model)
     fitted = ranker.card.harvest is not None
     out = {}

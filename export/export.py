@@ -7,7 +7,7 @@ Writes ``glseqnet.ts``, ``glseqnet.onnx`` and ``model.json`` into ``--out``. The
 the same output names and shapes, scores within ``--atol`` and identical orders, on random
 inputs and on real states of ``--data`` (``export.gates``). A model whose config needs the
 fruit boxes (``GLSeqNetConfig.needs_boxes``) is exported with a fourth input ``boxes`` and its
-card (``service.card.ModelCard``) lists it; every other model keeps the three inputs
+card (``service.runtime.card.ModelCard``) lists it; every other model keeps the three inputs
 ``global``, ``local``, ``mask``.
 """
 
@@ -26,8 +26,8 @@ from export.flops import gmacs
 from export.gates import parity_check, precision_gates
 from export.model import GLSeqNet
 from export.quantize import calibration_inputs, quantize
-from service.backends import OUTPUT_NAMES, input_names
-from service.card import (
+from service.runtime.backends import OUTPUT_NAMES, input_names
+from service.runtime.card import (
     Artifacts,
     ModelCard,
     Parity,
@@ -40,8 +40,8 @@ from service.card import (
     input_specs,
     output_specs,
 )
-from service.preprocess import PreprocessConfig
-from service.selection import int8_path
+from service.runtime.preprocess import PreprocessConfig
+from service.runtime.selection import int8_path
 
 OPSET = 17
 MODEL_NAME = "glseqnet"

@@ -35,7 +35,7 @@ from export.dataset import load_states
 from export.images import read_bgr
 from export.metrics import ranking_metrics
 from export.model import GLSeqNet
-from service.backends import (
+from service.runtime.backends import (
     BOXES_INPUT,
     OUTPUT_NAMES,
     BackendError,
@@ -43,10 +43,10 @@ from service.backends import (
     TorchScriptBackend,
     input_names,
 )
-from service.card import ModelCard, Parity, PrecisionGate, dummy_inputs, file_sha256
-from service.preprocess import PreprocessConfig, model_inputs
-from service.selection import OPENVINO_INT8, REDUCED_PRECISION, load_backend
-from service.selection import not_reduced as _not_reduced
+from service.runtime.card import ModelCard, Parity, PrecisionGate, dummy_inputs, file_sha256
+from service.runtime.preprocess import PreprocessConfig, model_inputs
+from service.runtime.selection import OPENVINO_INT8, REDUCED_PRECISION, load_backend
+from service.runtime.selection import not_reduced as _not_reduced
 
 log = logging.getLogger(__name__)
 
@@ -217,7 +217,7 @@ def real_checks(card: ModelCard, onnx_path: Path, clusters: list[Path], kinds) -
     reduced precision on this CPU is left out."""
     from export.real import disagreement, service_scores, views
     from export.realdata import load_clusters
-    from service.ranker import Ranker
+    from service.runtime.ranker import Ranker
 
     vs = views([c for path in clusters for c in load_clusters(path)])
     ref_ranker = Ranker(card, OnnxRuntimeBackend(onnx_path))

@@ -2,7 +2,7 @@
 
 OpenCV returns None for a file or buffer it cannot decode; these raise instead, so a broken
 data set stops at the image that broke it rather than deep in preprocessing. Requests to the
-service go through ``service.imageio``, which also checks sizes and truncation.
+service go through ``service.runtime.imageio``, which also checks sizes and truncation.
 """
 
 from __future__ import annotations

@@ -132,7 +132,7 @@ def crop_box_mask(boxes: torch.Tensor, size: int, margin: float) -> torch.Tensor
     """Where each fruit's own box lies in its local crop: [B, N, 4] -> [B, N, 1, L, L] of 0/1.
 
     The crop is the square of side max(w, h) * (1 + 2 * margin) centred on the box
-    (``service.preprocess.crop_fruit``), so the box fills the crop's centre, its longer side
+    (``service.runtime.preprocess.crop_fruit``), so the box fills the crop's centre, its longer side
     1 / (1 + 2 * margin) of the crop's; the box's aspect is all the mask needs."""
     b = boxes.float()
     w = (b[..., 2] - b[..., 0]).clamp(min=1e-6)

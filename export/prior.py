@@ -7,7 +7,7 @@ it may have uncovered, recorded in the model card's ``harvest`` section.
 Painting the picked fruit out cannot show the part of the fruit behind it that the pick
 freed, so that fruit still looks hidden and its score stays low, while the picking rule now
 puts it first more often than not. The service adds ``uncovered_weight`` times the share of
-each remaining box that painting out the pick reached (``service.harvest.uncovered_prior``).
+each remaining box that painting out the pick reached (``service.core.harvest.uncovered_prior``).
 The weight is the one of a grid (``GRID``) that orders the most states after a pick of the
 given training clusters right first (the smallest of equals), with their harvests made by a
 picking session, as the service makes them (``export.evaluate.session_walk``). Prints one
@@ -25,9 +25,9 @@ from pathlib import Path
 import numpy as np
 
 from export.evaluate import session_walk
-from service.card import HarvestPrior, ModelCard
-from service.harvest import uncovered_share
-from service.ranker import Ranker
+from service.core.harvest import uncovered_share
+from service.runtime.card import HarvestPrior, ModelCard
+from service.runtime.ranker import Ranker
 
 GRID = tuple(float(w) for w in np.round(np.arange(0.0, 20.001, 0.25), 2))
 

@@ -38,7 +38,7 @@ from export.evaluate import score_encoded, service_inpaint_scores
 from export.images import decode_bgr
 from export.metrics import ranking_metrics
 from export.synth import SceneGeometry, SynthParams, current_rule, generate, priorities
-from service.ranker import Ranker
+from service.runtime.ranker import Ranker
 
 SETS = {  # name: (style, seed, clusters)
     "greenhouse": ("greenhouse", 4244, 150),

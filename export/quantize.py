@@ -23,10 +23,10 @@ from pathlib import Path
 
 from export.dataset import load_states
 from export.gates import precision_gates, state_inputs
-from service.card import ModelCard, PrecisionGate, Quantization, file_sha256
-from service.preprocess import PreprocessConfig
-from service.selection import OPENVINO_INT8, int8_path, load_backend, openvino_int8_path
-from service.timing import median_ms
+from service.runtime.card import ModelCard, PrecisionGate, Quantization, file_sha256
+from service.runtime.preprocess import PreprocessConfig
+from service.runtime.selection import OPENVINO_INT8, int8_path, load_backend, openvino_int8_path
+from service.runtime.timing import median_ms
 
 CALIBRATION_STATES = 200
 # NNCF's recipe that passed the gate on the shipped weights (docs/latency.md): int8
@@ -81,7 +81,7 @@ def quantize_openvino(model: Path, out: Path, inputs: list[dict]) -> None:
     """NNCF post-training int8 of the ONNX ``model`` as an OpenVINO IR (``out``, an .xml,
     with its .bin beside it): int8 convolutions, activations calibrated on ``inputs`` (named
     model inputs, as ``state_inputs`` makes them); the rest stays fp32."""
-    from service.backends import import_openvino
+    from service.runtime.backends import import_openvino
 
     ov = import_openvino()  # before nncf, which imports openvino too
     import nncf

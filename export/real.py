@@ -43,13 +43,13 @@ from export.realdata import (
     load_clusters,
     photo_folds,
 )
-from service.backends import BackendError
-from service.card import ModelCard
 from service.config import Settings
-from service.domain import Cluster, Fruit
-from service.ranker import Ranker
-from service.ranking import rank
-from service.selection import load_backend, not_reduced
+from service.core.domain import Cluster, Fruit
+from service.core.ranking import rank
+from service.runtime.backends import BackendError
+from service.runtime.card import ModelCard
+from service.runtime.ranker import Ranker
+from service.runtime.selection import load_backend, not_reduced
 
 log = logging.getLogger(__name__)
 

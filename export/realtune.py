@@ -52,7 +52,7 @@ from export.train import (
     photometric,
     seed_everything,
 )
-from service.preprocess import PreprocessConfig, crop_all, global_boxes, model_inputs
+from service.runtime.preprocess import PreprocessConfig, crop_all, global_boxes, model_inputs
 
 log = logging.getLogger(__name__)
 

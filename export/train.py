@@ -34,8 +34,8 @@ from export.losses import LOSSES, blocked_pair_weights, distill_loss, ranknet_lo
 from export.metrics import ranking_metrics
 from export.model import GLSeqNet, GLSeqNetConfig
 from export.synth import dataset_rule
-from service.harvest import uncovered_prior
-from service.preprocess import PreprocessConfig, crop_all, global_boxes, normalize
+from service.core.harvest import uncovered_prior
+from service.runtime.preprocess import PreprocessConfig, crop_all, global_boxes, normalize
 
 log = logging.getLogger(__name__)
 
@@ -57,7 +57,7 @@ class TrainConfig:
     blocked_weight: float = 1.0
     # RankNet weight of a pair of two blocked fruit: their order is most of what PMR misses.
     both_blocked_weight: float = 1.0
-    # The harvest prior's weight (``service.harvest.uncovered_prior``), added to the scores of
+    # The harvest prior's weight (``service.core.harvest.uncovered_prior``), added to the scores of
     # an inpainted copy's states after a pick before the loss, as the service adds it: the
     # network learns what the prior leaves to it. 0: none.
     harvest_prior: float = 0.0

@@ -29,8 +29,8 @@ import numpy as np
 from export.dataset import load_states, read_manifest
 from export.evaluate import score_encoded
 from export.images import decode_bgr, read_bgr
-from service.preprocess import crop_all
-from service.ranker import Ranker
+from service.runtime.preprocess import crop_all
+from service.runtime.ranker import Ranker
 
 TILE = 150
 CAPTION = 20

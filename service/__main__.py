@@ -14,11 +14,11 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from service.logs import capture_native_stderr, log_config
+from service.http.logs import capture_native_stderr, log_config
 
 # Workers are started afresh (spawned): importing prometheus_client here, before the
 # variable is set, leaves theirs to read it.
-from service.metrics import MULTIPROC_ENV
+from service.http.metrics import MULTIPROC_ENV
 
 
 def config_error(exc: Exception) -> str:
@@ -35,7 +35,7 @@ def config_error(exc: Exception) -> str:
 
 def card_error(settings) -> str | None:
     """The model card's complaint, naming its variable; None when it loads."""
-    from service.card import ModelCard, ModelCardError
+    from service.runtime.card import ModelCard, ModelCardError
 
     try:
         ModelCard.load(settings.card_path)
@@ -46,7 +46,7 @@ def card_error(settings) -> str | None:
 
 def metrics_dir(workers: int) -> str | None:
     """Readies PROMETHEUS_MULTIPROC_DIR for the workers: with several, each writes its
-    metrics there and a scrape sums them (service.metrics). Set before any worker imports
+    metrics there and a scrape sums them (service.http.metrics). Set before any worker imports
     prometheus_client, which reads it on import. Returns the folder made here, for the
     caller to remove; None when the environment named one or one worker needs none."""
     given = os.environ.get(MULTIPROC_ENV)
@@ -68,8 +68,8 @@ def pin_auto_backend(settings, workers: int) -> str | None:
     int8 (2.4 and 3.1 ms). Returns the name, or None where each worker decides alone."""
     if workers == 1 or settings.backend != "auto":
         return None
-    from service.card import ModelCard
-    from service.selection import open_backend
+    from service.runtime.card import ModelCard
+    from service.runtime.selection import open_backend
 
     card = ModelCard.load(settings.card_path)
     backend = open_backend(card, settings.model_path, "auto", settings.intra_threads, settings.spin)
@@ -104,10 +104,10 @@ def main(argv: list[str] | None = None) -> int:
         print("glseqnet: --workers must be at least 1", file=sys.stderr)
         return 2
     if settings.log_format == "json":
-        capture_native_stderr()  # libjpeg's and libpng's own lines as JSON too (service.logs)
+        capture_native_stderr()  # libjpeg's and libpng's own lines as JSON too (service.http.logs)
     logs = log_config(args.log_level, settings.log_format)
     logging.config.dictConfig(logs)
-    from service.backends import BackendError
+    from service.runtime.backends import BackendError
 
     try:
         pinned = pin_auto_backend(settings, args.workers)
@@ -122,7 +122,7 @@ def main(argv: list[str] | None = None) -> int:
     ours = metrics_dir(args.workers)
     try:
         uvicorn.run(
-            "service.app:create_app",
+            "service.http.app:create_app",
             factory=True,
             host=args.host,
             port=args.port,
@@ -130,8 +130,8 @@ def main(argv: list[str] | None = None) -> int:
             log_level=args.log_level,
             log_config=logs,  # applied in every worker process too
             access_log=False,  # GLSEQ_ACCESS_LOG logs each request, with its request id
-            # Header size, request deadline and connection limit (service/server.py).
-            http="service.server:LimitedHttpToolsProtocol",
+            # Header size, request deadline and connection limit (service/http/server.py).
+            http="service.http.server:LimitedHttpToolsProtocol",
             # uvicorn annotates int, but uses it as call_later's delay: seconds, a float.
             timeout_keep_alive=settings.keep_alive_s,  # type: ignore[arg-type]
         )

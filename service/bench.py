@@ -40,11 +40,11 @@ from pathlib import Path
 import numpy as np
 
 from service import loadgen
-from service.backends import Backend, OnnxRuntimeBackend
-from service.card import ModelCard
 from service.config import REPO_WEIGHTS
-from service.selection import int8_path, load_backend, openvino_int8_path
-from service.timing import time_backend
+from service.runtime.backends import Backend, OnnxRuntimeBackend
+from service.runtime.card import ModelCard
+from service.runtime.selection import int8_path, load_backend, openvino_int8_path
+from service.runtime.timing import time_backend
 
 HARVEST_KINDS = ("harvest", "harvest_image")
 STORE_KINDS = ("rank", *HARVEST_KINDS)  # timed again with each further --store

@@ -10,7 +10,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-from service.domain import Limits
+from service.core.domain import Limits
 
 REPO_WEIGHTS = Path(__file__).resolve().parent.parent / "weights"
 

@@ -34,20 +34,32 @@ from service.config import REPO_WEIGHTS
 # (stage, path fragments of a frame's file, function names or None for any), innermost
 # frame first: the first rule that matches a frame, from the leaf up, names the sample.
 STAGES: list[tuple[str, tuple[str, ...], tuple[str, ...] | None]] = [
-    ("inference (calling thread)", ("service/backends.py", "openvino", "onnxruntime"), None),
-    ("normalize", ("service/preprocess.py",), ("normalize", "normalize_into", "to_planes")),
-    ("crops and resize", ("service/preprocess.py",), None),
-    ("decode", ("service/imageio.py", "service/decode.py"), None),
-    ("lanes and batching", ("service/lanes.py", "service/batching.py"), None),
-    ("answer JSON", ("service/api/answers.py", "json/encoder.py"), None),
-    ("multipart and JSON parsing", ("service/requests.py", "multipart", "json/decoder.py"), None),
-    ("ranking glue", ("service/ranking.py", "service/picking.py", "service/ranker.py"), None),
     (
-        "HTTP, routing, middleware",
-        ("uvicorn", "httptools", "starlette", "fastapi", "service/middleware.py", "pydantic"),
+        "inference (calling thread)",
+        ("service/runtime/backends.py", "openvino", "onnxruntime"),
         None,
     ),
-    ("metrics and logs", ("prometheus_client", "service/metrics.py", "logging"), None),
+    ("normalize", ("service/runtime/preprocess.py",), ("normalize", "normalize_into", "to_planes")),
+    ("crops and resize", ("service/runtime/preprocess.py",), None),
+    ("decode", ("service/runtime/imageio.py", "service/runtime/decode.py"), None),
+    ("lanes and batching", ("service/runtime/lanes.py", "service/runtime/batching.py"), None),
+    ("answer JSON", ("service/http/api/answers.py", "json/encoder.py"), None),
+    (
+        "multipart and JSON parsing",
+        ("service/http/requests.py", "multipart", "json/decoder.py"),
+        None,
+    ),
+    (
+        "ranking glue",
+        ("service/core/ranking.py", "service/core/picking.py", "service/runtime/ranker.py"),
+        None,
+    ),
+    (
+        "HTTP, routing, middleware",
+        ("uvicorn", "httptools", "starlette", "fastapi", "service/http/middleware.py", "pydantic"),
+        None,
+    ),
+    ("metrics and logs", ("prometheus_client", "service/http/metrics.py", "logging"), None),
 ]
 OTHER = "other Python"
 RUNTIME = "inference (runtime threads)"

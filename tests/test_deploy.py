@@ -15,9 +15,9 @@ from fastapi.testclient import TestClient
 from pydantic import ValidationError
 from uvicorn.middleware.proxy_headers import ProxyHeadersMiddleware
 
-from service.app import create_app
 from service.config import Settings
-from service.schemas import RANK_EXAMPLES
+from service.http.app import create_app
+from service.http.schemas import RANK_EXAMPLES
 from tests.live import make_settings
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -15,15 +15,15 @@ ROOT = Path(__file__).resolve().parents[1]
 
 HTTP = {"fastapi", "starlette", "uvicorn", "httpx", "h11", "multipart", "python_multipart"}
 CORE = (
-    "domain",
-    "ranking",
-    "harvest",
-    "picking",
-    "sessions",
-    "stores",
-    "store_redis",
-    "errors",
-    "card",
+    "core.domain",
+    "core.ranking",
+    "core.harvest",
+    "core.picking",
+    "core.sessions",
+    "core.stores",
+    "core.store_redis",
+    "core.errors",
+    "runtime.card",
 )
 
 
@@ -118,6 +118,9 @@ def test_the_core_never_reaches_an_http_framework():
         for t in imports(files[m])
         if t.split(".")[0] in HTTP
     }
-    assert reached(graph, "service.picking") >= {"service.harvest", "service.sessions"}
-    assert "fastapi" in {t.split(".")[0] for t in imports(files["service.app"])}  # it can see
+    assert reached(graph, "service.core.picking") >= {
+        "service.core.harvest",
+        "service.core.sessions",
+    }
+    assert "fastapi" in {t.split(".")[0] for t in imports(files["service.http.app"])}  # it can see
     assert found == set()

@@ -12,8 +12,8 @@ from pathlib import Path
 from fastapi.testclient import TestClient
 
 from export.synth import SynthParams, generate
-from service.app import create_app
 from service.config import Settings
+from service.http.app import create_app
 
 ROOT = Path(__file__).resolve().parent.parent
 

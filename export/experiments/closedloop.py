@@ -13,7 +13,7 @@ from export.evaluate import score_encoded
 from export.experiments.grids import CLASSIC, SEEDS
 from export.images import decode_bgr
 from export.synth import Renderer, make_cluster, priorities
-from service.ranker import Ranker
+from service.runtime.ranker import Ranker
 
 TALLY = ("picks", "blocked", "avoidable", "clean", "first_blocked")
 

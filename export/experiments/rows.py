@@ -20,11 +20,11 @@ from export.flops import gmacs
 from export.losses import LOSSES, ranknet_loss
 from export.model import GLSeqNet, GLSeqNetConfig
 from export.train import StateSet, TrainConfig, bf16_autocast, bf16_supported, evaluate_set, train
-from service.backends import BackendError
-from service.card import dummy_inputs
-from service.preprocess import PreprocessConfig
-from service.selection import REDUCED_PRECISION, load_backend
-from service.timing import time_backend
+from service.runtime.backends import BackendError
+from service.runtime.card import dummy_inputs
+from service.runtime.preprocess import PreprocessConfig
+from service.runtime.selection import REDUCED_PRECISION, load_backend
+from service.runtime.timing import time_backend
 
 log = logging.getLogger(__name__)
 

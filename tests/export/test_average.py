@@ -11,7 +11,7 @@ import torch
 from export.average import average_checkpoints, main
 from export.checkpoint import load_checkpoint, save_checkpoint
 from export.model import GLSeqNet, GLSeqNetConfig
-from service.preprocess import PreprocessConfig
+from service.runtime.preprocess import PreprocessConfig
 
 PCFG = PreprocessConfig(global_size=56, local_size=28)
 CFG = GLSeqNetConfig(

@@ -126,7 +126,7 @@ def test_inpainted_copy_at_the_service_hole_size_is_the_harvest_the_service_pain
     is the first image with every fruit picked so far painted out by ``remove_fruit`` at the
     service's hole size, pixel for pixel (a PNG, so nothing is lost on the way)."""
     from export.images import read_bgr
-    from service.inpaint import MAX_HOLE_PX, remove_fruit
+    from service.runtime.inpaint import MAX_HOLE_PX, remove_fruit
 
     copy = inpainted_copy(tiny_dataset, tmp_path / "served", max_hole_px=MAX_HOLE_PX)
     full = inpainted_copy(tiny_dataset, tmp_path / "full")

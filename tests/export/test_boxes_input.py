@@ -2,7 +2,7 @@
 
 Small untrained models (nothing is trained here), exported by ``export.export.export_all``
 (parity on the tiny dataset's states, int8 calibration, precision gates) into a temporary
-folder and loaded by ``service.ranker.Ranker`` as the service loads them."""
+folder and loaded by ``service.runtime.ranker.Ranker`` as the service loads them."""
 
 from __future__ import annotations
 
@@ -16,9 +16,9 @@ import torch
 from export.checkpoint import save_checkpoint
 from export.export import export_all
 from export.model import GLSeqNet, GLSeqNetConfig
-from service.card import ModelCard, ModelCardError
-from service.preprocess import PreprocessConfig, global_boxes, prepare
-from service.ranker import Ranker
+from service.runtime.card import ModelCard, ModelCardError
+from service.runtime.preprocess import PreprocessConfig, global_boxes, prepare
+from service.runtime.ranker import Ranker
 
 PCFG = PreprocessConfig(global_size=56, local_size=28)
 SMALL = {"widths": (8, 8, 8, 16, 16), "head_hidden": 16}

@@ -73,7 +73,7 @@ def test_harvests_without_a_new_image_split_as_the_sessions_answer_splits_them(
     exported_weights, tiny_dataset
 ):
     from export.evaluate import service_inpaint_scores
-    from service.harvest import repainted
+    from service.core.harvest import repainted
 
     doc = json.loads((tiny_dataset / "dataset.json").read_text())
     named = clear = 0
@@ -102,9 +102,9 @@ def test_harvests_without_a_new_image_are_scored_with_the_cards_prior(
     import shutil
 
     from export.evaluate import harvest_walk, service_inpaint_scores
-    from service.card import HarvestPrior, ModelCard
-    from service.harvest import uncovered_share
-    from service.ranker import Ranker
+    from service.core.harvest import uncovered_share
+    from service.runtime.card import HarvestPrior, ModelCard
+    from service.runtime.ranker import Ranker
 
     plain = service_inpaint_scores(exported_weights / "glseqnet.onnx", tiny_dataset, holes=(24,))
     assert "without_prior" not in plain["24"]  # the tiny export's card has no prior
@@ -137,8 +137,8 @@ def test_the_session_walk_scores_what_a_robots_session_answers(tmp_path):
 
     from export.evaluate import session_walk
     from export.synth import SynthParams, generate
-    from service.app import create_app
-    from service.ranker import Ranker
+    from service.http.app import create_app
+    from service.runtime.ranker import Ranker
     from tests.live import WEIGHTS, make_settings
 
     data = tmp_path / "clusters"

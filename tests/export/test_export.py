@@ -14,9 +14,9 @@ import torch
 
 from export.gates import ParityError, parity_check
 from export.model import GLSeqNet
-from service.card import ModelCard
 from service.config import REPO_WEIGHTS
-from service.preprocess import PreprocessConfig
+from service.runtime.card import ModelCard
+from service.runtime.preprocess import PreprocessConfig
 
 
 def _card(weights) -> dict:

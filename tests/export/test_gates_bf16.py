@@ -24,7 +24,7 @@ def test_a_bf16_request_computed_in_f32_is_not_gated():
 def test_openvino_says_what_it_computes_in_as_torch_sees_the_cpu():
     pytest.importorskip("openvino")
     from export.train import bf16_supported
-    from service.backends import OpenVinoBackend
+    from service.runtime.backends import OpenVinoBackend
 
     b = OpenVinoBackend(REPO_WEIGHTS / "glseqnet.onnx", "bf16")
     assert b.computes_in == ("bf16" if bf16_supported() else "f32")

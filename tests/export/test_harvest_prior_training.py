@@ -11,7 +11,7 @@ import torch
 
 from export.dataset import inpainted_copy, load_states
 from export.train import TrainConfig, prior_tensor, train
-from service.harvest import uncovered_prior
+from service.core.harvest import uncovered_prior
 
 
 def test_an_inpainted_copys_states_name_the_fruit_painted_out_before_them(tiny_dataset, tmp_path):

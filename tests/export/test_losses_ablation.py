@@ -10,7 +10,7 @@ import torch
 
 from export.losses import LOSSES, lambda_loss, listmle_loss
 from export.model import GLSeqNet, GLSeqNetConfig, roi_mean
-from service.preprocess import crop_global, global_boxes
+from service.runtime.preprocess import crop_global, global_boxes
 
 G, L = 48, 32
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from export import prior
-from service.card import ModelCard
+from service.runtime.card import ModelCard
 
 
 def _state(uncovered_first: bool):

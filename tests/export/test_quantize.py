@@ -14,11 +14,11 @@ import pytest
 
 from export.dataset import load_states
 from export.quantize import calibration_inputs, main, quantize_openvino
-from service import selection
-from service.backends import BackendError
-from service.card import ModelCard, PrecisionGate, file_sha256
 from service.config import REPO_WEIGHTS
-from service.selection import (
+from service.runtime import selection
+from service.runtime.backends import BackendError
+from service.runtime.card import ModelCard, PrecisionGate, file_sha256
+from service.runtime.selection import (
     OPENVINO_INT8,
     auto_backend,
     auto_candidates,
@@ -200,7 +200,7 @@ def test_auto_leaves_out_bf16_where_the_cpu_computes_it_in_f32(computes_in, monk
     """A bf16 gate that passed (on a CPU with native bf16); on a CPU without it OpenVINO
     would run that request in f32, which is neither what the gate measured nor worth timing
     at every start."""
-    from service.backends import OpenVinoBackend
+    from service.runtime.backends import OpenVinoBackend
 
     shipped = ModelCard.load(REPO_WEIGHTS / "model.json")
     gates = {k: serving(g) for k, g in shipped.precision_gates.items()}

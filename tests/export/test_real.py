@@ -142,7 +142,7 @@ def test_realtune_trains_each_fold_scores_its_photos_and_resumes(tmp_path):
 @needs_real
 def test_gates_on_real_clusters_record_changes_and_refuse_any():
     from export.gates import synthetic_passed, with_real_checks
-    from service.card import ModelCard
+    from service.runtime.card import ModelCard
 
     card = ModelCard.load(ROOT / "weights" / "model.json")
     checked = with_real_checks(card, MODEL, [CLUSTERS])

@@ -17,8 +17,8 @@ from export import gates
 from export.checkpoint import save_checkpoint
 from export.export import export_all
 from export.model import GLSeqNet, GLSeqNetConfig
-from service.card import ModelCard, PrecisionGate
-from service.preprocess import PreprocessConfig
+from service.runtime.card import ModelCard, PrecisionGate
+from service.runtime.preprocess import PreprocessConfig
 
 PCFG = PreprocessConfig(global_size=56, local_size=28)
 CFG = GLSeqNetConfig(widths=(8, 8, 8, 16, 16), head_hidden=16)

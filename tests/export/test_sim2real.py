@@ -24,7 +24,7 @@ from export.proxy import (
     score_set,
 )
 from export.synth import MIN_VISIBLE, SynthParams, current_rule, generate, make_cluster
-from service.ranker import Ranker
+from service.runtime.ranker import Ranker
 
 
 def _first_states(style: str, n: int = 40) -> list[dict]:

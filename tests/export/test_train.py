@@ -13,7 +13,7 @@ from export.dataset import load_states
 from export.losses import ranknet_loss
 from export.model import GLSeqNet
 from export.train import StateSet, collate, parse_args, split_datasets
-from service.preprocess import PreprocessConfig
+from service.runtime.preprocess import PreprocessConfig
 
 
 def test_tiny_run_writes_checkpoints_metrics_and_curves(tiny_run):

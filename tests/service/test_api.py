@@ -16,11 +16,11 @@ from fastapi.testclient import TestClient
 
 from export.evaluate import score_encoded
 from export.synth import SynthParams, generate
-from service.app import create_app
-from service.domain import Fruit
-from service.harvest import repainted
-from service.preprocess import frame_cluster, grown_union
-from service.ranker import Ranker
+from service.core.domain import Fruit
+from service.core.harvest import repainted
+from service.http.app import create_app
+from service.runtime.preprocess import frame_cluster, grown_union
+from service.runtime.ranker import Ranker
 from tests.live import make_settings
 
 ROOT = Path(__file__).resolve().parents[2]

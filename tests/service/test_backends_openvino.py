@@ -8,9 +8,9 @@ import pytest
 
 pytest.importorskip("openvino")
 
-from service.backends import OnnxRuntimeBackend, OpenVinoBackend
-from service.card import ModelCard
 from service.config import REPO_WEIGHTS
+from service.runtime.backends import OnnxRuntimeBackend, OpenVinoBackend
+from service.runtime.card import ModelCard
 
 
 @pytest.mark.parametrize("lane", [False, True], ids=["full", "lane"])

@@ -10,7 +10,7 @@ import pytest
 pytest.importorskip("openvino")
 
 PROBE = (
-    "import os, threading; from service.backends import OpenVinoBackend; "
+    "import os, threading; from service.runtime.backends import OpenVinoBackend; "
     "OpenVinoBackend('weights/glseqnet.onnx', 'bf16'); "
     "print(os.environ['OPENVINO_TELEMETRY_OPTOUT'], "
     "sorted(t.name for t in threading.enumerate() if 'telemetry' in t.name))"

@@ -12,11 +12,11 @@ from concurrent.futures import Future, ThreadPoolExecutor
 import numpy as np
 import pytest
 
-from service.backends import OnnxRuntimeBackend
-from service.batching import split, stack
-from service.card import ModelCard
 from service.config import REPO_WEIGHTS as WEIGHTS
-from service.ranker import Ranker
+from service.runtime.backends import OnnxRuntimeBackend
+from service.runtime.batching import split, stack
+from service.runtime.card import ModelCard
+from service.runtime.ranker import Ranker
 
 CARD = ModelCard.load(WEIGHTS / "model.json")
 ATOL = 1e-5

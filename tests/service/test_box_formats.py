@@ -13,7 +13,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from export.synth import SynthParams, generate
-from service.app import create_app
+from service.http.app import create_app
 from tests.live import make_settings
 
 # The scene on a 512 x 512 canvas, with whole-pixel boxes: every conversion (halves, and

@@ -11,8 +11,9 @@ import stat
 import numpy as np
 import pytest
 
-from service.backends import input_names
-from service.card import (
+from service.config import REPO_WEIGHTS
+from service.runtime.backends import input_names
+from service.runtime.card import (
     Artifacts,
     ModelCard,
     ModelCardError,
@@ -21,8 +22,7 @@ from service.card import (
     dummy_inputs,
     input_specs,
 )
-from service.config import REPO_WEIGHTS
-from service.preprocess import PreprocessConfig
+from service.runtime.preprocess import PreprocessConfig
 
 SHIPPED = REPO_WEIGHTS / "model.json"
 

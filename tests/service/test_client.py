@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from service.app import create_app
 from service.client import (
     Client,
     ServiceError,
@@ -21,6 +20,7 @@ from service.client import (
     fruits_from_supervision,
     fruits_from_ultralytics,
 )
+from service.http.app import create_app
 from tests.live import ROOT, make_settings
 
 EXAMPLES = ROOT / "examples"

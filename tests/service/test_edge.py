@@ -11,9 +11,9 @@ import pytest
 from fastapi.testclient import TestClient
 
 from service.__main__ import main
-from service.app import create_app
 from service.config import get_settings
-from service.middleware import RouteLabels
+from service.http.app import create_app
+from service.http.middleware import RouteLabels
 from tests.live import make_settings
 
 WEIGHTS = Path(__file__).resolve().parents[2] / "weights"

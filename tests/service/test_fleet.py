@@ -16,7 +16,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from export.synth import SynthParams, generate
-from service.app import create_app
+from service.http.app import create_app
 from tests.live import free_port, make_settings, start_server, stop_server
 
 
@@ -118,7 +118,7 @@ def test_a_step_sent_while_redis_is_down_is_a_503_to_retry_and_lands_once_it_is_
 def test_the_redis_store_warns_at_start_up_when_redis_keeps_no_append_only_file(own_redis, caplog):
     import redis
 
-    from service.store_redis import RedisStore
+    from service.core.store_redis import RedisStore
 
     caplog.set_level("WARNING", logger="service.store")
     RedisStore(own_redis.url, ttl_s=60, max_sessions=10).close()

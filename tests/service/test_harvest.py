@@ -1,5 +1,6 @@
-"""The core without a server: ranking and the harvest state machine (service.ranking,
-service.harvest, service.picking) over a fake ranker that scores the leftmost fruit best."""
+"""The core without a server: ranking and the harvest state machine (service.core.ranking,
+service.core.harvest, service.core.picking) over a fake ranker that scores the leftmost fruit
+best."""
 
 from __future__ import annotations
 
@@ -11,12 +12,12 @@ import cv2
 import numpy as np
 import pytest
 
-from service.domain import Cluster, Fruit, Limits, Report, clip_to_image
-from service.errors import BadInput, Conflict
-from service.imageio import check_image, decode_checked
-from service.picking import Picker
-from service.ranking import rank
-from service.sessions import SqliteStore
+from service.core.domain import Cluster, Fruit, Limits, Report, clip_to_image
+from service.core.errors import BadInput, Conflict
+from service.core.picking import Picker
+from service.core.ranking import rank
+from service.core.sessions import SqliteStore
+from service.runtime.imageio import check_image, decode_checked
 
 
 def refused(error, call) -> str:
@@ -27,7 +28,8 @@ def refused(error, call) -> str:
 
 
 class FakeRanker:
-    """What the core needs of service.ranker.Ranker: no model, the leftmost box scores best."""
+    """What the core needs of service.runtime.ranker.Ranker: no model, the leftmost box
+    scores best."""
 
     cfg = SimpleNamespace(global_size=112, local_size=56, box_margin=0.1)
 
@@ -307,8 +309,8 @@ def test_a_neighbour_the_painted_rim_reaches_is_named_one_past_it_is_not(picker)
 
 
 def test_an_answer_stored_before_the_two_lists_is_answered_without_them():
-    from service.api.answers import session_answer
-    from service.domain import RankedFruit, SessionView, StepAnswer
+    from service.core.domain import RankedFruit, SessionView, StepAnswer
+    from service.http.api.answers import session_answer
 
     model = {"name": "fake", "version": "0", "backend": "none"}
     old = StepAnswer([RankedFruit("a", [1.0, 2.0, 3.0, 4.0], 0.5, 1, False, 0)], 9.0, None)

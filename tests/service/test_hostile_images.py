@@ -16,9 +16,9 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from service.app import create_app
-from service.imageio import decode_image
-from service.preprocess import crop_global
+from service.http.app import create_app
+from service.runtime.imageio import decode_image
+from service.runtime.preprocess import crop_global
 from tests.live import (
     BASE64_FORMS,
     BASE64_GARBAGE,
@@ -239,7 +239,7 @@ TALL_REQUEST = """
 import json, sys
 import cv2, numpy as np
 from fastapi.testclient import TestClient
-from service.app import create_app
+from service.http.app import create_app
 from service.config import Settings
 
 def rss_mb(field):

@@ -18,12 +18,12 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from service.api.answers import session_response
-from service.app import create_app
 from service.client import Client
-from service.domain import Report
-from service.imageio import PNG_MAGIC
-from service.sessions import decode_working_image
+from service.core.domain import Report
+from service.core.sessions import decode_working_image
+from service.http.api.answers import session_response
+from service.http.app import create_app
+from service.runtime.imageio import PNG_MAGIC
 from tests.live import LoseFirstAnswer, make_settings, synth_clusters
 
 WEIGHTS = Path(__file__).resolve().parents[2] / "weights"

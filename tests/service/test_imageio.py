@@ -1,4 +1,4 @@
-"""Image checks without a server: what service.imageio refuses before decoding, and the one
+"""Image checks without a server: what service.runtime.imageio refuses before decoding, and the one
 downscale rule a reduced decode and a session's working image share."""
 
 from __future__ import annotations
@@ -7,8 +7,8 @@ import cv2
 import numpy as np
 import pytest
 
-from service.errors import BadInput, TooLarge, UnsupportedMedia
-from service.imageio import check_aspect, check_image, full_view_scale, reduction
+from service.core.errors import BadInput, TooLarge, UnsupportedMedia
+from service.runtime.imageio import check_aspect, check_image, full_view_scale, reduction
 
 
 def refused(error, call) -> str:

@@ -1,6 +1,6 @@
 """JPEG layouts that cameras and libraries write (issue 30), through the check the service runs
-on every image (service.imageio.decode_image under the settings' limits): each whole layout is
-accepted with the pixels a standard decoder gives, and each cut short at several points is
+on every image (service.runtime.imageio.decode_image under the settings' limits): each whole
+layout is accepted with the pixels a standard decoder gives, and each cut short at several points is
 refused; every real photo under ../shared/real is accepted, and a phone camera's photo ranks
 through POST /rank. Frames whose coding the check cannot verify (arithmetic, lossless,
 hierarchical) are refused by name.
@@ -24,10 +24,10 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from service.app import create_app
-from service.domain import Limits
-from service.errors import BadInput, ServiceError
-from service.imageio import CORRUPT, UNCHECKED_CODING, declared_size, decode_image
+from service.core.domain import Limits
+from service.core.errors import BadInput, ServiceError
+from service.http.app import create_app
+from service.runtime.imageio import CORRUPT, UNCHECKED_CODING, declared_size, decode_image
 from tests.live import MOTION_VIDEO, make_settings, stored_for
 
 ROOT = Path(__file__).resolve().parents[2]

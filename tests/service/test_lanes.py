@@ -10,10 +10,10 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 
-from service.backends import OnnxRuntimeBackend
-from service.card import ModelCard
 from service.config import REPO_WEIGHTS as WEIGHTS
-from service.ranker import Ranker
+from service.runtime.backends import OnnxRuntimeBackend
+from service.runtime.card import ModelCard
+from service.runtime.ranker import Ranker
 
 
 class Recorder:
@@ -109,7 +109,7 @@ def test_onnxruntime_lanes_give_the_full_backends_scores():
 
 def test_openvino_lanes_give_the_full_backends_scores():
     pytest.importorskip("openvino")
-    from service.backends import OpenVinoBackend
+    from service.runtime.backends import OpenVinoBackend
 
     full = OpenVinoBackend(WEIGHTS / "glseqnet.onnx", "f32", threads=2)
     lanes = full.lanes(2)
@@ -125,8 +125,8 @@ def test_openvino_lanes_give_the_full_backends_scores():
 @pytest.mark.parametrize("max_batch", [1, 4])
 def test_many_callers_all_finish_with_their_own_scores(max_batch):
     """Each waiter is woken only when it can go on: none may be left asleep."""
-    from service.batching import BatchPolicy
-    from service.lanes import LaneScheduler
+    from service.runtime.batching import BatchPolicy
+    from service.runtime.lanes import LaneScheduler
 
     log, lock, running = [], threading.Lock(), [0]
     full = Recorder("full", log, lock, running, 0.002)

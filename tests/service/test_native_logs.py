@@ -1,5 +1,5 @@
 """With GLSEQ_LOG_FORMAT=json every line on stderr is JSON, even those libjpeg writes itself
-to file descriptor 2 from inside OpenCV's decoder (service.logs.capture_native_stderr)."""
+to file descriptor 2 from inside OpenCV's decoder (service.http.logs.capture_native_stderr)."""
 
 from __future__ import annotations
 
@@ -16,8 +16,8 @@ import httpx
 import numpy as np
 import pytest
 
-from service import logs
-from service.schemas import EXAMPLE_BOXES, EXAMPLE_IMAGE
+from service.http import logs
+from service.http.schemas import EXAMPLE_BOXES, EXAMPLE_IMAGE
 from tests.live import ROOT, free_port, stop_server
 
 LIBJPEG = "extraneous bytes before marker 0xd9"

@@ -15,9 +15,9 @@ import httpx
 import pytest
 from fastapi.testclient import TestClient
 
-from service.app import create_app
-from service.logs import JsonFormatter, RequestIdFilter
-from service.schemas import RANK_EXAMPLES
+from service.http.app import create_app
+from service.http.logs import JsonFormatter, RequestIdFilter
+from service.http.schemas import RANK_EXAMPLES
 from tests.live import ROOT, clients_per_worker, free_port, make_settings, stop_server
 
 RANK = RANK_EXAMPLES["xyxy"]["value"]  # a cluster of two fruit that /rank takes
@@ -238,7 +238,7 @@ def test_fruits_per_request_counts_rank_session_opens_and_harvests(client):
 
 
 def test_the_start_warms_the_routes_up_and_counts_none_of_it():
-    """service.warmup: the requests made before the first client's (with the API key where one
+    """service.http.warmup: the requests made before the first client's (with the API key where one
     is set) are answered as a client's would be, and leave no trace in /metrics."""
     key = "warmup-test-key-0123456789"
     with TestClient(create_app(make_settings(api_key=key))) as c:

@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from service.preprocess import (
+from service.runtime.preprocess import (
     MIN_FRUIT_SIDE,
     PreprocessConfig,
     crop_all,
@@ -126,11 +126,11 @@ def test_preprocess_config_round_trips_through_json():
 
 def test_training_uses_the_service_preprocessing():
     import export.train
-    import service.preprocess
+    import service.runtime.preprocess
 
-    assert export.train.crop_all is service.preprocess.crop_all
-    assert export.train.normalize is service.preprocess.normalize
-    assert export.train.PreprocessConfig is service.preprocess.PreprocessConfig
+    assert export.train.crop_all is service.runtime.preprocess.crop_all
+    assert export.train.normalize is service.runtime.preprocess.normalize
+    assert export.train.PreprocessConfig is service.runtime.preprocess.PreprocessConfig
 
 
 def test_grown_union_adds_the_margin_of_the_clusters_own_width_and_height():

@@ -11,13 +11,17 @@ import pytest
 
 from service.profile import RUNTIME, by_stage, parse_raw, stage_of
 
-RAW = """\
-thread (11): MainThread;run (uvicorn/server.py:87);handle (httptools_impl.py:5) 30
-thread (12): AnyIO worker thread;rank (service/ranking.py:80);crop_all (service/preprocess.py:40) 20
-thread (12): AnyIO worker thread;rank (service/ranking.py:80);decode_bgr (service/imageio.py:9) 10
-thread (12): AnyIO worker thread;run (service/lanes.py:50);wait (threading.py:320) 99
-thread (13): AnyIO worker thread;score (service/ranker.py:9);run (service/backends.py:100) 5
-"""
+RAW = (
+    "thread (11): MainThread;run (uvicorn/server.py:87);handle (httptools_impl.py:5) 30\n"
+    "thread (12): AnyIO worker thread;rank (service/core/ranking.py:80);"
+    "crop_all (service/runtime/preprocess.py:40) 20\n"
+    "thread (12): AnyIO worker thread;rank (service/core/ranking.py:80);"
+    "decode_bgr (service/runtime/imageio.py:9) 10\n"
+    "thread (12): AnyIO worker thread;run (service/runtime/lanes.py:50);"
+    "wait (threading.py:320) 99\n"
+    "thread (13): AnyIO worker thread;score (service/runtime/ranker.py:9);"
+    "run (service/runtime/backends.py:100) 5\n"
+)
 
 
 def test_samples_go_to_the_innermost_stage_and_waits_are_dropped():
@@ -25,7 +29,10 @@ def test_samples_go_to_the_innermost_stage_and_waits_are_dropped():
     assert samples[11] == Counter({"HTTP, routing, middleware": 30})
     assert samples[12] == Counter({"crops and resize": 20, "decode": 10})  # the wait is gone
     assert samples[13] == Counter({"inference (calling thread)": 5})
-    normalize = [("rank", "service/ranking.py"), ("normalize", "service/preprocess.py")]
+    normalize = [
+        ("rank", "service/core/ranking.py"),
+        ("normalize", "service/runtime/preprocess.py"),
+    ]
     assert stage_of(normalize) == "normalize"
     assert stage_of([("f", "elsewhere.py")]) == "other Python"
 

@@ -1,4 +1,4 @@
-"""The ranking drawn for an operator (service.render): scaled to a browser's size, each
+"""The ranking drawn for an operator (service.http.render): scaled to a browser's size, each
 label sized from its own box and never larger than it."""
 
 from __future__ import annotations
@@ -7,8 +7,8 @@ import cv2
 import numpy as np
 import pytest
 
-from service.domain import RankedFruit
-from service.render import (
+from service.core.domain import RankedFruit
+from service.http.render import (
     FIRST,
     LABEL_SHARE,
     MAX_LABEL_PX,

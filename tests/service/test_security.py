@@ -5,8 +5,8 @@ from __future__ import annotations
 import httpx
 from fastapi.testclient import TestClient
 
-from service.app import create_app
-from service.schemas import RANK_EXAMPLES
+from service.http.app import create_app
+from service.http.schemas import RANK_EXAMPLES
 from tests.live import free_port, make_settings, start_server, stop_server
 
 KEY = "k" * 32

@@ -12,16 +12,16 @@ from dataclasses import replace
 
 import pytest
 
-from service.domain import FruitState, HarvestState, RankedFruit, Session, Step, StepAnswer
-from service.errors import Conflict, NotFound, StoreFull, TooManySessions
-from service.sessions import (
+from service.core.domain import FruitState, HarvestState, RankedFruit, Session, Step, StepAnswer
+from service.core.errors import Conflict, NotFound, StoreFull, TooManySessions
+from service.core.sessions import (
     IDEMPOTENCY_REUSED,
     dump_answer,
     dump_state,
     load_answer,
     load_state,
 )
-from service.stores import open_store
+from service.core.stores import open_store
 
 
 def state(**kw) -> HarvestState:

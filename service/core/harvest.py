@@ -1,0 +1,318 @@
+"""The harvest state machine: a session's first state, and ``apply_step``, where one harvest
+report moves a session to its next state.
+
+A report names the ``step`` it acted on; ``apply_step`` takes the one at the session's step
+(a retry, at an earlier step, is answered by ``service.core.picking`` from the stored answer):
+
+- ``picked``: the fruit leaves the truss; without a new photo it is painted out of the
+  working image and the rest are scored again on it, each plus the model card's prior for
+  what the pick may have uncovered (``uncovered_prior``).
+- ``failed``: the fruit stays and moves behind every fruit that failed fewer times; fruit
+  with equal failure counts keep the model's order. At ``limits.max_failures`` failed picks
+  it leaves the order (it is ``skipped``), so a fruit the robot cannot pick ends the loop.
+- ``skipped``: the robot gives up on the fruit: it stays on the truss, out of the order.
+  Neither a failure nor a skip changes the working image or the others' scores.
+- a new photo: its fruit (by id, every one still on the truss) are scored on it, and it
+  becomes the working image. A skipped fruit may be in it, and is left out.
+
+Each answer names the fruit a pick without a new photo may have uncovered (``uncovered``):
+their scores rest on the last photo's look; and those a pick of the first fruit would
+(``next_touches``).
+
+Nothing here writes: the caller stores the state it returns."""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import replace
+from typing import NamedTuple
+
+import cv2
+import numpy as np
+
+from service.core.domain import (
+    Fruit,
+    FruitState,
+    HarvestState,
+    Limits,
+    Photo,
+    Ranking,
+    Report,
+    Session,
+    Step,
+    StepAnswer,
+    Timing,
+    order_with_failures,
+)
+from service.core.errors import BadInput, Conflict
+from service.core.ranking import Scorer, decode, ms_since, score
+from service.core.sessions import decode_working_image, encode_working_image
+from service.runtime.imageio import check_image, full_view_scale
+from service.runtime.inpaint import painted_bounds, remove_fruit
+from service.runtime.preprocess import PreprocessConfig
+
+NO_TIMING = {"decode": 0.0, "preprocess": 0.0, "inference": 0.0, "total": 0.0}
+
+
+class StepResult(NamedTuple):
+    state: HarvestState
+    image: bytes | None  # the new working image; None keeps the stored one
+    timing: Timing
+
+
+# ------------------------------------------------------------------------- working image
+
+
+def crop_square(box, margin: float) -> tuple[float, float, float, float]:
+    """The square preprocess crops around ``box``: side ``max(w, h) * (1 + 2 * margin)``."""
+    x1, y1, x2, y2 = (float(v) for v in box)
+    half = max(x2 - x1, y2 - y1) * (1 + 2 * margin) / 2
+    cx, cy = (x1 + x2) / 2, (y1 + y2) / 2
+    return cx - half, cy - half, cx + half, cy + half
+
+
+def working_region(
+    boxes: np.ndarray, cluster_box, width: int, height: int, margin: float
+) -> tuple[int, int, int, int]:
+    """The pixels the model reads, (x0, y0, x1, y1): the whole image for a global view of
+    it; with a cluster box, its square and every fruit's crop square, in the image."""
+    if cluster_box is None:
+        return 0, 0, width, height
+    squares = np.array([crop_square(cluster_box, 0.0), *(crop_square(b, margin) for b in boxes)])
+    (x0, y0), (x1, y1) = squares[:, :2].min(0), squares[:, 2:].max(0)
+    # A pixel of slack for preprocess's rounding of crop corners, and an even origin: round()
+    # takes half pixels to even, so only an even shift leaves every crop where it was.
+    x0, y0 = (max(0, math.floor(v) - 1) for v in (x0, y0))
+    x1, y1 = min(width, math.ceil(x1) + 1), min(height, math.ceil(y1) + 1)
+    return x0 - x0 % 2, y0 - y0 % 2, x1, y1
+
+
+def working_image(
+    cfg: PreprocessConfig, r: Ranking, max_side: int
+) -> tuple[np.ndarray, float, list[float]]:
+    """(working image, its pixels per client pixel, its top-left in client pixels): the
+    part of the decoded image the model reads, scaled down to what the model needs and to
+    ``max_side`` at most."""
+    h, w = r.image.shape[:2]
+    boxes = np.stack([f.box for f in r.fruits]) * r.scale
+    cb = None if r.cluster_box is None else np.asarray(r.cluster_box) * r.scale
+    x0, y0, x1, y1 = working_region(boxes, cb, w, h, cfg.box_margin)
+    side = max(w, h) if cb is None else float(max(cb[2] - cb[0], cb[3] - cb[1]))
+    need = full_view_scale(boxes, side, cfg.global_size, cfg.local_size, cfg.box_margin)
+    s = min(1.0, need, max_side / max(x1 - x0, y1 - y0, 1))
+    work = r.image[y0:y1, x0:x1]
+    if s < 1.0:
+        size = (max(1, round((x1 - x0) * s)), max(1, round((y1 - y0) * s)))
+        work = cv2.resize(work, size, interpolation=cv2.INTER_AREA)
+    return np.ascontiguousarray(work), r.scale * s, [x0 / r.scale, y0 / r.scale]
+
+
+# ----------------------------------------------------------------------------- the states
+
+
+def repainted(box, picked) -> bool:
+    """Whether painting the fruit in box ``picked`` out reaches into ``box``: their areas
+    meet, with ``picked`` grown to what ``remove_fruit`` paints (touching edges do not)."""
+    return uncovered_share(box, picked) > 0
+
+
+def uncovered_share(box, picked) -> float:
+    """The share of ``box``'s area that painting out the fruit in box ``picked`` reaches
+    (``painted_bounds``): 0 for boxes apart, 1 for a box wholly inside."""
+    p = painted_bounds(picked)
+    w = min(box[2], p[2]) - max(box[0], p[0])
+    h = min(box[3], p[3]) - max(box[1], p[1])
+    area = (box[2] - box[0]) * (box[3] - box[1])
+    return 0.0 if w <= 0 or h <= 0 or area <= 0 else float(w * h / area)
+
+
+def uncovered_prior(weight: float, boxes, picked) -> np.ndarray:
+    """What a pick without a new photo adds to the scores of the fruit in ``boxes`` [N, 4]
+    left after it: ``weight`` (the card's ``harvest.uncovered_weight``) times each box's
+    ``uncovered_share`` of the pick's. Painting a fruit out cannot show the part of the
+    fruit behind it that the pick freed, so that fruit still looks hidden; the weight is
+    fitted on training harvests (``export.prior``, docs/service.md)."""
+    return np.array([weight * uncovered_share(b, picked) for b in boxes], np.float64)
+
+
+def uncovered(state: HarvestState) -> list[str]:
+    """Fruit still on the truss, best first, that painting out a fruit picked since the last
+    photo reached: the pick may have uncovered part of them, which the working image cannot
+    show, so their scores rest on the last photo's look (docs/service.md)."""
+    painted = [state.fruits[p].box for p in state.painted]
+    return [
+        fid for fid in state.remaining if any(repainted(state.fruits[fid].box, b) for b in painted)
+    ]
+
+
+def next_touches(state: HarvestState) -> list[str]:
+    """Fruit still on the truss, best first, that a pick of the first one, reported without
+    a new photo, would leave ``uncovered``."""
+    if not state.remaining:
+        return []
+    first = state.fruits[state.remaining[0]].box
+    return [fid for fid in state.remaining[1:] if repainted(state.fruits[fid].box, first)]
+
+
+def answer_of(state: HarvestState, expires_at: float, timing: Timing | None) -> StepAnswer:
+    """The answer of ``state``, as a step stores it."""
+    cb = None if state.cluster_box is None else [round(v, 2) for v in state.cluster_box]
+    return StepAnswer(state.ranked(), expires_at, timing, uncovered(state), next_touches(state), cb)
+
+
+def first_state(ranker: Scorer, r: Ranking, limits: Limits) -> tuple[HarvestState, bytes]:
+    """A new session's state and working image, from the ranking of its first photo."""
+    work, scale, origin = working_image(ranker.cfg, r, limits.image_max_side)
+    state = HarvestState(
+        fruits={f.id: FruitState(f.box.tolist(), f.clipped, 0, r.scores[f.id]) for f in r.fruits},
+        remaining=order_with_failures(r.scores, {}),
+        harvested=[],
+        history=[],
+        scale=scale,
+        origin=origin,
+        size=[round(r.image.shape[1] / r.scale), round(r.image.shape[0] / r.scale)],
+        cluster_box=None if r.cluster_box is None else r.cluster_box.tolist(),
+        model=ranker.info,
+        framed=r.framed,
+    )
+    return state, encode_working_image(work)
+
+
+def check_report(s: Session, report: Report, limits: Limits) -> None:
+    """Conflict or BadInput unless ``report`` can be applied to ``s`` now."""
+    if report.step > s.step:
+        raise Conflict(f"step {report.step} is ahead of the session, which is at step {s.step}")
+    if not s.state.remaining:
+        raise Conflict("nothing left to harvest")
+    limit = limits.steps_per_fruit * len(s.state.fruits)
+    if s.step >= limit:
+        raise Conflict(f"session reached its limit of {limit} steps")
+    if report.fruit_id not in s.state.remaining:
+        state = s.state
+        gone = report.fruit_id in state.harvested or report.fruit_id not in state.fruits
+        why = "is not on the cluster" if gone else "was skipped"
+        raise BadInput(f"fruit_id: {report.fruit_id!r} {why}")
+
+
+def check_retry(s: Session, report: Report) -> Step:
+    """The applied step a retry names; Conflict if it names another fruit or outcome."""
+    entry = s.state.history[report.step]
+    if (entry.fruit_id, entry.outcome) != (report.fruit_id, report.outcome):
+        raise Conflict(
+            f"step {report.step} was already applied to fruit {entry.fruit_id!r} ({entry.outcome})"
+        )
+    return entry
+
+
+def apply_step(
+    ranker: Scorer, limits: Limits, s: Session, report: Report, t_start: float
+) -> StepResult:
+    """Session ``s`` after ``report`` (at ``s.step``): the new state, working image, timing."""
+    check_report(s, report, limits)
+    old = s.state
+    fruits = {k: replace(v) for k, v in old.fruits.items()}
+    state = replace(old, fruits=fruits)
+    fid, picked = report.fruit_id, report.outcome == "picked"
+    if report.outcome == "failed":
+        fruits[fid].failed += 1
+    leaves = picked or report.outcome == "skipped" or fruits[fid].failed >= limits.max_failures
+    remaining = [f for f in old.remaining if f != fid or not leaves]
+    timing, image = dict(NO_TIMING), None  # a failed pick leaves the stored image as it is
+    photo = report.photo
+    if photo is not None and photo.fruits is not None:
+        check_frame(old, report, remaining, photo.fruits)
+    if not remaining:
+        image = b""  # nothing is ranked again; a last photo is checked, not kept
+        state.painted = []
+        if photo is not None:
+            check_image(photo.image, limits.max_image_bytes, limits.max_image_pixels)
+    elif photo is not None:
+        remaining, image, timing = rerank_new_image(
+            ranker, limits, state, remaining, photo, t_start
+        )
+        state.painted = []
+    elif picked:
+        image, timing = _paint_out(ranker, state, s.image, fid, remaining, t_start)
+        state.painted = [*old.painted, fid]
+    failed = {k: fruits[k].failed for k in remaining}
+    state.remaining = order_with_failures({k: fruits[k].score for k in remaining}, failed)
+    if picked:
+        state.harvested = [*old.harvested, fid]
+    state.history = [*old.history, Step(s.step, fid, report.outcome)]
+    timing["total"] = ms_since(t_start)
+    return StepResult(state, image, timing)
+
+
+def _paint_out(
+    ranker: Scorer,
+    state: HarvestState,
+    stored: bytes,
+    fid: str,
+    remaining: list[str],
+    t_start: float,
+) -> tuple[bytes, Timing]:
+    """The picked fruit painted out of the working image, and the rest scored on it."""
+    t0 = time.perf_counter()
+    scale, origin, fruits = state.scale, state.origin, state.fruits
+    box = (np.array(fruits[fid].box) - [*origin, *origin]) * scale
+    work = remove_fruit(decode_working_image(stored), box)
+    image = encode_working_image(work)
+    inpaint_ms = ms_since(t0)
+    live = [Fruit(k, np.array(fruits[k].box)) for k in remaining]
+    cb = None if state.cluster_box is None else np.array(state.cluster_box)
+    r = score(ranker, work, scale, live, cb, 0.0, t_start, origin)
+    prior = uncovered_prior(ranker.uncovered_weight, [f.box for f in live], fruits[fid].box)
+    for f, extra in zip(live, prior, strict=True):
+        fruits[f.id].score = r.scores[f.id] + float(extra)
+    return image, {"inpaint": inpaint_ms, **r.timing}
+
+
+def check_frame(old: HarvestState, report: Report, remaining: list[str], frame: list[Fruit]):
+    """A new image's fruits name, by id, every fruit still in the order (and maybe some
+    that were skipped: they are still on the truss)."""
+    for i, f in enumerate(frame):
+        if not f.named:
+            raise BadInput(f"fruits[{i}].id: required with a new image")
+        if f.id not in old.fruits or f.id in old.harvested:
+            raise BadInput(f"fruits[{i}].id: {f.id!r} is not on the cluster")
+        if f.id == report.fruit_id and report.outcome == "picked":
+            raise BadInput(f"fruits[{i}].id: {f.id!r} was just picked")
+    seen = {f.id for f in frame}
+    missing = [fid for fid in remaining if fid not in seen]
+    if missing:
+        raise BadInput(f"fruits: missing from the new image: {', '.join(map(repr, missing))}")
+
+
+def rerank_new_image(
+    ranker: Scorer,
+    limits: Limits,
+    state: HarvestState,
+    remaining: list[str],
+    photo: Photo,
+    t_start: float,
+) -> tuple[list[str], bytes, Timing]:
+    """Scores the fruit on a new photo, which becomes the working image (``state`` is
+    updated in place): (fruit on it, working image, timing)."""
+    fruits = state.fruits
+    if photo.fruits is not None:  # every fruit left, and maybe some that were skipped
+        live = [f for f in photo.fruits if f.id in remaining]
+    else:
+        live = [Fruit(k, np.array(fruits[k].box)) for k in remaining]
+    cb = photo.cluster_box
+    if cb is None and state.cluster_box is not None and not state.framed:
+        cb = np.array(state.cluster_box)  # the client's box holds for its later photos
+    # A framed box is not carried over: it is in the last photo's pixels, and the new one's
+    # fruit boxes say where the cluster is now; it is framed anew, as POST /rank would.
+    d = decode(ranker, limits, photo.image, live, cb)
+    if photo.fruits is None and list(d.size) != state.size:
+        raise BadInput("fruits: required when the new image has another size")
+    r = score(ranker, d.image, d.scale, live, d.cluster_box, d.ms, t_start, framed=d.framed)
+    for f in live:
+        fs = fruits[f.id]
+        fs.box, fs.clipped, fs.score = f.box.tolist(), f.clipped, r.scores[f.id]
+    state.size = list(d.size)
+    state.cluster_box = None if d.cluster_box is None else [float(v) for v in d.cluster_box]
+    state.framed = d.framed
+    work, state.scale, state.origin = working_image(ranker.cfg, r, limits.image_max_side)
+    return [f.id for f in live], encode_working_image(work), r.timing

@@ -1,0 +1,1 @@
+"""The HTTP edge (app, routers, middleware, server, schemas): over core, runtime and config."""

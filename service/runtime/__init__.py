@@ -1,0 +1,1 @@
+"""Images, preprocessing, model card, backends, lanes, Ranker: no HTTP; core types only."""
