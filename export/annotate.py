@@ -30,8 +30,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from export.images import read_bgr
-from export.realdata import RealCluster, RealDataError, load_clusters
+from export.data.images import read_bgr
+from export.data.realdata import RealCluster, RealDataError, load_clusters
 
 Box = tuple[float, float, float, float]
 BOX_TOLERANCE = 1.0  # px: entry boxes are the annotation's, rounded to 0.1 px

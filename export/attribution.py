@@ -20,11 +20,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from export.checkpoint import load_checkpoint
+from export.data.images import read_bgr
 from export.dataset import load_states
-from export.images import read_bgr
-from export.model import crop_box_mask
 from export.proxy import blocked_flags
+from export.training.checkpoint import load_checkpoint
+from export.training.model import crop_box_mask
 from service.runtime.preprocess import global_boxes, prepare
 
 

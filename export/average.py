@@ -23,11 +23,11 @@ from pathlib import Path
 
 import torch
 
-from export.checkpoint import read_checkpoint
 from export.dataset import load_states
-from export.losses import LOSSES
-from export.model import GLSeqNet, GLSeqNetConfig
 from export.train import StateSet, evaluate_set
+from export.training.checkpoint import read_checkpoint
+from export.training.losses import LOSSES
+from export.training.model import GLSeqNet, GLSeqNetConfig
 from service.runtime.preprocess import PreprocessConfig
 
 # A run's facts that the export puts on the model card (export.export.build_card).

@@ -265,7 +265,7 @@ def import_annotations(
     ``out`` whole (no state image of it is left); with problems ``out`` is left as it was."""
     import shutil
 
-    from export.formats import read_coco, read_cvat, read_labelme, read_voc, read_yolo
+    from export.data.formats import read_coco, read_cvat, read_labelme, read_voc, read_yolo
 
     if fmt == "coco":
         items = read_coco(src, images, category, order)
@@ -299,7 +299,7 @@ def export_annotations(root: Path, fmt: str, out: Path) -> None:
     """The first state of every cluster in an annotation format, images copied beside it."""
     import shutil
 
-    from export.formats import WRITERS, Annotated, Fruit
+    from export.data.formats import WRITERS, Annotated, Fruit
 
     items = []
     img_dir = {"labelme": out, "yolo": out / "images"}.get(fmt, out.parent)
@@ -330,7 +330,7 @@ def build_states(root: str | Path, max_hole_px: int | None = None) -> dict:
     recorded as ``inpaint_max_hole_px`` in ``dataset.json`` once a cluster is built."""
     import cv2
 
-    from export.images import read_bgr
+    from export.data.images import read_bgr
     from service.runtime.inpaint import remove_fruit
 
     root = Path(root)
@@ -516,7 +516,7 @@ def main(argv: list[str] | None = None) -> int:
             print(p)
         print(f"{len(problems)} problem(s)")
         return 1 if problems else 0
-    from export.formats import FormatError
+    from export.data.formats import FormatError
 
     try:
         problems = import_annotations(

@@ -21,10 +21,10 @@ from typing import NamedTuple
 
 import numpy as np
 
-from export.baselines import BASELINES
+from export.data.images import decode_bgr, read_bgr
 from export.dataset import load_states
-from export.images import decode_bgr, read_bgr
-from export.metrics import ranking_metrics
+from export.evaluation.baselines import BASELINES
+from export.evaluation.metrics import ranking_metrics
 from service.config import Settings
 from service.core.domain import Cluster, Fruit, Limits, Report, SessionView
 from service.core.harvest import repainted, uncovered_prior

@@ -21,11 +21,11 @@ from pathlib import Path
 
 import torch
 
-from export.checkpoint import load_checkpoint, save_checkpoint
 from export.flops import gmacs
 from export.gates import parity_check, precision_gates
-from export.model import GLSeqNet
 from export.quantize import calibration_inputs, quantize
+from export.training.checkpoint import load_checkpoint, save_checkpoint
+from export.training.model import GLSeqNet
 from service.runtime.backends import OUTPUT_NAMES, input_names
 from service.runtime.card import (
     Artifacts,

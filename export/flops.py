@@ -16,7 +16,7 @@ import json
 import torch
 from torch import nn
 
-from export.model import GLSeqNet, GLSeqNetConfig
+from export.training.model import GLSeqNet, GLSeqNetConfig
 from service.runtime.backends import input_names
 from service.runtime.card import dummy_inputs
 from service.runtime.preprocess import PreprocessConfig

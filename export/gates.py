@@ -31,10 +31,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from export.data.images import read_bgr
 from export.dataset import load_states
-from export.images import read_bgr
-from export.metrics import ranking_metrics
-from export.model import GLSeqNet
+from export.evaluation.metrics import ranking_metrics
+from export.training.model import GLSeqNet
 from service.runtime.backends import (
     BOXES_INPUT,
     OUTPUT_NAMES,
@@ -215,8 +215,8 @@ def real_checks(card: ModelCard, onnx_path: Path, clusters: list[Path], kinds) -
     clusters of the ``clusters`` files, ranked through the service's path (``export.real``): first
     picks changed and annotated pairs flipped. A backend not installed or not computing its
     reduced precision on this CPU is left out."""
+    from export.data.realdata import load_clusters
     from export.real import disagreement, service_scores, views
-    from export.realdata import load_clusters
     from service.runtime.ranker import Ranker
 
     vs = views([c for path in clusters for c in load_clusters(path)])

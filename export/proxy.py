@@ -19,7 +19,8 @@ distribution does not hold, besides the default generator's own held-out seed:
 
 For every set: Top-1, PMR and the blocked-before-free pair accuracy (the fraction of
 (blocked, free) fruit pairs of a state where the free fruit scores higher), for every model
-and every heuristic of ``export.baselines``. The sets are generated under ``--data`` once.
+and every heuristic of ``export.evaluation.baselines``. The sets are generated under
+``--data`` once.
 """
 
 from __future__ import annotations
@@ -32,11 +33,11 @@ from pathlib import Path
 import numpy as np
 
 from export import hardcases
-from export.baselines import BASELINES
+from export.data.images import decode_bgr
 from export.dataset import inpainted_copy, load_states
 from export.evaluate import score_encoded, service_inpaint_scores
-from export.images import decode_bgr
-from export.metrics import ranking_metrics
+from export.evaluation.baselines import BASELINES
+from export.evaluation.metrics import ranking_metrics
 from export.synth import SceneGeometry, SynthParams, current_rule, generate, priorities
 from service.runtime.ranker import Ranker
 

@@ -14,10 +14,11 @@ installed backend. Scored on what a person could tell from the photo:
 - ripeness pairs: each [riper, less ripe] pair of ``ripe_before`` is ordered riper first;
 - all pairs: the occlusion and ripeness pairs together.
 
-Beside the model: every heuristic of ``export.baselines``, a random order's expectation and
-the fitted feature baseline (``export.featurebase``), fitted on the other folds' photos with
-the folds of ``export.realdata.photo_folds``. Intervals: 95 % bootstrap over clusters, and a
-paired one of the model's all-pairs gain over the best baseline. A tie counts half.
+Beside the model: every heuristic of ``export.evaluation.baselines``, a random order's
+expectation and the fitted feature baseline (``export.evaluation.featurebase``), fitted on the
+other folds' photos with the folds of ``export.data.realdata.photo_folds``. Intervals: 95 %
+bootstrap over clusters, and a paired one of the model's all-pairs gain over the best
+baseline. A tie counts half.
 """
 
 from __future__ import annotations
@@ -32,10 +33,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from export.baselines import BASELINES
-from export.featurebase import fit_pairs, fruit_features
-from export.images import decode_bgr, read_bgr
-from export.realdata import (
+from export.data.images import decode_bgr, read_bgr
+from export.data.realdata import (
     FOLDS,
     RealCluster,
     cluster_view,
@@ -43,6 +42,8 @@ from export.realdata import (
     load_clusters,
     photo_folds,
 )
+from export.evaluation.baselines import BASELINES
+from export.evaluation.featurebase import fit_pairs, fruit_features
 from service.config import Settings
 from service.core.domain import Cluster, Fruit
 from service.core.ranking import rank

@@ -14,7 +14,7 @@ look. A real cluster is cut from its photo with the crop moved and scaled a litt
 (a robot never frames a cluster twice alike), its boxes jittered, colours and mirror as in
 ``export.train``.
 
-With ``--folds K`` the clusters are split by photo (``export.realdata.photo_folds``, the folds
+With ``--folds K`` the clusters are split by photo (``export.data.realdata.photo_folds``, the folds
 of every real-photo figure); fold k trains on the other folds and scores its own clusters
 with the service's crops (``scores.json``: ``python -m export.real --fold-scores`` reads it).
 Resumable: a fold that finished is skipped, one cut short continues from its ``last.pt``
@@ -35,13 +35,10 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from export.checkpoint import load_checkpoint, save_checkpoint
+from export.data.images import read_bgr
+from export.data.realdata import FOLDS, RealCluster, load_clusters, photo_folds
 from export.dataset import load_states
-from export.images import read_bgr
-from export.losses import ranknet_loss
-from export.model import GLSeqNet
 from export.real import View, views
-from export.realdata import FOLDS, RealCluster, load_clusters, photo_folds
 from export.train import (
     Augment,
     StateSet,
@@ -52,6 +49,9 @@ from export.train import (
     photometric,
     seed_everything,
 )
+from export.training.checkpoint import load_checkpoint, save_checkpoint
+from export.training.losses import ranknet_loss
+from export.training.model import GLSeqNet
 from service.runtime.preprocess import PreprocessConfig, crop_all, global_boxes, model_inputs
 
 log = logging.getLogger(__name__)

@@ -27,13 +27,18 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from export.checkpoint import load_checkpoint, read_checkpoint, save_checkpoint, transfer_weights
+from export.data.images import decode_bgr
 from export.dataset import State, load_states, read_manifest
-from export.images import decode_bgr
-from export.losses import LOSSES, blocked_pair_weights, distill_loss, ranknet_loss
-from export.metrics import ranking_metrics
-from export.model import GLSeqNet, GLSeqNetConfig
+from export.evaluation.metrics import ranking_metrics
 from export.synth import dataset_rule
+from export.training.checkpoint import (
+    load_checkpoint,
+    read_checkpoint,
+    save_checkpoint,
+    transfer_weights,
+)
+from export.training.losses import LOSSES, blocked_pair_weights, distill_loss, ranknet_loss
+from export.training.model import GLSeqNet, GLSeqNetConfig
 from service.core.harvest import uncovered_prior
 from service.runtime.preprocess import PreprocessConfig, crop_all, global_boxes, normalize
 
@@ -51,7 +56,7 @@ class TrainConfig:
     data_weight: list[float] | None = None  # sampling weight of each data folder (None: equal)
     val: Path | None = None  # validation dataset (None: val_fraction of each data's clusters)
     val_fraction: float = 0.2  # share of each dataset's clusters held out when val is None
-    loss: str = "ranknet"  # a name of export.losses.LOSSES
+    loss: str = "ranknet"  # a name of export.training.losses.LOSSES
     # RankNet weight of a (blocked, free) pair, the pick a gripper cannot make, against 1 for
     # the others; it needs datasets with exact blocked flags (the generator writes them).
     blocked_weight: float = 1.0

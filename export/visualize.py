@@ -26,9 +26,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from export.data.images import decode_bgr, read_bgr
 from export.dataset import load_states, read_manifest
 from export.evaluate import score_encoded
-from export.images import decode_bgr, read_bgr
 from service.runtime.preprocess import crop_all
 from service.runtime.ranker import Ranker
 

@@ -8,10 +8,10 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from export.baselines import BASELINES
+from export.data.images import decode_bgr
 from export.evaluate import score_encoded
+from export.evaluation.baselines import BASELINES
 from export.experiments.grids import CLASSIC, SEEDS
-from export.images import decode_bgr
 from export.synth import Renderer, make_cluster, priorities
 from service.runtime.ranker import Ranker
 

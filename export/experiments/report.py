@@ -8,7 +8,7 @@ import re
 from pathlib import Path
 from string import Template
 
-from export.baselines import BASELINES
+from export.evaluation.baselines import BASELINES
 from export.experiments.grids import GRIDS, PAPER, ROOT, SEEDS
 
 TEMPLATE = Path(__file__).with_name("report.md.tmpl")

@@ -12,14 +12,14 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from export.checkpoint import load_checkpoint
 from export.dataset import load_states
 from export.experiments.grids import BUDGETS, GRIDS, Row, datasets, describe
 from export.export import export_onnx, model_input_names
 from export.flops import gmacs
-from export.losses import LOSSES, ranknet_loss
-from export.model import GLSeqNet, GLSeqNetConfig
 from export.train import StateSet, TrainConfig, bf16_autocast, bf16_supported, evaluate_set, train
+from export.training.checkpoint import load_checkpoint
+from export.training.losses import LOSSES, ranknet_loss
+from export.training.model import GLSeqNet, GLSeqNetConfig
 from service.runtime.backends import BackendError
 from service.runtime.card import dummy_inputs
 from service.runtime.preprocess import PreprocessConfig

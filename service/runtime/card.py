@@ -313,7 +313,7 @@ class ModelCard:
     name: str
     version: str  # date + the first 8 hex digits of the ONNX file's sha256
     created: str | None = None  # ISO time of the export
-    architecture: dict | None = None  # export.model.GLSeqNetConfig.to_dict()
+    architecture: dict | None = None  # export.training.model.GLSeqNetConfig.to_dict()
     preprocess: PreprocessConfig
     inputs: tuple[TensorSpec, ...]  # in the order of GLSeqNet.forward
     outputs: tuple[TensorSpec, ...] = ()

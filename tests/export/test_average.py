@@ -9,8 +9,8 @@ import pytest
 import torch
 
 from export.average import average_checkpoints, main
-from export.checkpoint import load_checkpoint, save_checkpoint
-from export.model import GLSeqNet, GLSeqNetConfig
+from export.training.checkpoint import load_checkpoint, save_checkpoint
+from export.training.model import GLSeqNet, GLSeqNetConfig
 from service.runtime.preprocess import PreprocessConfig
 
 PCFG = PreprocessConfig(global_size=56, local_size=28)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from export.baselines import (
+from export.evaluation.baselines import (
     BASELINES,
     largest_first,
     least_overlap_first,

@@ -9,9 +9,9 @@ import pytest
 import torch
 
 from export.dataset import inpainted_copy, load_states
-from export.losses import blocked_pair_weights, ranknet_loss
 from export.proxy import blocked_flags
 from export.train import TrainConfig, blocked_tensor, train
+from export.training.losses import blocked_pair_weights, ranknet_loss
 
 
 def test_generated_states_carry_the_rules_blocked_flags(tiny_dataset):
@@ -125,7 +125,7 @@ def test_inpainted_copy_at_the_service_hole_size_is_the_harvest_the_service_pain
     """``--hole-px 24`` trains on the states a harvest without a new image makes: each state
     is the first image with every fruit picked so far painted out by ``remove_fruit`` at the
     service's hole size, pixel for pixel (a PNG, so nothing is lost on the way)."""
-    from export.images import read_bgr
+    from export.data.images import read_bgr
     from service.runtime.inpaint import MAX_HOLE_PX, remove_fruit
 
     copy = inpainted_copy(tiny_dataset, tmp_path / "served", max_hole_px=MAX_HOLE_PX)

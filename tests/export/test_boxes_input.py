@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 import torch
 
-from export.checkpoint import save_checkpoint
 from export.export import export_all
-from export.model import GLSeqNet, GLSeqNetConfig
+from export.training.checkpoint import save_checkpoint
+from export.training.model import GLSeqNet, GLSeqNetConfig
 from service.runtime.card import ModelCard, ModelCardError
 from service.runtime.preprocess import PreprocessConfig, global_boxes, prepare
 from service.runtime.ranker import Ranker

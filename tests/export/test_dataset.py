@@ -384,7 +384,7 @@ def test_voc_import_finds_the_image_beside_the_file_and_refuses_a_missing_rank(t
 
 
 def test_voc_import_refuses_entities_a_misspelt_class_and_other_xml(tmp_path):
-    from export.formats import FormatError
+    from export.data.formats import FormatError
 
     lol = "".join(f'<!ENTITY lol{k} "{f"&lol{k - 1};" * 10}">' for k in range(1, 10))
     bomb = tmp_path / "bomb.xml"

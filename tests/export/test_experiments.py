@@ -9,7 +9,7 @@ import json
 
 import pytest
 
-from export.baselines import BASELINES
+from export.evaluation.baselines import BASELINES
 from export.experiments.cli import main
 from export.experiments.grids import GRIDS, SEEDS, Row, datasets
 from export.experiments.report import report

@@ -13,7 +13,7 @@ import pytest
 import torch
 
 from export.gates import ParityError, parity_check
-from export.model import GLSeqNet
+from export.training.model import GLSeqNet
 from service.config import REPO_WEIGHTS
 from service.runtime.card import ModelCard
 from service.runtime.preprocess import PreprocessConfig

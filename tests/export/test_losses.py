@@ -7,7 +7,7 @@ import math
 import pytest
 import torch
 
-from export.losses import LOSSES, gains_from_ranks, listnet_loss, mse_loss, ranknet_loss
+from export.training.losses import LOSSES, gains_from_ranks, listnet_loss, mse_loss, ranknet_loss
 
 SCORES = torch.tensor([[2.0, 1.0, 0.0]])
 RANKS = torch.tensor([[1, 2, 3]])
@@ -113,7 +113,7 @@ def test_ranknet_gradient_pushes_the_first_pick_up():
 
 
 def test_distillation_is_zero_on_the_teachers_scores_and_grows_with_disagreement():
-    from export.losses import distill_loss
+    from export.training.losses import distill_loss
 
     teacher = torch.tensor([[3.0, 1.0, -2.0, 0.0]])
     mask = torch.tensor([[1.0, 1.0, 1.0, 0.0]])
@@ -128,7 +128,7 @@ def test_distillation_is_zero_on_the_teachers_scores_and_grows_with_disagreement
 
 
 def test_distillation_gradient_moves_the_student_toward_the_teachers_order():
-    from export.losses import distill_loss
+    from export.training.losses import distill_loss
 
     teacher = torch.tensor([[2.0, 0.0]])
     student = torch.tensor([[0.0, 1.0]], requires_grad=True)

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import torch
 
-from export.losses import LOSSES, lambda_loss, listmle_loss
-from export.model import GLSeqNet, GLSeqNetConfig, roi_mean
+from export.training.losses import LOSSES, lambda_loss, listmle_loss
+from export.training.model import GLSeqNet, GLSeqNetConfig, roi_mean
 from service.runtime.preprocess import crop_global, global_boxes
 
 G, L = 48, 32

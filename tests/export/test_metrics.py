@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from export.metrics import position_match, predicted_order, ranking_metrics, top1_hit
+from export.evaluation.metrics import position_match, predicted_order, ranking_metrics, top1_hit
 
 RANKS = [1, 2, 3]
 PERFECT = [3.0, 2.0, 1.0]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 import torch
 
-from export.model import GLSeqNet, GLSeqNetConfig
+from export.training.model import GLSeqNet, GLSeqNetConfig
 
 G, L = 48, 32  # small views: the backbones are fully convolutional
 

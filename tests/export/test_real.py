@@ -11,9 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from export.featurebase import fit_pairs
+from export.data.realdata import RealCluster, RealDataError, load_clusters, photo_folds
+from export.evaluation.featurebase import fit_pairs
 from export.real import benchmark, format_table, main, outcome, random_outcome
-from export.realdata import RealCluster, RealDataError, load_clusters, photo_folds
 
 ROOT = Path(__file__).resolve().parents[2]
 REAL = ROOT.parent / "shared" / "real"

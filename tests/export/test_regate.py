@@ -14,9 +14,9 @@ import pytest
 import torch
 
 from export import gates
-from export.checkpoint import save_checkpoint
 from export.export import export_all
-from export.model import GLSeqNet, GLSeqNetConfig
+from export.training.checkpoint import save_checkpoint
+from export.training.model import GLSeqNet, GLSeqNetConfig
 from service.runtime.card import ModelCard, PrecisionGate
 from service.runtime.preprocess import PreprocessConfig
 

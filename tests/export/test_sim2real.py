@@ -13,8 +13,7 @@ import pytest
 import torch
 
 from export import hardcases
-from export.baselines import BASELINES
-from export.model import GLSeqNet, GLSeqNetConfig, box_geometry, crop_box_mask
+from export.evaluation.baselines import BASELINES
 from export.proxy import (
     blocked_flags,
     blocked_order_accuracy,
@@ -24,6 +23,7 @@ from export.proxy import (
     score_set,
 )
 from export.synth import MIN_VISIBLE, SynthParams, current_rule, generate, make_cluster
+from export.training.model import GLSeqNet, GLSeqNetConfig, box_geometry, crop_box_mask
 from service.runtime.ranker import Ranker
 
 
@@ -222,7 +222,7 @@ def test_the_proxy_replaces_sets_labelled_by_an_older_rule(tmp_path):
 
 
 def test_an_attention_layer_added_on_a_trained_model_keeps_its_scores():
-    from export.checkpoint import transfer_weights
+    from export.training.checkpoint import transfer_weights
 
     torch.manual_seed(0)
     one = GLSeqNet(GLSeqNetConfig(local_mask=True, geometry=True, attention=1)).eval()

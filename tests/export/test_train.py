@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 import torch
 
-from export.checkpoint import load_checkpoint, save_checkpoint
 from export.dataset import load_states
-from export.losses import ranknet_loss
-from export.model import GLSeqNet
 from export.train import StateSet, collate, parse_args, split_datasets
+from export.training.checkpoint import load_checkpoint, save_checkpoint
+from export.training.losses import ranknet_loss
+from export.training.model import GLSeqNet
 from service.runtime.preprocess import PreprocessConfig
 
 

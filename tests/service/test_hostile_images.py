@@ -328,8 +328,8 @@ def test_deeply_nested_fruits_are_422(client, scene, depth):
 
 
 def test_cvat_billion_laughs_is_refused(tmp_path):
+    from export.data.formats import FormatError, read_cvat
     from export.dataset import main
-    from export.formats import FormatError, read_cvat
 
     lol = ['<!ENTITY lol0 "lol">'] + [
         f'<!ENTITY lol{k} "{f"&lol{k - 1};" * 10}">' for k in range(1, 10)

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import torch
 
-from export.model import CandidateAttention, GLSeqNet, GLSeqNetConfig
+from export.training.model import CandidateAttention, GLSeqNet, GLSeqNetConfig
 from service.runtime.preprocess import PreprocessConfig
 
 

@@ -21,7 +21,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from export.images import read_bgr
+from export.data.images import read_bgr
 
 # The folds every real-photo figure is cross-validated with (models, the fitted baseline).
 FOLDS, FOLD_SEED = 5, 31

@@ -1,0 +1,1 @@
+"""Ranking metrics, picking heuristics, the fitted feature baseline; no other export code."""

@@ -1,0 +1,1 @@
+"""GL-SeqNet, its losses and its checkpoint files; they import no other export code."""
