@@ -1,6 +1,17 @@
-"""The package layout's rules: no import cycles, the runtime never imports training code,
-and the core (domain, ranking, the harvest state machine, the use cases, the stores) never
-reaches an HTTP framework.
+"""The package layout's rules, one test each: the folders are the layers.
+
+- ``service.core`` (domain, errors, ranking, harvest steps, use cases, stores) and
+  ``service.runtime`` (images, preprocessing, model card, backends, lanes, Ranker) never reach
+  an HTTP framework, and import nothing outside those two folders;
+- of the core, the runtime imports only the types (``service.core.domain``, ``.errors``);
+- ``service.http`` (the app, its routers and middleware) takes from the top of ``service/``
+  only the settings, and the load generator's multipart encoder for its warm-up requests;
+- the tools (``service.bench``, ``.profile``, ``.loadgen``) never import the HTTP edge or the
+  core, and the client (``service.client``) is the standard library and httpx alone;
+- ``service/`` never imports ``export/``; ``export/`` takes of ``service/`` only the core, the
+  runtime and the settings, and its libraries (``export.data``, ``.training``, ``.evaluation``)
+  import no other export code;
+- the tops of both packages hold only what a user runs or imports, and no import cycles.
 
 Every import statement counts, function-local ones too, since a cycle hidden inside a
 function still ties two modules together."""
@@ -8,23 +19,22 @@ function still ties two modules together."""
 from __future__ import annotations
 
 import ast
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 HTTP = {"fastapi", "starlette", "uvicorn", "httpx", "h11", "multipart", "python_multipart"}
-CORE = (
-    "core.domain",
-    "core.ranking",
-    "core.harvest",
-    "core.picking",
-    "core.sessions",
-    "core.stores",
-    "core.store_redis",
-    "core.errors",
-    "runtime.card",
-)
+LAYERS = ("service.core", "service.runtime")  # the HTTP-free layers
+CORE_TYPES = {"service.core", "service.core.domain", "service.core.errors"}  # and its docstring
+TOOLS = ("service.bench", "service.profile", "service.loadgen")
+# The top of service/: the commands a user types, the settings, the tools and the client.
+SERVICE_TOP = {"service", "service.__main__", "service.config", "service.client", *TOOLS}
+EXPORT_LIBRARIES = ("export.data", "export.training", "export.evaluation")
+# The warm-up requests (service.http.warmup) are built with the load generator's multipart
+# encoder, the one HTTP-edge import of a tool.
+ALLOWED = {"service.http.warmup -> service.loadgen"}
 
 
 def module_files() -> dict[str, Path]:
@@ -88,6 +98,22 @@ def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
     return None
 
 
+def in_(module: str, *packages: str) -> bool:
+    """Whether ``module`` is one of ``packages`` or lies inside one."""
+    return any(module == p or module.startswith(p + ".") for p in packages)
+
+
+def edges(source: tuple[str, ...], rule) -> list[str]:
+    """Every ``module -> target`` import from the ``source`` packages that breaks ``rule``."""
+    return sorted(
+        f"{m} -> {t}"
+        for m, targets in import_graph().items()
+        if in_(m, *source)
+        for t in targets
+        if not rule(t) and f"{m} -> {t}" not in ALLOWED
+    )
+
+
 def test_the_checker_finds_a_cycle():
     assert find_cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
     assert find_cycle({"a": {"b"}, "b": set()}) is None
@@ -100,21 +126,16 @@ def test_no_import_cycles_in_service_or_export():
 
 
 def test_service_never_imports_export():
-    backwards = [
-        f"{m} -> {t}"
-        for m, targets in import_graph().items()
-        for t in targets
-        if m.startswith("service") and t.startswith("export")
-    ]
-    assert backwards == []
+    assert edges(("service",), lambda t: not in_(t, "export")) == []
 
 
-def test_the_core_never_reaches_an_http_framework():
+def test_the_core_and_the_runtime_never_reach_an_http_framework():
     graph, files = import_graph(), module_files()
     found = {
-        f"service.{core} -> {m} -> {t}"
-        for core in CORE
-        for m in reached(graph, f"service.{core}")
+        f"{layer} -> {m} -> {t}"
+        for layer in graph
+        if in_(layer, *LAYERS)
+        for m in reached(graph, layer)
         for t in imports(files[m])
         if t.split(".")[0] in HTTP
     }
@@ -122,5 +143,57 @@ def test_the_core_never_reaches_an_http_framework():
         "service.core.harvest",
         "service.core.sessions",
     }
-    assert "fastapi" in {t.split(".")[0] for t in imports(files["service.http.app"])}  # it can see
+    assert "fastapi" in {t.split(".")[0] for t in imports(files["service.http.app"])}  # it sees
     assert found == set()
+
+
+def test_the_core_and_the_runtime_import_nothing_outside_them():
+    assert edges(LAYERS, lambda t: in_(t, *LAYERS)) == []
+
+
+def test_the_runtime_takes_only_the_cores_types():
+    assert (
+        edges(("service.runtime",), lambda t: not in_(t, "service.core") or t in CORE_TYPES) == []
+    )
+
+
+def test_the_http_edge_takes_only_the_settings_from_the_top():
+    top = SERVICE_TOP - {"service.config"}
+    assert edges(("service.http",), lambda t: t not in top) == []
+
+
+def test_the_tools_never_import_the_http_edge_or_the_core():
+    assert edges(TOOLS, lambda t: not in_(t, "service.http", "service.core")) == []
+
+
+def test_the_client_is_the_standard_library_and_httpx_alone():
+    files = module_files()
+    outside = {
+        t
+        for t in imports(files["service.client"])
+        if t.split(".")[0] not in sys.stdlib_module_names and t.split(".")[0] != "httpx"
+    }
+    assert outside == set()
+    assert edges(("service", "export"), lambda t: t != "service.client") == []
+
+
+def test_export_takes_only_the_core_the_runtime_and_the_settings_of_service():
+    allowed = (*LAYERS, "service.config")
+    assert edges(("export",), lambda t: not in_(t, "service") or in_(t, *allowed)) == []
+
+
+def test_the_export_libraries_import_no_other_export_code():
+    for lib in EXPORT_LIBRARIES:
+        assert edges((lib,), lambda t, lib=lib: not in_(t, "export") or in_(t, lib)) == []
+
+
+def test_the_tops_hold_what_a_user_runs_or_imports():
+    files = module_files()
+    service = {m for m in files if in_(m, "service")}
+    assert {m for m in service if not in_(m, *LAYERS, "service.http")} == SERVICE_TOP
+    export = {m: p.relative_to(ROOT / "export").parts for m, p in files.items() if in_(m, "export")}
+    commands = [m for m, parts in export.items() if len(parts) == 1 and m != "export"]
+    not_run = [m for m in commands if 'if __name__ == "__main__":' not in files[m].read_text()]
+    assert len(commands) > 10 and not_run == []  # each one is python -m export.<name>
+    folders = {parts[0] for parts in export.values() if len(parts) > 1}
+    assert folders == {*(lib.split(".")[1] for lib in EXPORT_LIBRARIES), "experiments"}
