@@ -157,7 +157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="16" name="Constant_31126" type="Const" version="opset1">
+		<layer id="16" name="Constant_43054" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 3, 3, 3" offset="788" size="432" />
 			<output>
 				<port id="0" precision="I8">
@@ -168,7 +168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="17" name="Convert_31127" type="Convert" version="opset1">
+		<layer id="17" name="Convert_43055" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -187,7 +187,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="18" name="Constant_31128" type="Const" version="opset1">
+		<layer id="18" name="Constant_43056" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="1220" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -256,7 +256,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_74" type="Const" version="opset1">
+		<layer id="22" name="Constant_11872" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -264,7 +264,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="ShapeOf_80" type="ShapeOf" version="opset3">
+		<layer id="23" name="ShapeOf_11878" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -277,7 +277,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="ShapeOf_72" type="ShapeOf" version="opset3">
+		<layer id="24" name="ShapeOf_11870" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -293,7 +293,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="ShapeOf_73" type="ShapeOf" version="opset3">
+		<layer id="25" name="ShapeOf_11871" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -306,7 +306,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="Constant_75" type="Const" version="opset1">
+		<layer id="26" name="Constant_11873" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -314,7 +314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="27" name="Subtract_76" type="Subtract" version="opset1">
+		<layer id="27" name="Subtract_11874" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -330,7 +330,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="28" name="Broadcast_77" type="Broadcast" version="opset3">
+		<layer id="28" name="Broadcast_11875" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -346,7 +346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="29" name="Concat_81" type="Concat" version="opset1">
+		<layer id="29" name="Concat_11879" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -365,7 +365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="30" name="Reshape_82" type="Reshape" version="opset1">
+		<layer id="30" name="Reshape_11880" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -409,7 +409,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="32" name="Constant_84" type="Const" version="opset1">
+		<layer id="32" name="Constant_11882" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -485,7 +485,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Constant_31130" type="Const" version="opset1">
+		<layer id="39" name="Constant_43058" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="1380" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -496,7 +496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Convert_31131" type="Convert" version="opset1">
+		<layer id="40" name="Convert_43059" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -515,7 +515,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="41" name="Constant_31132" type="Const" version="opset1">
+		<layer id="41" name="Constant_43060" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="3684" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -584,7 +584,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="45" name="Constant_91" type="Const" version="opset1">
+		<layer id="45" name="Constant_11889" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -592,7 +592,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="ShapeOf_97" type="ShapeOf" version="opset3">
+		<layer id="46" name="ShapeOf_11895" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -605,7 +605,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="ShapeOf_89" type="ShapeOf" version="opset3">
+		<layer id="47" name="ShapeOf_11887" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -621,7 +621,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="ShapeOf_90" type="ShapeOf" version="opset3">
+		<layer id="48" name="ShapeOf_11888" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -634,7 +634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="Constant_92" type="Const" version="opset1">
+		<layer id="49" name="Constant_11890" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -642,7 +642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Subtract_93" type="Subtract" version="opset1">
+		<layer id="50" name="Subtract_11891" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -658,7 +658,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Broadcast_94" type="Broadcast" version="opset3">
+		<layer id="51" name="Broadcast_11892" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -674,7 +674,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Concat_98" type="Concat" version="opset1">
+		<layer id="52" name="Concat_11896" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -693,7 +693,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Reshape_99" type="Reshape" version="opset1">
+		<layer id="53" name="Reshape_11897" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -737,7 +737,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="55" name="Constant_101" type="Const" version="opset1">
+		<layer id="55" name="Constant_11899" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -813,7 +813,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="Constant_31134" type="Const" version="opset1">
+		<layer id="62" name="Constant_43062" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="3820" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -824,7 +824,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="Convert_31135" type="Convert" version="opset1">
+		<layer id="63" name="Convert_43063" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -843,7 +843,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Constant_31136" type="Const" version="opset1">
+		<layer id="64" name="Constant_43064" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="6124" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -912,7 +912,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Constant_108" type="Const" version="opset1">
+		<layer id="68" name="Constant_11906" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -920,7 +920,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="ShapeOf_114" type="ShapeOf" version="opset3">
+		<layer id="69" name="ShapeOf_11912" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -933,7 +933,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="70" name="ShapeOf_106" type="ShapeOf" version="opset3">
+		<layer id="70" name="ShapeOf_11904" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -949,7 +949,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="71" name="ShapeOf_107" type="ShapeOf" version="opset3">
+		<layer id="71" name="ShapeOf_11905" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -962,7 +962,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="72" name="Constant_109" type="Const" version="opset1">
+		<layer id="72" name="Constant_11907" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -970,7 +970,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="73" name="Subtract_110" type="Subtract" version="opset1">
+		<layer id="73" name="Subtract_11908" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -986,7 +986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="74" name="Broadcast_111" type="Broadcast" version="opset3">
+		<layer id="74" name="Broadcast_11909" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1002,7 +1002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="75" name="Concat_115" type="Concat" version="opset1">
+		<layer id="75" name="Concat_11913" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1021,7 +1021,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="Reshape_116" type="Reshape" version="opset1">
+		<layer id="76" name="Reshape_11914" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1090,7 +1090,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="79" name="Constant_119" type="Const" version="opset1">
+		<layer id="79" name="Constant_11917" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1166,7 +1166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="86" name="Constant_31138" type="Const" version="opset1">
+		<layer id="86" name="Constant_43066" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="6260" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -1177,7 +1177,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="87" name="Convert_31139" type="Convert" version="opset1">
+		<layer id="87" name="Convert_43067" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1196,7 +1196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="88" name="Constant_31140" type="Const" version="opset1">
+		<layer id="88" name="Constant_43068" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="10868" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1265,7 +1265,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="92" name="Constant_126" type="Const" version="opset1">
+		<layer id="92" name="Constant_11924" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1273,7 +1273,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="ShapeOf_132" type="ShapeOf" version="opset3">
+		<layer id="93" name="ShapeOf_11930" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1286,7 +1286,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="ShapeOf_124" type="ShapeOf" version="opset3">
+		<layer id="94" name="ShapeOf_11922" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1302,7 +1302,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="ShapeOf_125" type="ShapeOf" version="opset3">
+		<layer id="95" name="ShapeOf_11923" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1315,7 +1315,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Constant_127" type="Const" version="opset1">
+		<layer id="96" name="Constant_11925" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1323,7 +1323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="97" name="Subtract_128" type="Subtract" version="opset1">
+		<layer id="97" name="Subtract_11926" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1339,7 +1339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="98" name="Broadcast_129" type="Broadcast" version="opset3">
+		<layer id="98" name="Broadcast_11927" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1355,7 +1355,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="99" name="Concat_133" type="Concat" version="opset1">
+		<layer id="99" name="Concat_11931" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1374,7 +1374,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="Reshape_134" type="Reshape" version="opset1">
+		<layer id="100" name="Reshape_11932" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1418,7 +1418,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="102" name="Constant_136" type="Const" version="opset1">
+		<layer id="102" name="Constant_11934" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1494,7 +1494,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Constant_31142" type="Const" version="opset1">
+		<layer id="109" name="Constant_43070" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="11132" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -1505,7 +1505,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Convert_31143" type="Convert" version="opset1">
+		<layer id="110" name="Convert_43071" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1524,7 +1524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Constant_31144" type="Const" version="opset1">
+		<layer id="111" name="Constant_43072" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="20348" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1593,7 +1593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="115" name="Constant_143" type="Const" version="opset1">
+		<layer id="115" name="Constant_11941" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1601,7 +1601,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="116" name="ShapeOf_149" type="ShapeOf" version="opset3">
+		<layer id="116" name="ShapeOf_11947" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1614,7 +1614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="ShapeOf_141" type="ShapeOf" version="opset3">
+		<layer id="117" name="ShapeOf_11939" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1630,7 +1630,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="ShapeOf_142" type="ShapeOf" version="opset3">
+		<layer id="118" name="ShapeOf_11940" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1643,7 +1643,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="Constant_144" type="Const" version="opset1">
+		<layer id="119" name="Constant_11942" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1651,7 +1651,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="Subtract_145" type="Subtract" version="opset1">
+		<layer id="120" name="Subtract_11943" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1667,7 +1667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Broadcast_146" type="Broadcast" version="opset3">
+		<layer id="121" name="Broadcast_11944" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1683,7 +1683,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Concat_150" type="Concat" version="opset1">
+		<layer id="122" name="Concat_11948" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1702,7 +1702,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Reshape_151" type="Reshape" version="opset1">
+		<layer id="123" name="Reshape_11949" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1746,7 +1746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="125" name="Constant_31146" type="Const" version="opset1">
+		<layer id="125" name="Constant_43074" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="20604" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -1757,7 +1757,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="126" name="Convert_31147" type="Convert" version="opset1">
+		<layer id="126" name="Convert_43075" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1776,7 +1776,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="127" name="Constant_31148" type="Const" version="opset1">
+		<layer id="127" name="Constant_43076" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="21116" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1845,7 +1845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="131" name="Constant_158" type="Const" version="opset1">
+		<layer id="131" name="Constant_11956" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1853,7 +1853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="132" name="ShapeOf_164" type="ShapeOf" version="opset3">
+		<layer id="132" name="ShapeOf_11962" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1866,7 +1866,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="133" name="ShapeOf_156" type="ShapeOf" version="opset3">
+		<layer id="133" name="ShapeOf_11954" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1882,7 +1882,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="134" name="ShapeOf_157" type="ShapeOf" version="opset3">
+		<layer id="134" name="ShapeOf_11955" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1895,7 +1895,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="135" name="Constant_159" type="Const" version="opset1">
+		<layer id="135" name="Constant_11957" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1903,7 +1903,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="136" name="Subtract_160" type="Subtract" version="opset1">
+		<layer id="136" name="Subtract_11958" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1919,7 +1919,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="137" name="Broadcast_161" type="Broadcast" version="opset3">
+		<layer id="137" name="Broadcast_11959" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1935,7 +1935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="Concat_165" type="Concat" version="opset1">
+		<layer id="138" name="Concat_11963" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1954,7 +1954,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Reshape_166" type="Reshape" version="opset1">
+		<layer id="139" name="Reshape_11964" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2023,7 +2023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="Constant_169" type="Const" version="opset1">
+		<layer id="142" name="Constant_11967" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2099,7 +2099,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_31150" type="Const" version="opset1">
+		<layer id="149" name="Constant_43078" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 32, 3, 3" offset="21380" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -2110,7 +2110,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Convert_31151" type="Convert" version="opset1">
+		<layer id="150" name="Convert_43079" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2129,7 +2129,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Constant_31152" type="Const" version="opset1">
+		<layer id="151" name="Constant_43080" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="39812" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2198,7 +2198,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="155" name="Constant_176" type="Const" version="opset1">
+		<layer id="155" name="Constant_11974" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2206,7 +2206,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="156" name="ShapeOf_182" type="ShapeOf" version="opset3">
+		<layer id="156" name="ShapeOf_11980" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2219,7 +2219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="157" name="ShapeOf_174" type="ShapeOf" version="opset3">
+		<layer id="157" name="ShapeOf_11972" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2235,7 +2235,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="158" name="ShapeOf_175" type="ShapeOf" version="opset3">
+		<layer id="158" name="ShapeOf_11973" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2248,7 +2248,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="159" name="Constant_177" type="Const" version="opset1">
+		<layer id="159" name="Constant_11975" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2256,7 +2256,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="160" name="Subtract_178" type="Subtract" version="opset1">
+		<layer id="160" name="Subtract_11976" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2272,7 +2272,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="161" name="Broadcast_179" type="Broadcast" version="opset3">
+		<layer id="161" name="Broadcast_11977" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2288,7 +2288,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="Concat_183" type="Concat" version="opset1">
+		<layer id="162" name="Concat_11981" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2307,7 +2307,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Reshape_184" type="Reshape" version="opset1">
+		<layer id="163" name="Reshape_11982" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2351,7 +2351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="165" name="Constant_186" type="Const" version="opset1">
+		<layer id="165" name="Constant_11984" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2427,7 +2427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_31154" type="Const" version="opset1">
+		<layer id="172" name="Constant_43082" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="40332" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -2438,7 +2438,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="173" name="Convert_31155" type="Convert" version="opset1">
+		<layer id="173" name="Convert_43083" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2457,7 +2457,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="174" name="Constant_31156" type="Const" version="opset1">
+		<layer id="174" name="Constant_43084" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="77196" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2526,7 +2526,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="178" name="Constant_193" type="Const" version="opset1">
+		<layer id="178" name="Constant_11991" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2534,7 +2534,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="179" name="ShapeOf_199" type="ShapeOf" version="opset3">
+		<layer id="179" name="ShapeOf_11997" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2547,7 +2547,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="ShapeOf_191" type="ShapeOf" version="opset3">
+		<layer id="180" name="ShapeOf_11989" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2563,7 +2563,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="181" name="ShapeOf_192" type="ShapeOf" version="opset3">
+		<layer id="181" name="ShapeOf_11990" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2576,7 +2576,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="182" name="Constant_194" type="Const" version="opset1">
+		<layer id="182" name="Constant_11992" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2584,7 +2584,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="183" name="Subtract_195" type="Subtract" version="opset1">
+		<layer id="183" name="Subtract_11993" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2600,7 +2600,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="Broadcast_196" type="Broadcast" version="opset3">
+		<layer id="184" name="Broadcast_11994" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2616,7 +2616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="185" name="Concat_200" type="Concat" version="opset1">
+		<layer id="185" name="Concat_11998" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2635,7 +2635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="Reshape_201" type="Reshape" version="opset1">
+		<layer id="186" name="Reshape_11999" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2679,7 +2679,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="Constant_31158" type="Const" version="opset1">
+		<layer id="188" name="Constant_43086" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 32, 1, 1" offset="77708" size="2048" />
 			<output>
 				<port id="0" precision="I8">
@@ -2690,7 +2690,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="Convert_31159" type="Convert" version="opset1">
+		<layer id="189" name="Convert_43087" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2709,7 +2709,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="Constant_31160" type="Const" version="opset1">
+		<layer id="190" name="Constant_43088" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="79756" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2778,7 +2778,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="194" name="Constant_208" type="Const" version="opset1">
+		<layer id="194" name="Constant_12006" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2786,7 +2786,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="195" name="ShapeOf_214" type="ShapeOf" version="opset3">
+		<layer id="195" name="ShapeOf_12012" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2799,7 +2799,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="196" name="ShapeOf_206" type="ShapeOf" version="opset3">
+		<layer id="196" name="ShapeOf_12004" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2815,7 +2815,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="197" name="ShapeOf_207" type="ShapeOf" version="opset3">
+		<layer id="197" name="ShapeOf_12005" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2828,7 +2828,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="198" name="Constant_209" type="Const" version="opset1">
+		<layer id="198" name="Constant_12007" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2836,7 +2836,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="199" name="Subtract_210" type="Subtract" version="opset1">
+		<layer id="199" name="Subtract_12008" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2852,7 +2852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="200" name="Broadcast_211" type="Broadcast" version="opset3">
+		<layer id="200" name="Broadcast_12009" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2868,7 +2868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="201" name="Concat_215" type="Concat" version="opset1">
+		<layer id="201" name="Concat_12013" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2887,7 +2887,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="Reshape_216" type="Reshape" version="opset1">
+		<layer id="202" name="Reshape_12014" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2956,7 +2956,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Constant_219" type="Const" version="opset1">
+		<layer id="205" name="Constant_12017" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3032,7 +3032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="212" name="Constant_31162" type="Const" version="opset1">
+		<layer id="212" name="Constant_43090" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="80276" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -3043,7 +3043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="213" name="Convert_31163" type="Convert" version="opset1">
+		<layer id="213" name="Convert_43091" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3062,7 +3062,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Constant_31164" type="Const" version="opset1">
+		<layer id="214" name="Constant_43092" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="117140" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3131,7 +3131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Constant_226" type="Const" version="opset1">
+		<layer id="218" name="Constant_12024" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3139,7 +3139,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="219" name="ShapeOf_232" type="ShapeOf" version="opset3">
+		<layer id="219" name="ShapeOf_12030" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3152,7 +3152,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="220" name="ShapeOf_224" type="ShapeOf" version="opset3">
+		<layer id="220" name="ShapeOf_12022" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3168,7 +3168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="ShapeOf_225" type="ShapeOf" version="opset3">
+		<layer id="221" name="ShapeOf_12023" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3181,7 +3181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Constant_227" type="Const" version="opset1">
+		<layer id="222" name="Constant_12025" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3189,7 +3189,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="223" name="Subtract_228" type="Subtract" version="opset1">
+		<layer id="223" name="Subtract_12026" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3205,7 +3205,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="224" name="Broadcast_229" type="Broadcast" version="opset3">
+		<layer id="224" name="Broadcast_12027" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3221,7 +3221,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="225" name="Concat_233" type="Concat" version="opset1">
+		<layer id="225" name="Concat_12031" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3240,7 +3240,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="226" name="Reshape_234" type="Reshape" version="opset1">
+		<layer id="226" name="Reshape_12032" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3284,7 +3284,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="228" name="Constant_236" type="Const" version="opset1">
+		<layer id="228" name="Constant_12034" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3360,7 +3360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Constant_31166" type="Const" version="opset1">
+		<layer id="235" name="Constant_43094" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="117660" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -3371,7 +3371,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Convert_31167" type="Convert" version="opset1">
+		<layer id="236" name="Convert_43095" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3390,7 +3390,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="237" name="Constant_31168" type="Const" version="opset1">
+		<layer id="237" name="Constant_43096" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="154524" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3459,7 +3459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="241" name="Constant_243" type="Const" version="opset1">
+		<layer id="241" name="Constant_12041" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3467,7 +3467,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="242" name="ShapeOf_249" type="ShapeOf" version="opset3">
+		<layer id="242" name="ShapeOf_12047" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3480,7 +3480,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="243" name="ShapeOf_241" type="ShapeOf" version="opset3">
+		<layer id="243" name="ShapeOf_12039" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3496,7 +3496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="244" name="ShapeOf_242" type="ShapeOf" version="opset3">
+		<layer id="244" name="ShapeOf_12040" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3509,7 +3509,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="245" name="Constant_244" type="Const" version="opset1">
+		<layer id="245" name="Constant_12042" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3517,7 +3517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="246" name="Subtract_245" type="Subtract" version="opset1">
+		<layer id="246" name="Subtract_12043" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3533,7 +3533,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="247" name="Broadcast_246" type="Broadcast" version="opset3">
+		<layer id="247" name="Broadcast_12044" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3549,7 +3549,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="248" name="Concat_250" type="Concat" version="opset1">
+		<layer id="248" name="Concat_12048" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3568,7 +3568,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Reshape_251" type="Reshape" version="opset1">
+		<layer id="249" name="Reshape_12049" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3612,7 +3612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="251" name="Constant_31170" type="Const" version="opset1">
+		<layer id="251" name="Constant_43098" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 1, 1" offset="155036" size="4096" />
 			<output>
 				<port id="0" precision="I8">
@@ -3623,7 +3623,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="252" name="Convert_31171" type="Convert" version="opset1">
+		<layer id="252" name="Convert_43099" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3642,7 +3642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="253" name="Constant_31172" type="Const" version="opset1">
+		<layer id="253" name="Constant_43100" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="159132" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3711,7 +3711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="257" name="Constant_258" type="Const" version="opset1">
+		<layer id="257" name="Constant_12056" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3719,7 +3719,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="ShapeOf_264" type="ShapeOf" version="opset3">
+		<layer id="258" name="ShapeOf_12062" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3732,7 +3732,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="ShapeOf_256" type="ShapeOf" version="opset3">
+		<layer id="259" name="ShapeOf_12054" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3748,7 +3748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="ShapeOf_257" type="ShapeOf" version="opset3">
+		<layer id="260" name="ShapeOf_12055" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3761,7 +3761,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="261" name="Constant_259" type="Const" version="opset1">
+		<layer id="261" name="Constant_12057" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3769,7 +3769,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="262" name="Subtract_260" type="Subtract" version="opset1">
+		<layer id="262" name="Subtract_12058" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3785,7 +3785,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="263" name="Broadcast_261" type="Broadcast" version="opset3">
+		<layer id="263" name="Broadcast_12059" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3801,7 +3801,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="264" name="Concat_265" type="Concat" version="opset1">
+		<layer id="264" name="Concat_12063" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3820,7 +3820,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="265" name="Reshape_266" type="Reshape" version="opset1">
+		<layer id="265" name="Reshape_12064" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3889,7 +3889,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="268" name="Constant_269" type="Const" version="opset1">
+		<layer id="268" name="Constant_12067" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3918,13 +3918,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="270" name="Constant_273" type="Const" version="opset1">
+		<layer id="270" name="Constant_12071" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="271" name="ShapeOf_274" type="ShapeOf" version="opset3">
+		<layer id="271" name="ShapeOf_12072" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3940,7 +3940,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="272" name="ShapeOf_275" type="ShapeOf" version="opset3">
+		<layer id="272" name="ShapeOf_12073" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3953,7 +3953,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="273" name="Squeeze_276" type="Squeeze" version="opset1">
+		<layer id="273" name="Squeeze_12074" type="Squeeze" version="opset1">
 			<input>
 				<port id="0" precision="I64">
 					<dim>1</dim>
@@ -3963,13 +3963,13 @@
 				<port id="1" precision="I64" />
 			</output>
 		</layer>
-		<layer id="274" name="Constant_272" type="Const" version="opset1">
+		<layer id="274" name="Constant_12070" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="275" name="Range_277" type="Range" version="opset4">
+		<layer id="275" name="Range_12075" type="Range" version="opset4">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -4004,7 +4004,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Constant_281" type="Const" version="opset1">
+		<layer id="277" name="Constant_12079" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="159648" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -4138,7 +4138,7 @@
 				<port id="0" precision="I64" names="/Constant_3_output_0" />
 			</output>
 		</layer>
-		<layer id="289" name="Constant_13" type="Const" version="opset1">
+		<layer id="289" name="Constant_11811" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -4229,7 +4229,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="297" name="Constant_539" type="Const" version="opset1">
+		<layer id="297" name="Constant_12337" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -4379,7 +4379,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="308" name="Constant_35" type="Const" version="opset1">
+		<layer id="308" name="Constant_11833" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="159912" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -4414,7 +4414,7 @@
 				<port id="0" precision="I64" names="/Constant_6_output_0" />
 			</output>
 		</layer>
-		<layer id="312" name="Constant_28" type="Const" version="opset1">
+		<layer id="312" name="Constant_11826" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -4444,7 +4444,7 @@
 				<port id="0" precision="I64" names="/Constant_2_output_0" />
 			</output>
 		</layer>
-		<layer id="315" name="Constant_30" type="Const" version="opset1">
+		<layer id="315" name="Constant_11828" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -4487,7 +4487,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="318" name="Maximum_36" type="Maximum" version="opset1">
+		<layer id="318" name="Maximum_11834" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -4519,7 +4519,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="320" name="Constant_24" type="Const" version="opset1">
+		<layer id="320" name="Constant_11822" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="159912" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -4537,7 +4537,7 @@
 				<port id="0" precision="I64" names="/Constant_4_output_0" />
 			</output>
 		</layer>
-		<layer id="323" name="Constant_17" type="Const" version="opset1">
+		<layer id="323" name="Constant_11815" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -4567,7 +4567,7 @@
 				<port id="0" precision="I64" names="/Constant_output_0" />
 			</output>
 		</layer>
-		<layer id="326" name="Constant_19" type="Const" version="opset1">
+		<layer id="326" name="Constant_11817" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -4610,7 +4610,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="329" name="Maximum_25" type="Maximum" version="opset1">
+		<layer id="329" name="Maximum_11823" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -5182,7 +5182,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="369" name="Constant_287" type="Const" version="opset1">
+		<layer id="369" name="Constant_12085" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5190,7 +5190,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="370" name="ShapeOf_288" type="ShapeOf" version="opset3">
+		<layer id="370" name="ShapeOf_12086" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5203,7 +5203,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="371" name="Broadcast_289" type="Broadcast" version="opset3">
+		<layer id="371" name="Broadcast_12087" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5275,7 +5275,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="377" name="Constant_297" type="Const" version="opset1">
+		<layer id="377" name="Constant_12095" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5283,7 +5283,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="378" name="ShapeOf_298" type="ShapeOf" version="opset3">
+		<layer id="378" name="ShapeOf_12096" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5296,7 +5296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="379" name="Broadcast_299" type="Broadcast" version="opset3">
+		<layer id="379" name="Broadcast_12097" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5386,7 +5386,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="384" name="Constant_31174" type="Const" version="opset1">
+		<layer id="384" name="Constant_43102" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 4, 3, 3" offset="159960" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -5397,7 +5397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="385" name="Convert_31175" type="Convert" version="opset1">
+		<layer id="385" name="Convert_43103" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5416,7 +5416,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="386" name="Constant_31176" type="Const" version="opset1">
+		<layer id="386" name="Constant_43104" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="160536" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5485,7 +5485,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="390" name="Constant_312" type="Const" version="opset1">
+		<layer id="390" name="Constant_12110" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5493,7 +5493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="391" name="ShapeOf_318" type="ShapeOf" version="opset3">
+		<layer id="391" name="ShapeOf_12116" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5506,7 +5506,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="392" name="ShapeOf_310" type="ShapeOf" version="opset3">
+		<layer id="392" name="ShapeOf_12108" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5522,7 +5522,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="393" name="ShapeOf_311" type="ShapeOf" version="opset3">
+		<layer id="393" name="ShapeOf_12109" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5535,7 +5535,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="394" name="Constant_313" type="Const" version="opset1">
+		<layer id="394" name="Constant_12111" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5543,7 +5543,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="395" name="Subtract_314" type="Subtract" version="opset1">
+		<layer id="395" name="Subtract_12112" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5559,7 +5559,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="396" name="Broadcast_315" type="Broadcast" version="opset3">
+		<layer id="396" name="Broadcast_12113" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5575,7 +5575,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="397" name="Concat_319" type="Concat" version="opset1">
+		<layer id="397" name="Concat_12117" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5594,7 +5594,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="398" name="Reshape_320" type="Reshape" version="opset1">
+		<layer id="398" name="Reshape_12118" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5638,7 +5638,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="400" name="Constant_322" type="Const" version="opset1">
+		<layer id="400" name="Constant_12120" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5714,7 +5714,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="407" name="Constant_31178" type="Const" version="opset1">
+		<layer id="407" name="Constant_43106" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="160672" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -5725,7 +5725,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="408" name="Convert_31179" type="Convert" version="opset1">
+		<layer id="408" name="Convert_43107" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5744,7 +5744,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="409" name="Constant_31180" type="Const" version="opset1">
+		<layer id="409" name="Constant_43108" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="162976" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5813,7 +5813,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="413" name="Constant_329" type="Const" version="opset1">
+		<layer id="413" name="Constant_12127" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5821,7 +5821,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="414" name="ShapeOf_335" type="ShapeOf" version="opset3">
+		<layer id="414" name="ShapeOf_12133" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5834,7 +5834,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="415" name="ShapeOf_327" type="ShapeOf" version="opset3">
+		<layer id="415" name="ShapeOf_12125" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5850,7 +5850,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="416" name="ShapeOf_328" type="ShapeOf" version="opset3">
+		<layer id="416" name="ShapeOf_12126" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5863,7 +5863,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="417" name="Constant_330" type="Const" version="opset1">
+		<layer id="417" name="Constant_12128" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5871,7 +5871,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="418" name="Subtract_331" type="Subtract" version="opset1">
+		<layer id="418" name="Subtract_12129" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5887,7 +5887,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="419" name="Broadcast_332" type="Broadcast" version="opset3">
+		<layer id="419" name="Broadcast_12130" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5903,7 +5903,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="420" name="Concat_336" type="Concat" version="opset1">
+		<layer id="420" name="Concat_12134" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5922,7 +5922,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="421" name="Reshape_337" type="Reshape" version="opset1">
+		<layer id="421" name="Reshape_12135" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5966,7 +5966,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="423" name="Constant_339" type="Const" version="opset1">
+		<layer id="423" name="Constant_12137" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6042,7 +6042,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="430" name="Constant_31182" type="Const" version="opset1">
+		<layer id="430" name="Constant_43110" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="163112" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -6053,7 +6053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="431" name="Convert_31183" type="Convert" version="opset1">
+		<layer id="431" name="Convert_43111" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6072,7 +6072,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="432" name="Constant_31184" type="Const" version="opset1">
+		<layer id="432" name="Constant_43112" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="165416" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6141,7 +6141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="436" name="Constant_346" type="Const" version="opset1">
+		<layer id="436" name="Constant_12144" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6149,7 +6149,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="437" name="ShapeOf_352" type="ShapeOf" version="opset3">
+		<layer id="437" name="ShapeOf_12150" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6162,7 +6162,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="438" name="ShapeOf_344" type="ShapeOf" version="opset3">
+		<layer id="438" name="ShapeOf_12142" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6178,7 +6178,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="439" name="ShapeOf_345" type="ShapeOf" version="opset3">
+		<layer id="439" name="ShapeOf_12143" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6191,7 +6191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="440" name="Constant_347" type="Const" version="opset1">
+		<layer id="440" name="Constant_12145" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6199,7 +6199,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="441" name="Subtract_348" type="Subtract" version="opset1">
+		<layer id="441" name="Subtract_12146" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6215,7 +6215,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="442" name="Broadcast_349" type="Broadcast" version="opset3">
+		<layer id="442" name="Broadcast_12147" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6231,7 +6231,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="443" name="Concat_353" type="Concat" version="opset1">
+		<layer id="443" name="Concat_12151" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -6250,7 +6250,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="444" name="Reshape_354" type="Reshape" version="opset1">
+		<layer id="444" name="Reshape_12152" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6319,7 +6319,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="447" name="Constant_357" type="Const" version="opset1">
+		<layer id="447" name="Constant_12155" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6395,7 +6395,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="454" name="Constant_31186" type="Const" version="opset1">
+		<layer id="454" name="Constant_43114" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="165552" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -6406,7 +6406,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="455" name="Convert_31187" type="Convert" version="opset1">
+		<layer id="455" name="Convert_43115" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6425,7 +6425,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="456" name="Constant_31188" type="Const" version="opset1">
+		<layer id="456" name="Constant_43116" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="170160" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6494,7 +6494,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="460" name="Constant_364" type="Const" version="opset1">
+		<layer id="460" name="Constant_12162" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6502,7 +6502,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="461" name="ShapeOf_370" type="ShapeOf" version="opset3">
+		<layer id="461" name="ShapeOf_12168" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6515,7 +6515,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="462" name="ShapeOf_362" type="ShapeOf" version="opset3">
+		<layer id="462" name="ShapeOf_12160" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6531,7 +6531,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="463" name="ShapeOf_363" type="ShapeOf" version="opset3">
+		<layer id="463" name="ShapeOf_12161" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6544,7 +6544,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="464" name="Constant_365" type="Const" version="opset1">
+		<layer id="464" name="Constant_12163" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6552,7 +6552,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="465" name="Subtract_366" type="Subtract" version="opset1">
+		<layer id="465" name="Subtract_12164" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6568,7 +6568,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="466" name="Broadcast_367" type="Broadcast" version="opset3">
+		<layer id="466" name="Broadcast_12165" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6584,7 +6584,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="467" name="Concat_371" type="Concat" version="opset1">
+		<layer id="467" name="Concat_12169" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -6603,7 +6603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="468" name="Reshape_372" type="Reshape" version="opset1">
+		<layer id="468" name="Reshape_12170" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6647,7 +6647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="470" name="Constant_374" type="Const" version="opset1">
+		<layer id="470" name="Constant_12172" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6723,7 +6723,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="477" name="Constant_31190" type="Const" version="opset1">
+		<layer id="477" name="Constant_43118" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="170424" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -6734,7 +6734,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="478" name="Convert_31191" type="Convert" version="opset1">
+		<layer id="478" name="Convert_43119" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6753,7 +6753,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="479" name="Constant_31192" type="Const" version="opset1">
+		<layer id="479" name="Constant_43120" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="179640" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6822,7 +6822,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="483" name="Constant_381" type="Const" version="opset1">
+		<layer id="483" name="Constant_12179" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6830,7 +6830,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="484" name="ShapeOf_387" type="ShapeOf" version="opset3">
+		<layer id="484" name="ShapeOf_12185" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6843,7 +6843,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="485" name="ShapeOf_379" type="ShapeOf" version="opset3">
+		<layer id="485" name="ShapeOf_12177" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6859,7 +6859,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="486" name="ShapeOf_380" type="ShapeOf" version="opset3">
+		<layer id="486" name="ShapeOf_12178" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6872,7 +6872,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="487" name="Constant_382" type="Const" version="opset1">
+		<layer id="487" name="Constant_12180" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6880,7 +6880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="488" name="Subtract_383" type="Subtract" version="opset1">
+		<layer id="488" name="Subtract_12181" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6896,7 +6896,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="489" name="Broadcast_384" type="Broadcast" version="opset3">
+		<layer id="489" name="Broadcast_12182" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6912,7 +6912,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="490" name="Concat_388" type="Concat" version="opset1">
+		<layer id="490" name="Concat_12186" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -6931,7 +6931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="491" name="Reshape_389" type="Reshape" version="opset1">
+		<layer id="491" name="Reshape_12187" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6975,7 +6975,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="493" name="Constant_31194" type="Const" version="opset1">
+		<layer id="493" name="Constant_43122" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="179896" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -6986,7 +6986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="494" name="Convert_31195" type="Convert" version="opset1">
+		<layer id="494" name="Convert_43123" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7005,7 +7005,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="495" name="Constant_31196" type="Const" version="opset1">
+		<layer id="495" name="Constant_43124" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="180408" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7074,7 +7074,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="499" name="Constant_396" type="Const" version="opset1">
+		<layer id="499" name="Constant_12194" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -7082,7 +7082,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="500" name="ShapeOf_402" type="ShapeOf" version="opset3">
+		<layer id="500" name="ShapeOf_12200" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -7095,7 +7095,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="501" name="ShapeOf_394" type="ShapeOf" version="opset3">
+		<layer id="501" name="ShapeOf_12192" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -7111,7 +7111,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="502" name="ShapeOf_395" type="ShapeOf" version="opset3">
+		<layer id="502" name="ShapeOf_12193" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -7124,7 +7124,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="503" name="Constant_397" type="Const" version="opset1">
+		<layer id="503" name="Constant_12195" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -7132,7 +7132,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="504" name="Subtract_398" type="Subtract" version="opset1">
+		<layer id="504" name="Subtract_12196" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -7148,7 +7148,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="505" name="Broadcast_399" type="Broadcast" version="opset3">
+		<layer id="505" name="Broadcast_12197" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -7164,7 +7164,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="506" name="Concat_403" type="Concat" version="opset1">
+		<layer id="506" name="Concat_12201" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -7183,7 +7183,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="507" name="Reshape_404" type="Reshape" version="opset1">
+		<layer id="507" name="Reshape_12202" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -7252,7 +7252,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="510" name="Constant_407" type="Const" version="opset1">
+		<layer id="510" name="Constant_12205" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7328,7 +7328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="517" name="Constant_31198" type="Const" version="opset1">
+		<layer id="517" name="Constant_43126" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 32, 3, 3" offset="180672" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -7339,7 +7339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="518" name="Convert_31199" type="Convert" version="opset1">
+		<layer id="518" name="Convert_43127" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7358,7 +7358,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="519" name="Constant_31200" type="Const" version="opset1">
+		<layer id="519" name="Constant_43128" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="199104" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7427,7 +7427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="523" name="Constant_414" type="Const" version="opset1">
+		<layer id="523" name="Constant_12212" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -7435,7 +7435,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="524" name="ShapeOf_420" type="ShapeOf" version="opset3">
+		<layer id="524" name="ShapeOf_12218" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -7448,7 +7448,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="525" name="ShapeOf_412" type="ShapeOf" version="opset3">
+		<layer id="525" name="ShapeOf_12210" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -7464,7 +7464,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="526" name="ShapeOf_413" type="ShapeOf" version="opset3">
+		<layer id="526" name="ShapeOf_12211" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -7477,7 +7477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="527" name="Constant_415" type="Const" version="opset1">
+		<layer id="527" name="Constant_12213" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -7485,7 +7485,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="528" name="Subtract_416" type="Subtract" version="opset1">
+		<layer id="528" name="Subtract_12214" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -7501,7 +7501,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="529" name="Broadcast_417" type="Broadcast" version="opset3">
+		<layer id="529" name="Broadcast_12215" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -7517,7 +7517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="530" name="Concat_421" type="Concat" version="opset1">
+		<layer id="530" name="Concat_12219" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -7536,7 +7536,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="531" name="Reshape_422" type="Reshape" version="opset1">
+		<layer id="531" name="Reshape_12220" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -7580,7 +7580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="533" name="Constant_424" type="Const" version="opset1">
+		<layer id="533" name="Constant_12222" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7656,7 +7656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="540" name="Constant_31202" type="Const" version="opset1">
+		<layer id="540" name="Constant_43130" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="199624" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -7667,7 +7667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="541" name="Convert_31203" type="Convert" version="opset1">
+		<layer id="541" name="Convert_43131" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7686,7 +7686,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="542" name="Constant_31204" type="Const" version="opset1">
+		<layer id="542" name="Constant_43132" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="236488" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7755,7 +7755,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="546" name="Constant_431" type="Const" version="opset1">
+		<layer id="546" name="Constant_12229" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -7763,7 +7763,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="547" name="ShapeOf_437" type="ShapeOf" version="opset3">
+		<layer id="547" name="ShapeOf_12235" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -7776,7 +7776,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="548" name="ShapeOf_429" type="ShapeOf" version="opset3">
+		<layer id="548" name="ShapeOf_12227" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -7792,7 +7792,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="549" name="ShapeOf_430" type="ShapeOf" version="opset3">
+		<layer id="549" name="ShapeOf_12228" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -7805,7 +7805,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="550" name="Constant_432" type="Const" version="opset1">
+		<layer id="550" name="Constant_12230" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -7813,7 +7813,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="551" name="Subtract_433" type="Subtract" version="opset1">
+		<layer id="551" name="Subtract_12231" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -7829,7 +7829,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="552" name="Broadcast_434" type="Broadcast" version="opset3">
+		<layer id="552" name="Broadcast_12232" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -7845,7 +7845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="553" name="Concat_438" type="Concat" version="opset1">
+		<layer id="553" name="Concat_12236" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -7864,7 +7864,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="554" name="Reshape_439" type="Reshape" version="opset1">
+		<layer id="554" name="Reshape_12237" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -7908,7 +7908,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="556" name="Constant_31206" type="Const" version="opset1">
+		<layer id="556" name="Constant_43134" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 32, 1, 1" offset="237000" size="2048" />
 			<output>
 				<port id="0" precision="I8">
@@ -7919,7 +7919,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="557" name="Convert_31207" type="Convert" version="opset1">
+		<layer id="557" name="Convert_43135" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7938,7 +7938,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="558" name="Constant_31208" type="Const" version="opset1">
+		<layer id="558" name="Constant_43136" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="239048" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8007,7 +8007,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="562" name="Constant_446" type="Const" version="opset1">
+		<layer id="562" name="Constant_12244" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8015,7 +8015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="563" name="ShapeOf_452" type="ShapeOf" version="opset3">
+		<layer id="563" name="ShapeOf_12250" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8028,7 +8028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="564" name="ShapeOf_444" type="ShapeOf" version="opset3">
+		<layer id="564" name="ShapeOf_12242" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8044,7 +8044,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="565" name="ShapeOf_445" type="ShapeOf" version="opset3">
+		<layer id="565" name="ShapeOf_12243" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -8057,7 +8057,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="566" name="Constant_447" type="Const" version="opset1">
+		<layer id="566" name="Constant_12245" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8065,7 +8065,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="567" name="Subtract_448" type="Subtract" version="opset1">
+		<layer id="567" name="Subtract_12246" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -8081,7 +8081,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="568" name="Broadcast_449" type="Broadcast" version="opset3">
+		<layer id="568" name="Broadcast_12247" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -8097,7 +8097,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="569" name="Concat_453" type="Concat" version="opset1">
+		<layer id="569" name="Concat_12251" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -8116,7 +8116,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="570" name="Reshape_454" type="Reshape" version="opset1">
+		<layer id="570" name="Reshape_12252" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8185,7 +8185,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="573" name="Constant_457" type="Const" version="opset1">
+		<layer id="573" name="Constant_12255" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8261,7 +8261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="580" name="Constant_31210" type="Const" version="opset1">
+		<layer id="580" name="Constant_43138" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="239568" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -8272,7 +8272,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="581" name="Convert_31211" type="Convert" version="opset1">
+		<layer id="581" name="Convert_43139" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8291,7 +8291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="582" name="Constant_31212" type="Const" version="opset1">
+		<layer id="582" name="Constant_43140" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="276432" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8360,7 +8360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="586" name="Constant_464" type="Const" version="opset1">
+		<layer id="586" name="Constant_12262" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8368,7 +8368,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="587" name="ShapeOf_470" type="ShapeOf" version="opset3">
+		<layer id="587" name="ShapeOf_12268" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8381,7 +8381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="588" name="ShapeOf_462" type="ShapeOf" version="opset3">
+		<layer id="588" name="ShapeOf_12260" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8397,7 +8397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="589" name="ShapeOf_463" type="ShapeOf" version="opset3">
+		<layer id="589" name="ShapeOf_12261" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -8410,7 +8410,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="590" name="Constant_465" type="Const" version="opset1">
+		<layer id="590" name="Constant_12263" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8418,7 +8418,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="591" name="Subtract_466" type="Subtract" version="opset1">
+		<layer id="591" name="Subtract_12264" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -8434,7 +8434,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="592" name="Broadcast_467" type="Broadcast" version="opset3">
+		<layer id="592" name="Broadcast_12265" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -8450,7 +8450,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="593" name="Concat_471" type="Concat" version="opset1">
+		<layer id="593" name="Concat_12269" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -8469,7 +8469,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="594" name="Reshape_472" type="Reshape" version="opset1">
+		<layer id="594" name="Reshape_12270" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8513,7 +8513,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="596" name="Constant_474" type="Const" version="opset1">
+		<layer id="596" name="Constant_12272" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8589,7 +8589,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="603" name="Constant_31214" type="Const" version="opset1">
+		<layer id="603" name="Constant_43142" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="276952" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -8600,7 +8600,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="604" name="Convert_31215" type="Convert" version="opset1">
+		<layer id="604" name="Convert_43143" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8619,7 +8619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="605" name="Constant_31216" type="Const" version="opset1">
+		<layer id="605" name="Constant_43144" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="313816" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8688,7 +8688,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="609" name="Constant_481" type="Const" version="opset1">
+		<layer id="609" name="Constant_12279" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8696,7 +8696,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="610" name="ShapeOf_487" type="ShapeOf" version="opset3">
+		<layer id="610" name="ShapeOf_12285" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8709,7 +8709,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="611" name="ShapeOf_479" type="ShapeOf" version="opset3">
+		<layer id="611" name="ShapeOf_12277" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8725,7 +8725,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="612" name="ShapeOf_480" type="ShapeOf" version="opset3">
+		<layer id="612" name="ShapeOf_12278" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -8738,7 +8738,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="613" name="Constant_482" type="Const" version="opset1">
+		<layer id="613" name="Constant_12280" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8746,7 +8746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="614" name="Subtract_483" type="Subtract" version="opset1">
+		<layer id="614" name="Subtract_12281" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -8762,7 +8762,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="615" name="Broadcast_484" type="Broadcast" version="opset3">
+		<layer id="615" name="Broadcast_12282" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -8778,7 +8778,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="616" name="Concat_488" type="Concat" version="opset1">
+		<layer id="616" name="Concat_12286" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -8797,7 +8797,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="617" name="Reshape_489" type="Reshape" version="opset1">
+		<layer id="617" name="Reshape_12287" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8841,7 +8841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="619" name="Constant_31218" type="Const" version="opset1">
+		<layer id="619" name="Constant_43146" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 1, 1" offset="314328" size="4096" />
 			<output>
 				<port id="0" precision="I8">
@@ -8852,7 +8852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="620" name="Convert_31219" type="Convert" version="opset1">
+		<layer id="620" name="Convert_43147" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8871,7 +8871,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="621" name="Constant_31220" type="Const" version="opset1">
+		<layer id="621" name="Constant_43148" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="318424" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8940,7 +8940,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="625" name="Constant_496" type="Const" version="opset1">
+		<layer id="625" name="Constant_12294" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8948,7 +8948,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="626" name="ShapeOf_502" type="ShapeOf" version="opset3">
+		<layer id="626" name="ShapeOf_12300" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8961,7 +8961,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="627" name="ShapeOf_494" type="ShapeOf" version="opset3">
+		<layer id="627" name="ShapeOf_12292" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8977,7 +8977,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="628" name="ShapeOf_495" type="ShapeOf" version="opset3">
+		<layer id="628" name="ShapeOf_12293" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -8990,7 +8990,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="629" name="Constant_497" type="Const" version="opset1">
+		<layer id="629" name="Constant_12295" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8998,7 +8998,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="630" name="Subtract_498" type="Subtract" version="opset1">
+		<layer id="630" name="Subtract_12296" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9014,7 +9014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="631" name="Broadcast_499" type="Broadcast" version="opset3">
+		<layer id="631" name="Broadcast_12297" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9030,7 +9030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="632" name="Concat_503" type="Concat" version="opset1">
+		<layer id="632" name="Concat_12301" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -9049,7 +9049,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="633" name="Reshape_504" type="Reshape" version="opset1">
+		<layer id="633" name="Reshape_12302" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9118,7 +9118,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="636" name="Constant_507" type="Const" version="opset1">
+		<layer id="636" name="Constant_12305" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -9147,13 +9147,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="638" name="Constant_511" type="Const" version="opset1">
+		<layer id="638" name="Constant_12309" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="639" name="ShapeOf_512" type="ShapeOf" version="opset3">
+		<layer id="639" name="ShapeOf_12310" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9169,7 +9169,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="640" name="ShapeOf_513" type="ShapeOf" version="opset3">
+		<layer id="640" name="ShapeOf_12311" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -9182,7 +9182,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="641" name="Squeeze_514" type="Squeeze" version="opset1">
+		<layer id="641" name="Squeeze_12312" type="Squeeze" version="opset1">
 			<input>
 				<port id="0" precision="I64">
 					<dim>1</dim>
@@ -9192,13 +9192,13 @@
 				<port id="1" precision="I64" />
 			</output>
 		</layer>
-		<layer id="642" name="Constant_510" type="Const" version="opset1">
+		<layer id="642" name="Constant_12308" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="643" name="Range_515" type="Range" version="opset4">
+		<layer id="643" name="Range_12313" type="Range" version="opset4">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -9233,7 +9233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="645" name="Constant_519" type="Const" version="opset1">
+		<layer id="645" name="Constant_12317" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="159648" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -9284,7 +9284,7 @@
 				<port id="0" precision="I64" names="/Constant_1_output_0" />
 			</output>
 		</layer>
-		<layer id="649" name="Constant_8" type="Const" version="opset1">
+		<layer id="649" name="Constant_11806" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -9324,7 +9324,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="653" name="Constant_226_1" type="Const" version="opset1">
+		<layer id="653" name="Constant_226" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Unsqueeze_320">
@@ -9416,7 +9416,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="660" name="Constant_564" type="Const" version="opset1">
+		<layer id="660" name="Constant_12362" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -9440,7 +9440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="662" name="Constant_562" type="Const" version="opset1">
+		<layer id="662" name="Constant_12360" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -9531,7 +9531,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="669" name="Constant_574" type="Const" version="opset1">
+		<layer id="669" name="Constant_12372" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -9555,7 +9555,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="671" name="Constant_572" type="Const" version="opset1">
+		<layer id="671" name="Constant_12370" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1360" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -9646,7 +9646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="678" name="Constant_569" type="Const" version="opset1">
+		<layer id="678" name="Constant_12367" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="159912" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -9677,7 +9677,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="681" name="Maximum_570" type="Maximum" version="opset1">
+		<layer id="681" name="Maximum_12368" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -9735,7 +9735,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="685" name="Constant_579" type="Const" version="opset1">
+		<layer id="685" name="Constant_12377" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="159912" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -9766,7 +9766,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="688" name="Maximum_580" type="Maximum" version="opset1">
+		<layer id="688" name="Maximum_12378" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -9843,7 +9843,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="693" name="Constant_671" type="Const" version="opset1">
+		<layer id="693" name="Constant_12469" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="159912" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -9911,7 +9911,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="699" name="Constant_667" type="Const" version="opset1">
+		<layer id="699" name="Constant_12465" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="159664" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -9937,7 +9937,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="701" name="Maximum_672" type="Maximum" version="opset1">
+		<layer id="701" name="Maximum_12470" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -10034,13 +10034,13 @@
 				<port id="0" precision="FP32" names="/Constant_51_output_0" />
 			</output>
 		</layer>
-		<layer id="708" name="Constant_679" type="Const" version="opset1">
+		<layer id="708" name="Constant_12477" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="319196" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="709" name="Constant_649" type="Const" version="opset1">
+		<layer id="709" name="Constant_12447" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="159912" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -10127,7 +10127,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="718" name="Constant_623" type="Const" version="opset1">
+		<layer id="718" name="Constant_12421" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159920" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -10228,7 +10228,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="727" name="Constant_627" type="Const" version="opset1">
+		<layer id="727" name="Constant_12425" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159920" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -10276,7 +10276,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="730" name="Constant_630" type="Const" version="opset1">
+		<layer id="730" name="Constant_12428" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159920" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -10302,7 +10302,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="732" name="Constant_632" type="Const" version="opset1">
+		<layer id="732" name="Constant_12430" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159920" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -10372,7 +10372,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="736" name="Maximum_650" type="Maximum" version="opset1">
+		<layer id="736" name="Maximum_12448" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -10408,7 +10408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="738" name="Constant_654" type="Const" version="opset1">
+		<layer id="738" name="Constant_12452" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="159912" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -10467,7 +10467,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="745" name="Constant_636" type="Const" version="opset1">
+		<layer id="745" name="Constant_12434" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159920" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -10540,7 +10540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="752" name="Constant_638" type="Const" version="opset1">
+		<layer id="752" name="Constant_12436" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159920" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -10588,7 +10588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="755" name="Constant_641" type="Const" version="opset1">
+		<layer id="755" name="Constant_12439" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159920" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -10614,7 +10614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="757" name="Constant_643" type="Const" version="opset1">
+		<layer id="757" name="Constant_12441" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159920" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -10684,7 +10684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="761" name="Maximum_655" type="Maximum" version="opset1">
+		<layer id="761" name="Maximum_12453" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -10822,7 +10822,7 @@
 				<port id="0" precision="FP32" names="/Constant_43_output_0" />
 			</output>
 		</layer>
-		<layer id="770" name="Constant_597" type="Const" version="opset1">
+		<layer id="770" name="Constant_12395" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="0" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -10849,7 +10849,7 @@
 				<port id="0" precision="I64" names="/Constant_39_output_0" />
 			</output>
 		</layer>
-		<layer id="773" name="Constant_591" type="Const" version="opset1">
+		<layer id="773" name="Constant_12389" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -10920,7 +10920,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="779" name="ShapeOf_601" type="ShapeOf" version="opset1">
+		<layer id="779" name="ShapeOf_12399" type="ShapeOf" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10933,7 +10933,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="780" name="Constant_603" type="Const" version="opset1">
+		<layer id="780" name="Constant_12401" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -10941,7 +10941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="781" name="Constant_602" type="Const" version="opset1">
+		<layer id="781" name="Constant_12400" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -10949,7 +10949,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="782" name="Gather_604" type="Gather" version="opset8">
+		<layer id="782" name="Gather_12402" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -10968,7 +10968,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="783" name="Constant_605" type="Const" version="opset1">
+		<layer id="783" name="Constant_12403" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -10976,7 +10976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="784" name="Gather_606" type="Gather" version="opset8">
+		<layer id="784" name="Gather_12404" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -10995,7 +10995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="785" name="Constant_607" type="Const" version="opset1">
+		<layer id="785" name="Constant_12405" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -11157,7 +11157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="795" name="Maximum_680" type="Maximum" version="opset1">
+		<layer id="795" name="Maximum_12478" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -11215,7 +11215,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="799" name="Constant_682" type="Const" version="opset1">
+		<layer id="799" name="Constant_12480" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="159664" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -11274,7 +11274,7 @@
 				<port id="0" precision="FP32" names="/Constant_52_output_0" />
 			</output>
 		</layer>
-		<layer id="804" name="Constant_687" type="Const" version="opset1">
+		<layer id="804" name="Constant_12485" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="319196" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -11347,7 +11347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="809" name="Maximum_688" type="Maximum" version="opset1">
+		<layer id="809" name="Maximum_12486" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -11578,7 +11578,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="821" name="Constant_757" type="Const" version="opset1">
+		<layer id="821" name="Constant_12555" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11747,25 +11747,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="832" name="Constant_785" type="Const" version="opset1">
+		<layer id="832" name="Constant_12583" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159664" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="833" name="Constant_784" type="Const" version="opset1">
+		<layer id="833" name="Constant_12582" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="834" name="Constant_783" type="Const" version="opset1">
+		<layer id="834" name="Constant_12581" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="835" name="Range_786" type="Range" version="opset4">
+		<layer id="835" name="Range_12584" type="Range" version="opset4">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -11778,7 +11778,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="836" name="MVN_787" type="MVN" version="opset6">
+		<layer id="836" name="MVN_12585" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11806,7 +11806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="838" name="Multiply_795" type="Multiply" version="opset1">
+		<layer id="838" name="Multiply_12593" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11957,7 +11957,7 @@
 				<port id="0" precision="I64" names="/attention.0/Constant_output_0" />
 			</output>
 		</layer>
-		<layer id="848" name="Constant_767" type="Const" version="opset1">
+		<layer id="848" name="Constant_12565" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -12018,7 +12018,7 @@
 				<port id="0" precision="I64" names="/attention.0/Constant_1_output_0" />
 			</output>
 		</layer>
-		<layer id="854" name="Constant_771" type="Const" version="opset1">
+		<layer id="854" name="Constant_12569" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -12037,7 +12037,7 @@
 				<port id="3" precision="I64" names="/attention.0/Gather_1_output_0" />
 			</output>
 		</layer>
-		<layer id="856" name="Constant_415_1" type="Const" version="opset1">
+		<layer id="856" name="Constant_415" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Unsqueeze_533">
@@ -12095,7 +12095,7 @@
 				<port id="0" precision="I64" names="/attention.0/Constant_2_output_0" />
 			</output>
 		</layer>
-		<layer id="862" name="Constant_775" type="Const" version="opset1">
+		<layer id="862" name="Constant_12573" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -12216,7 +12216,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="872" name="Constant_857" type="Const" version="opset1">
+		<layer id="872" name="Constant_12655" type="Const" version="opset1">
 			<data element_type="i64" shape="5" offset="620560" size="40" />
 			<output>
 				<port id="0" precision="I64">
@@ -12247,7 +12247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="874" name="Constant_860" type="Const" version="opset1">
+		<layer id="874" name="Constant_12658" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -12359,7 +12359,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="881" name="Constant_868" type="Const" version="opset1">
+		<layer id="881" name="Constant_12666" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="620624" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -12656,7 +12656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="903" name="Maximum_727" type="Maximum" version="opset1">
+		<layer id="903" name="Maximum_12525" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -12854,7 +12854,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="917" name="Maximum_731" type="Maximum" version="opset1">
+		<layer id="917" name="Maximum_12529" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -12968,7 +12968,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="925" name="Maximum_735" type="Maximum" version="opset1">
+		<layer id="925" name="Maximum_12533" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -13237,7 +13237,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="939" name="Constant_880" type="Const" version="opset1">
+		<layer id="939" name="Constant_12678" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="620784" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -13553,7 +13553,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="958" name="Constant_897" type="Const" version="opset1">
+		<layer id="958" name="Constant_12695" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="620816" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -13805,25 +13805,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="976" name="Constant_916" type="Const" version="opset1">
+		<layer id="976" name="Constant_12714" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159664" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="977" name="Constant_915" type="Const" version="opset1">
+		<layer id="977" name="Constant_12713" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="159680" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="978" name="Constant_914" type="Const" version="opset1">
+		<layer id="978" name="Constant_12712" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1352" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="979" name="Range_917" type="Range" version="opset4">
+		<layer id="979" name="Range_12715" type="Range" version="opset4">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -13836,7 +13836,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="980" name="MVN_918" type="MVN" version="opset6">
+		<layer id="980" name="MVN_12716" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13864,7 +13864,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="982" name="Multiply_926" type="Multiply" version="opset1">
+		<layer id="982" name="Multiply_12724" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13994,7 +13994,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="990" name="Constant_932" type="Const" version="opset1">
+		<layer id="990" name="Constant_12730" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -14207,7 +14207,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1003" name="Constant_943" type="Const" version="opset1">
+		<layer id="1003" name="Constant_12741" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="1368" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -15552,7 +15552,7 @@
 		<edge from-layer="1012" from-port="3" to-layer="1013" to-port="0" />
 	</edges>
 	<rt_info>
-		<info name="OpenVINO Runtime" value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
+		<info name="OpenVINO Runtime" value="2026.5.1-23908-ab249a03430-releases/2026/5.1" />
 		<nncf>
 			<friendly_names_were_updated value="True" />
 			<quantization>
