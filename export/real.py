@@ -262,11 +262,11 @@ def benchmark(
     folds = photo_folds(clusters, k)
     methods = baseline_outcomes(vs, folds)
     scores: dict[str, list[np.ndarray]] = {}
+    if cv_scores is not None:  # first: the contact sheet draws the first model's misses
+        scores["model (cross-validated)"] = fold_scores(cv_scores, clusters, folds)
     if model is not None:
         for kind, ranker in installed_rankers(model, kinds).items():
             scores[f"model ({kind})"] = [service_scores(ranker, v) for v in vs]
-    if cv_scores is not None:
-        scores["model (cross-validated)"] = fold_scores(cv_scores, clusters, folds)
     models = {
         name: [outcome(v.cluster, s) for v, s in zip(vs, ss, strict=True)]
         for name, ss in scores.items()
@@ -290,7 +290,9 @@ def benchmark(
     if "model (onnxruntime)" in scores:
         ref = scores["model (onnxruntime)"]
         result["against_fp32"] = {
-            n: disagreement(ss, ref, vs) for n, ss in scores.items() if n != "model (onnxruntime)"
+            n: disagreement(ss, ref, vs)
+            for n, ss in scores.items()
+            if n not in ("model (onnxruntime)", "model (cross-validated)")
         }
     fitted = fitted_scores(vs, folds)
     result["fitted_misses"] = {
@@ -335,6 +337,9 @@ def format_table(result: dict) -> str:
     for name, g in result["gain_over_best"].items():
         lo, hi = g["ci95"]
         lines.append(f"{name}: all-pairs gain over {best} {g['gain']:+.3f} [{lo:+.3f}, {hi:+.3f}]")
+    for name, misses in result.get("fitted_misses", {}).items():
+        right = sum(m["model_right"] for m in misses)
+        lines.append(f"{name}: right on {right} of the {len(misses)} pairs {FITTED} orders wrongly")
     for name, d in result.get("against_fp32", {}).items():
         lines.append(
             f"{name} against fp32 onnxruntime: {d['first_picks_changed']} first picks changed, "

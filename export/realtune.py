@@ -44,13 +44,14 @@ from export.train import (
     StateSet,
     bf16_autocast,
     bf16_supported,
+    blocked_tensor,
     collate,
     evaluate_set,
     photometric,
     seed_everything,
 )
 from export.training.checkpoint import load_checkpoint, save_checkpoint
-from export.training.losses import ranknet_loss
+from export.training.losses import blocked_pair_weights, ranknet_loss
 from export.training.model import GLSeqNet
 from service.runtime.preprocess import PreprocessConfig, crop_all, global_boxes, model_inputs
 
@@ -70,6 +71,9 @@ class TuneConfig:
     real_batch: int = 8  # real clusters per step
     synth_batch: int = 8  # synthetic states per step
     synth_weight: float = 1.0  # weight of the synthetic loss against the real one
+    # RankNet weight of a synthetic (blocked, free) pair against 1 for the others: the
+    # generator knows exactly which fruit is in front, the lesson the real pairs have least of.
+    synth_blocked_weight: float = 1.0
     occlusion_weight: float = 2.0  # a [front, back] pair, the order a gripper needs
     ripeness_weight: float = 1.0  # a [riper, less ripe] pair
     free_weight: float = 1.0  # a (free, blocked) pair
@@ -234,7 +238,9 @@ class Tuner:
             g, loc, mask, ranks, boxes = collate(samples, self.pcfg)
             with bf16_autocast(self.bf16):
                 s = self.model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
-            synth = ranknet_loss(s.float(), ranks, mask)
+            flags = blocked_tensor([self.synth.states[int(i)] for i in idx], mask.shape[1])
+            weight = blocked_pair_weights(flags, cfg.synth_blocked_weight)
+            synth = ranknet_loss(s.float(), ranks, mask, weight)
         loss = real + cfg.synth_weight * synth
         self.opt.zero_grad(set_to_none=True)
         loss.backward()
