@@ -48,10 +48,10 @@ sys.argv = sys.argv[1:]
 runpy.run_path(sys.argv[0], globals().get("GIVEN"), run_name="__main__")
 """
 
-# What a detector stack hands the README's detector block: ``detections``, made by supervision
-# itself from the sample cluster's boxes, with a tracker's ids and one fruit of another class.
-# It runs before GUARD, as the robot's own perception code would: supervision is the dev
-# extra's, not the serving install's.
+# What a robot's perception code hands a script: ``detections``, made by supervision itself
+# from the sample cluster's boxes, with a tracker's ids and one fruit of another class. It
+# runs before GUARD (the guard's own test): supervision is the dev extra's, not the serving
+# install's.
 DETECTIONS = """
 import json, numpy as np, supervision as sv
 sample = json.load(open("examples/cluster.json"))
@@ -64,11 +64,12 @@ del json, np, sv, sample
 """
 
 
-def serving_dists(extras: tuple[str, ...] = ("client",)) -> set[str]:
+def serving_dists(extras: tuple[str, ...] = ("client",), also: tuple[str, ...] = ()) -> set[str]:
     """Distributions ``pip install '.[client]'`` installs: pyproject's dependencies and those
-    extras, and everything they require, as installed here."""
+    extras, and everything they require, as installed here; ``also``: further requirements a
+    snippet names (the detector block's supervision)."""
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
-    todo = [Requirement(r) for r in project["dependencies"]]
+    todo = [Requirement(r) for r in [*project["dependencies"], *also]]
     for extra in extras:
         todo += [Requirement(r) for r in project["optional-dependencies"][extra]]
     seen = {canonicalize_name(project["name"])}
@@ -86,12 +87,15 @@ def serving_dists(extras: tuple[str, ...] = ("client",)) -> set[str]:
     return seen
 
 
-def run_guarded(script, *args, timeout=120, given: str = "") -> subprocess.CompletedProcess:
+def run_guarded(
+    script, *args, timeout=120, given: str = "", also: tuple[str, ...] = ()
+) -> subprocess.CompletedProcess:
     """``script`` run under GUARD; ``given`` is code run before the guard that may set
-    ``GIVEN``, a dict of the script's starting globals."""
+    ``GIVEN``, a dict of the script's starting globals; ``also``: requirements allowed beside
+    the serving install."""
     env = {
         **os.environ,
-        "GLSEQ_ALLOWED_DISTS": json.dumps(sorted(serving_dists())),
+        "GLSEQ_ALLOWED_DISTS": json.dumps(sorted(serving_dists(also=also))),
         "PYTHONPATH": str(ROOT),
     }
     return subprocess.run(
@@ -146,9 +150,8 @@ def readme_blocks() -> list[str]:
 def test_readme_examples_run_as_written_in_the_serving_install(tmp_path):
     """The README's "Try it" blocks against a live server: the shell block (export.synth and
     curl, unguarded), the session block under GUARD, and the detector-to-service block under
-    GUARD too, given ``detections`` that supervision built (DETECTIONS) before the guard went
-    up, since supervision is in the dev extra only: the block's own code (service.client,
-    httpx) gets nothing beyond the serving install and the client extra."""
+    GUARD too, with supervision allowed beside the serving install and the client extra: the
+    block builds its own detections, as a robot's perception code would."""
     shell, answer, python, detector = readme_blocks()[:4]
     assert python.startswith("python\n") and "curl" in shell
     assert detector.startswith("python\n") and "fruits_from_supervision(detections" in detector
@@ -173,7 +176,7 @@ def test_readme_examples_run_as_written_in_the_serving_install(tmp_path):
         q = run_guarded(script)
         script = tmp_path / "readme_detector.py"
         script.write_text(detector.removeprefix("python\n").replace("http://127.0.0.1:8000", url))
-        d = run_guarded(script, given=DETECTIONS)
+        d = run_guarded(script, also=("supervision",))  # the block makes its own detections
     finally:
         stop_server(server)
     # The answers the README shows.
