@@ -6,6 +6,7 @@ absent; the scoring rules are checked on clusters written here."""
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -171,3 +172,22 @@ def test_photo_folds_keep_photos_of_one_scene_together(tmp_path):
     folds = dict(zip((c.photo.name for c in clusters), photo_folds(clusters, 4), strict=True))
     assert folds["0.jpg"] == folds["5.jpg"] == folds["9.jpg"]
     assert len(set(folds.values())) == 4
+
+
+@needs_real
+def test_realtune_goes_on_from_its_last_epoch(tmp_path):
+    from export.realtune import TuneConfig, tune
+
+    doc = json.loads(CLUSTERS.read_text())
+    small = tmp_path / "clusters.json"
+    small.write_text(json.dumps({"root": str(CLUSTERS.parent), "clusters": doc["probes"][:3]}))
+    cfg = TuneConfig(
+        init=ROOT / "weights" / "glseqnet.pt", clusters=[small], out=tmp_path / "run",
+        synthetic=[], folds=0, epochs=1, real_batch=3, threads=1,
+    )  # fmt: skip
+    tune(cfg)
+    last = tmp_path / "run" / "all" / "metrics.json"
+    first = json.loads(last.read_text())
+    tune(replace(cfg, epochs=2))  # as after an interruption: the run goes on, not over
+    history = json.loads(last.read_text())
+    assert [h["epoch"] for h in history] == [1, 2] and history[0] == first[0]
