@@ -215,9 +215,33 @@ class Tuner:
             "history": self.history,
             "tune": {k: str(v) for k, v in asdict(self.cfg).items()},
             "loss": "ranknet on annotated real pairs + synthetic ranknet",
+            **self._card_meta(),
         }
         save_checkpoint(self.folder / "last.pt", self.model, self.pcfg, meta)
         (self.folder / "metrics.json").write_text(json.dumps(self.history, indent=1))
+
+    def _card_meta(self) -> dict:
+        """What the model card's training and validation sections record (export.export)."""
+        cfg = self.cfg
+        real = [{"path": str(p), "kind": "real clusters"} for p in cfg.clusters]
+        synth = [{"path": str(p), "kind": "synthetic"} for p in cfg.synthetic]
+        val = self.history[-1].get("val") if self.history else None
+        out = {
+            "train_data": [*real, *synth],
+            "real_clusters": len(self.samples),
+            "augment": {
+                "crop_jitter": cfg.crop_jitter,
+                "box_jitter": cfg.box_jitter,
+                "color_jitter": cfg.color_jitter,
+                "flip": True,
+            },
+            "seed": cfg.seed,
+            "bf16": self.bf16,
+            "init": str(cfg.init),
+        }
+        if cfg.val is not None and val is not None:
+            out |= {"val_data": {"path": str(cfg.val), "states": val["n"]}, "val": val}
+        return out
 
     def step(self, batch: list[RealSample]) -> tuple[float, float]:
         cfg = self.cfg
@@ -261,7 +285,7 @@ class Tuner:
                 got["top1"],
                 got["pmr"],
             )
-            self._save()
+        self._save()  # also where a finished run is loaded again: the card's fields are current
         return self.model.eval()
 
     def _train(self) -> None:

@@ -164,10 +164,12 @@ CAMERA_FRUIT_PX = 80  # its fruit, as issue 30 found them
 AT = (1800, 1400)
 # A frame's scores against its crop's: the crop is cut out to whole, even pixels around the
 # framed box, which lies at fractions of one, so its global view spans up to 2 px more of a
-# 150 to 600 px cluster. Seen: at most 0.13 over 34 real clusters and the 4 synthetic ones,
-# while the closest two scores of a cluster are 0.06 apart (with the whole frame as the
-# global view, as before framing, up to 8.4 off the crop's and 11 of 35 real orders changed).
-FRAME_TOLERANCE = 0.25
+# 150 to 600 px cluster. Held to a share of the crop's score spread, since the scale of the
+# scores is the model's: the weights fine-tuned on real photos (2026-12-24) spread a cluster's
+# scores over 5 to 30 and moved them by up to 4.4 % of that (0234); the weights before moved
+# them by at most 0.13 (with the whole frame as the global view, as before framing, up to 8.4
+# off the crop's and 11 of 35 real orders changed).
+FRAME_TOLERANCE = 0.08
 BOX_MARGIN = 0.15  # the shipped card's box_margin (test_card_margin_is_the_one_frames_use)
 
 
@@ -212,8 +214,9 @@ def scores_of(body) -> dict[str, float]:
 
 def assert_frame_ranks_as_its_crop(client, cases, label: str) -> int:
     """Each (photo, boxes) as a camera frame without cluster_box and as its crop alone: the
-    same order and scores within FRAME_TOLERANCE; the frame's answer names the box it was
-    cut at. Prints the scores once (pytest -s). Returns the clusters compared."""
+    same order and scores within FRAME_TOLERANCE of the crop's score spread; the frame's
+    answer names the box it was cut at. Prints the scores once (pytest -s). Returns the
+    clusters compared."""
     compared = 0
     for name, photo, boxes in cases:
         frame, frame_boxes, crop, crop_boxes = camera_frame(photo, boxes)
@@ -232,7 +235,8 @@ def assert_frame_ranks_as_its_crop(client, cases, label: str) -> int:
             f"max diff {max(abs(sw[k] - sa[k]) for k in sa):.4f}"
         )
         assert w["order"] == a["order"], name
-        assert sw == {k: pytest.approx(v, abs=FRAME_TOLERANCE) for k, v in sa.items()}, name
+        tolerance = FRAME_TOLERANCE * (max(sa.values()) - min(sa.values()))
+        assert sw == {k: pytest.approx(v, abs=tolerance) for k, v in sa.items()}, name
         compared += 1
     return compared
 
