@@ -52,9 +52,11 @@ weights: $(VENV)/.all  ## reproduce weights/ from the recipe (data, fine-tune, e
 cv: $(VENV)/.all  ## the recipe once per fold of real photos, scored on the held-out photos
 	$(BIN)/python -m export.recipe $(RECIPE) --cv
 
-real: $(VENV)/.all  ## the shipped model on the real clusters, beside every baseline
+# The shipped weights were fine-tuned on these clusters: their figures here are in-sample
+# (every backend against fp32, a check of the install); `make cv` gives the honest ones.
+real: $(VENV)/.all  ## every backend of the shipped weights on the real clusters, beside baselines
 	$(BIN)/python -m export.real --model weights/glseqnet.onnx --clusters $(REAL) \
-		--json docs/results/real.json --sheet docs/real_misses.jpg
+		--json runs/real.json --sheet runs/real_misses.jpg
 
 gates: $(VENV)/.all  ## measure the precision gates again on this CPU, real clusters included
 	[ -f data/gh-val/dataset.json ] || \
