@@ -174,11 +174,7 @@ def precision_gates(
         agree = float(
             np.mean([np.argmax(a) == np.argmax(b) for a, b in zip(got, ref, strict=True)])
         )
-        passed = (
-            agree >= GATE_AGREEMENT
-            and abs(m["top1"] - ref_m["top1"]) <= GATE_MAX_DELTA
-            and abs(m["pmr"] - ref_m["pmr"]) <= GATE_MAX_DELTA
-        )
+        passed = meets_gate_rule(agree, m["top1"], ref_m["top1"], m["pmr"], ref_m["pmr"])
         out[kind] = PrecisionGate(
             installed=True,
             passed=bool(passed),
@@ -202,7 +198,11 @@ def synthetic_passed(gate: PrecisionGate) -> bool:
     values = (gate.top1_agreement, gate.top1, gate.top1_fp32, gate.pmr, gate.pmr_fp32)
     if any(v is None for v in values):
         return False
-    agree, top1, top1_ref, pmr, pmr_ref = (float(v) for v in values)  # type: ignore[arg-type]
+    return meets_gate_rule(*(float(v) for v in values))  # type: ignore[arg-type]
+
+
+def meets_gate_rule(agree: float, top1: float, top1_ref: float, pmr: float, pmr_ref: float) -> bool:
+    """``GATE_RULE``: first choices agree with fp32 often enough, Top-1 and PMR stay close."""
     return (
         agree >= GATE_AGREEMENT
         and abs(top1 - top1_ref) <= GATE_MAX_DELTA

@@ -117,12 +117,16 @@ class View:
     boxes: np.ndarray
 
 
-def views(clusters: list[RealCluster]) -> list[View]:
-    photos: dict[Path, np.ndarray] = {}
+def read_photos(clusters: list[RealCluster]) -> dict[Path, np.ndarray]:
+    """Each photo the clusters are annotated in, read once."""
+    return {path: read_bgr(path) for path in dict.fromkeys(c.photo for c in clusters)}
+
+
+def views(clusters: list[RealCluster], photos: dict[Path, np.ndarray] | None = None) -> list[View]:
+    """Each cluster as the service receives it; ``photos`` (``read_photos``) where read."""
+    photos = read_photos(clusters) if photos is None else photos
     out = []
     for c in clusters:
-        if c.photo not in photos:
-            photos[c.photo] = read_bgr(c.photo)
         crop, boxes = cluster_view(c, photos[c.photo])
         blob = encode_view(crop)
         out.append(View(c, blob, decode_bgr(blob), boxes))
@@ -217,13 +221,14 @@ def paired_gain(model: list[Outcome], base: list[Outcome], idx: np.ndarray, metr
     return {"gain": rate(model, metric) - rate(base, metric), "ci95": interval(diff)}
 
 
-def baseline_outcomes(vs: list[View], folds: list[int]) -> dict[str, list[Outcome]]:
-    """Every heuristic, the fitted baseline and a random order's expectation."""
+def baseline_outcomes(vs: list[View], fitted: list[np.ndarray]) -> dict[str, list[Outcome]]:
+    """Every heuristic, the fitted baseline (its ``fitted_scores``) and a random order's
+    expectation."""
     out: dict[str, list[Outcome]] = {}
     for name, fn in BASELINES.items():
         if name != "random":
             out[name] = [outcome(v.cluster, fn(v.image, v.boxes)) for v in vs]
-    out[FITTED] = [outcome(v.cluster, s) for v, s in zip(vs, fitted_scores(vs, folds), strict=True)]
+    out[FITTED] = [outcome(v.cluster, s) for v, s in zip(vs, fitted, strict=True)]
     out["random (expected)"] = [random_outcome(v.cluster) for v in vs]
     return out
 
@@ -251,16 +256,18 @@ def disagreement(scores: list[np.ndarray], ref: list[np.ndarray], vs: list[View]
 
 
 def benchmark(
-    clusters: list[RealCluster],
+    vs: list[View],
     model: Path | None = None,
     cv_scores: Path | None = None,
     kinds: tuple[str, ...] = BACKENDS,
     k: int = FOLDS,
 ) -> dict:
-    """Every method's outcomes and figures on ``clusters`` (see the module's docstring)."""
-    vs = views(clusters)
+    """Every method's outcomes and figures on the clusters of ``vs`` (``views``; see the
+    module's docstring)."""
+    clusters = [v.cluster for v in vs]
     folds = photo_folds(clusters, k)
-    methods = baseline_outcomes(vs, folds)
+    fitted = fitted_scores(vs, folds)
+    methods = baseline_outcomes(vs, fitted)
     scores: dict[str, list[np.ndarray]] = {}
     if cv_scores is not None:  # first: the contact sheet draws the first model's misses
         scores["model (cross-validated)"] = fold_scores(cv_scores, clusters, folds)
@@ -294,7 +301,6 @@ def benchmark(
             for n, ss in scores.items()
             if n not in ("model (onnxruntime)", "model (cross-validated)")
         }
-    fitted = fitted_scores(vs, folds)
     result["fitted_misses"] = {
         n: model_on_fitted_misses(ss, fitted, vs) for n, ss in scores.items()
     }
@@ -348,11 +354,10 @@ def format_table(result: dict) -> str:
     return "\n".join(lines)
 
 
-def contact_sheet(result: dict, clusters: list[RealCluster], method: str, path: Path) -> int:
+def contact_sheet(result: dict, vs: list[View], method: str, path: Path) -> int:
     """Tiles of the clusters ``method`` got wrong somewhere: each candidate numbered by the
     method's order, wrongly ordered pairs joined by a red line (front/riper end dotted);
     returns how many tiles it drew."""
-    vs = views(clusters)
     rows = result["per_cluster"][method]
     scores = result["scores"][method]
     tiles = []
@@ -424,7 +429,8 @@ def main(argv: list[str] | None = None) -> None:
     args = p.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     clusters = [c for path in args.clusters for c in load_clusters(path)][: args.limit]
-    result = benchmark(clusters, args.model, args.fold_scores, tuple(args.backends))
+    vs = views(clusters)
+    result = benchmark(vs, args.model, args.fold_scores, tuple(args.backends))
     print(f"{result['clusters']} clusters in {result['photos']} photos, {FOLDS} folds by photo")
     print(format_table(result))
     if args.json:
@@ -432,7 +438,7 @@ def main(argv: list[str] | None = None) -> None:
         args.json.write_text(json.dumps(result, indent=1))
     if args.sheet and result["scores"]:
         method = next(iter(result["scores"]))
-        n = contact_sheet(result, clusters, method, args.sheet)
+        n = contact_sheet(result, vs, method, args.sheet)
         print(f"{args.sheet}: {n} clusters {method} got wrong somewhere")
 
 

@@ -35,10 +35,9 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from export.data.images import read_bgr
-from export.data.realdata import FOLDS, RealCluster, load_clusters, photo_folds
+from export.data.realdata import FOLDS, RealCluster, cut, load_clusters, photo_folds
 from export.dataset import load_states
-from export.real import View, views
+from export.real import View, read_photos, views
 from export.train import (
     Augment,
     StateSet,
@@ -120,11 +119,7 @@ def jittered_view(s: RealSample, rng: np.random.Generator, jitter: float):
     h, w = s.photo.shape[:2]
     bx1, by1 = int(np.clip(box[0], 0, w - 2)), int(np.clip(box[1], 0, h - 2))
     bx2, by2 = int(np.clip(box[2], bx1 + 2, w)), int(np.clip(box[3], by1 + 2, h))
-    crop = s.photo[by1:by2, bx1:bx2]
-    boxes = s.cluster.boxes - np.array([bx1, by1, bx1, by1], np.float64)
-    boxes[:, [0, 2]] = boxes[:, [0, 2]].clip(0, bx2 - bx1)
-    boxes[:, [1, 3]] = boxes[:, [1, 3]].clip(0, by2 - by1)
-    return crop, boxes
+    return cut(s.photo, (bx1, by1, bx2, by2), s.cluster.boxes)
 
 
 def real_sample(s: RealSample, pcfg: PreprocessConfig, rng: np.random.Generator, cfg: TuneConfig):
@@ -323,7 +318,7 @@ def tune(cfg: TuneConfig) -> dict:
     if cfg.threads:
         torch.set_num_threads(cfg.threads)
     clusters = [c for path in cfg.clusters for c in load_clusters(path)]
-    photos = {c.photo: read_bgr(c.photo) for c in clusters}
+    photos = read_photos(clusters)
     cfg.out.mkdir(parents=True, exist_ok=True)
     if cfg.folds == 0:
         folder = cfg.out / "all"
@@ -331,7 +326,7 @@ def tune(cfg: TuneConfig) -> dict:
         Tuner(cfg, clusters, photos, folder).run()
         return {"clusters": len(clusters)}
     folds = photo_folds(clusters, cfg.folds)
-    test_views = views(clusters)
+    test_views = views(clusters, photos)
     scores: list[list[float] | None] = [None] * len(clusters)
     for k in range(cfg.folds):
         folder = cfg.out / f"fold-{k}"

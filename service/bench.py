@@ -143,6 +143,13 @@ def gate_status(card: ModelCard, backend: str) -> str:
     return "failed" if gate.top1_agreement is not None else "not run"
 
 
+def add_floor(stats: dict, gmac: float, gflops: float, precision: str) -> None:
+    """A model row's compute floor: its MACs at the measured matrix-multiply rate."""
+    stats["floor_ms"] = 2 * gmac / gflops * 1e3  # 2 FLOP per MAC
+    stats["floor_ratio"] = stats["p50_ms"] / stats["floor_ms"]
+    stats["floor_precision"] = precision
+
+
 def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     card = ModelCard.load(weights / "model.json")
     inputs = card.dummy_inputs()  # the paper's: 1 global, 5 local
@@ -171,9 +178,7 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
         emulated = precision == "bf16" and getattr(backend, "computes_in", "bf16") == "f32"
         computes = "fp32" if emulated else precision
         if gmac and computes in rates:
-            stats["floor_ms"] = 2 * gmac / rates[computes] * 1e3  # 2 FLOP per MAC
-            stats["floor_ratio"] = stats["p50_ms"] / stats["floor_ms"]
-            stats["floor_precision"] = computes
+            add_floor(stats, gmac, rates[computes], computes)
         results[name] = stats
     # The local stream runs once per fruit: fp32 onnxruntime at the card's largest recorded
     # fruit count shows what a full cluster costs beside the paper's five.
@@ -182,9 +187,7 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     samples = time_backend(backend, card.dummy_inputs(n=16), plan.model_runs, plan.model_warmup)
     stats = {**summarize(samples), "gate": "fp32", "_samples": samples}
     if big:
-        stats["floor_ms"] = 2 * big / rates["fp32"] * 1e3
-        stats["floor_ratio"] = stats["p50_ms"] / stats["floor_ms"]
-        stats["floor_precision"] = "fp32"
+        add_floor(stats, big, rates["fp32"], "fp32")
     results["onnxruntime-16-fruit"] = stats
     floor = {"gmac": gmac, "gmac_16_fruit": big, "matmul_gflops": rates}
     return results, floor

@@ -13,10 +13,12 @@ import contextlib
 import http.client
 import json
 import multiprocessing
+import os
 import socket
 import sqlite3
 import struct
 import subprocess
+import sys
 import time
 import zlib
 from concurrent.futures import ThreadPoolExecutor
@@ -36,6 +38,32 @@ def make_settings(**kw) -> Settings:
     kw.setdefault("backend", "onnxruntime")  # the fp32 reference the scores are checked against
     kw.setdefault("session_db", ":memory:")
     return Settings(model_path=WEIGHTS / "glseqnet.onnx", **kw)
+
+
+def json_logged_server(
+    folder: Path, workers: int, env: dict[str, str] | None = None
+) -> tuple[subprocess.Popen, str, Path]:
+    """`python -m service --workers N` with JSON logs and the access log (and ``env``), its
+    stderr in folder/stderr.log: (process, url, log), once /readyz answers 200."""
+    port, log = free_port(), folder / "stderr.log"
+    full = {**os.environ, "PYTHONPATH": str(ROOT), "GLSEQ_SESSION_DB": str(folder / "s.db")}
+    full |= {"GLSEQ_LOG_FORMAT": "json", "GLSEQ_ACCESS_LOG": "true", **(env or {})}
+    full.pop("PROMETHEUS_MULTIPROC_DIR", None)
+    cmd = [sys.executable, "-m", "service", "--port", str(port), "--workers", str(workers)]
+    with log.open("wb") as err:
+        proc = subprocess.Popen(cmd, cwd=ROOT, env=full, stderr=err)
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.monotonic() + 120
+    while True:
+        try:
+            if httpx.get(f"{url}/readyz", timeout=1).status_code == 200:
+                return proc, url, log
+        except httpx.HTTPError:
+            pass
+        if proc.poll() is not None or time.monotonic() > deadline:
+            stop_server(proc)
+            raise AssertionError(log.read_text()[-2000:])
+        time.sleep(0.1)
 
 
 def clients_per_worker(url: str, want: int = 2, deadline_s: float = 60) -> dict[str, httpx.Client]:

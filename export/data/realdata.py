@@ -138,17 +138,23 @@ def scene_groups(groups, path: Path) -> dict[str, str]:
     return out
 
 
+def cut(photo: np.ndarray, region, boxes: np.ndarray):
+    """(the ``region`` x1 y1 x2 y2 of ``photo``, whole pixels inside it; ``boxes`` in its
+    pixels, clipped to it)."""
+    x1, y1, x2, y2 = region
+    shifted = boxes - np.array([x1, y1, x1, y1], np.float64)
+    shifted[:, [0, 2]] = shifted[:, [0, 2]].clip(0, x2 - x1)
+    shifted[:, [1, 3]] = shifted[:, [1, 3]].clip(0, y2 - y1)
+    return photo[y1:y2, x1:x2], shifted
+
+
 def cluster_view(cluster: RealCluster, photo: np.ndarray | None = None):
     """(crop BGR, boxes [N, 4] in the crop's pixels, clipped to it): the image a robot sends."""
     photo = read_bgr(cluster.photo) if photo is None else photo
     h, w = photo.shape[:2]
-    x1, y1 = max(cluster.crop[0], 0), max(cluster.crop[1], 0)
-    x2, y2 = min(cluster.crop[2], w), min(cluster.crop[3], h)
-    crop = np.ascontiguousarray(photo[y1:y2, x1:x2])
-    boxes = cluster.boxes - np.array([x1, y1, x1, y1], np.float64)
-    boxes[:, [0, 2]] = boxes[:, [0, 2]].clip(0, x2 - x1)
-    boxes[:, [1, 3]] = boxes[:, [1, 3]].clip(0, y2 - y1)
-    return crop, boxes
+    x1, y1, x2, y2 = cluster.crop
+    crop, boxes = cut(photo, (max(x1, 0), max(y1, 0), min(x2, w), min(y2, h)), cluster.boxes)
+    return np.ascontiguousarray(crop), boxes
 
 
 def encode_view(crop: np.ndarray) -> bytes:

@@ -16,6 +16,31 @@ def _boxes(boxes) -> np.ndarray:
     return np.asarray(boxes, dtype=np.float64).reshape(-1, 4)
 
 
+def centre_patch(image: np.ndarray, box) -> np.ndarray:
+    """The central half (in width and height) of ``box`` in ``image``: the fruit's own skin,
+    least of it a neighbour's or the background."""
+    x1, y1, x2, y2 = box
+    w, h = x2 - x1, y2 - y1
+    return image[
+        max(0, int(y1 + h / 4)) : max(1, int(y2 - h / 4)),
+        max(0, int(x1 + w / 4)) : max(1, int(x2 - w / 4)),
+    ]
+
+
+def overlaps(boxes) -> np.ndarray:
+    """[N, N] intersection areas of each pair of boxes, 0 on the diagonal."""
+    b = _boxes(boxes)
+    ix = np.clip(
+        np.minimum(b[:, None, 2], b[None, :, 2]) - np.maximum(b[:, None, 0], b[None, :, 0]), 0, None
+    )
+    iy = np.clip(
+        np.minimum(b[:, None, 3], b[None, :, 3]) - np.maximum(b[:, None, 1], b[None, :, 1]), 0, None
+    )
+    inter = ix * iy
+    np.fill_diagonal(inter, 0)
+    return inter
+
+
 def random_order(image: np.ndarray, boxes, seed: int = 0) -> np.ndarray:
     """Random scores, seeded by the boxes so that a state always gets the same draw but the
     order fruit are listed in does not decide which wins."""
@@ -37,12 +62,8 @@ def largest_first(image: np.ndarray, boxes) -> np.ndarray:
 def reddest_first(image: np.ndarray, boxes) -> np.ndarray:
     """The fruit whose central half is reddest (mean R - G) first."""
     out = []
-    for x1, y1, x2, y2 in _boxes(boxes):
-        w, h = x2 - x1, y2 - y1
-        patch = image[
-            max(0, int(y1 + h / 4)) : max(1, int(y2 - h / 4)),
-            max(0, int(x1 + w / 4)) : max(1, int(x2 - w / 4)),
-        ].astype(np.float64)
+    for box in _boxes(boxes):
+        patch = centre_patch(image, box).astype(np.float64)
         out.append(float((patch[..., 2] - patch[..., 1]).mean()) if patch.size else 0.0)
     return np.array(out)
 
@@ -57,16 +78,8 @@ def outermost_first(image: np.ndarray, boxes) -> np.ndarray:
 def least_overlap_first(image: np.ndarray, boxes) -> np.ndarray:
     """The fruit whose box overlaps the other boxes least (as a fraction of its area) first."""
     b = _boxes(boxes)
-    ix = np.clip(
-        np.minimum(b[:, None, 2], b[None, :, 2]) - np.maximum(b[:, None, 0], b[None, :, 0]), 0, None
-    )
-    iy = np.clip(
-        np.minimum(b[:, None, 3], b[None, :, 3]) - np.maximum(b[:, None, 1], b[None, :, 1]), 0, None
-    )
-    inter = ix * iy
-    np.fill_diagonal(inter, 0)
     area = np.maximum((b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1]), 1e-9)
-    return -inter.sum(1) / area
+    return -overlaps(b).sum(1) / area
 
 
 BASELINES: dict[str, Callable[[np.ndarray, np.ndarray], np.ndarray]] = {

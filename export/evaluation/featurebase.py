@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from export.evaluation.baselines import centre_patch, overlaps
+
 FEATURES = (
     "area",  # box area / cluster image area
     "log_area",
@@ -36,16 +38,6 @@ def _rank01(v: np.ndarray) -> np.ndarray:
     return np.argsort(np.argsort(v, kind="stable"), kind="stable") / (len(v) - 1)
 
 
-def _centre_patch(image: np.ndarray, box) -> np.ndarray:
-    x1, y1, x2, y2 = box
-    w, h = x2 - x1, y2 - y1
-    patch = image[
-        max(0, int(y1 + h / 4)) : max(1, int(y2 - h / 4)),
-        max(0, int(x1 + w / 4)) : max(1, int(x2 - w / 4)),
-    ]
-    return patch.reshape(-1, 3).astype(np.float64)
-
-
 def fruit_features(image: np.ndarray, boxes: np.ndarray) -> np.ndarray:
     """[N, len(FEATURES)] for the N boxes (x1 y1 x2 y2 px) of one BGR cluster image."""
     b = np.asarray(boxes, np.float64).reshape(-1, 4)
@@ -54,17 +46,9 @@ def fruit_features(image: np.ndarray, boxes: np.ndarray) -> np.ndarray:
     area = bw * bh
     cx, cy = (b[:, 0] + b[:, 2]) / 2, (b[:, 1] + b[:, 3]) / 2
     side = np.sqrt(area.mean())
-    ix = np.clip(
-        np.minimum(b[:, None, 2], b[None, :, 2]) - np.maximum(b[:, None, 0], b[None, :, 0]), 0, None
-    )
-    iy = np.clip(
-        np.minimum(b[:, None, 3], b[None, :, 3]) - np.maximum(b[:, None, 1], b[None, :, 1]), 0, None
-    )
-    inter = ix * iy
-    np.fill_diagonal(inter, 0)
-    share = inter / area[:, None]
+    share = overlaps(b) / area[:, None]
     edge = (b[:, 0] <= 1) | (b[:, 1] <= 1) | (b[:, 2] >= w - 1) | (b[:, 3] >= h - 1)
-    patches = [_centre_patch(image, box) for box in b]
+    patches = [centre_patch(image, box).reshape(-1, 3).astype(np.float64) for box in b]
     red = np.array([(p[:, 2] - p[:, 1]).mean() / 255 if len(p) else 0.0 for p in patches])
     bright = np.array([p.mean() / 255 if len(p) else 0.0 for p in patches])
     cols = [

@@ -14,7 +14,7 @@ import pytest
 
 from export.data.realdata import RealCluster, RealDataError, load_clusters, photo_folds
 from export.evaluation.featurebase import fit_pairs
-from export.real import benchmark, format_table, main, outcome, random_outcome
+from export.real import benchmark, format_table, main, outcome, random_outcome, views
 
 ROOT = Path(__file__).resolve().parents[2]
 REAL = ROOT.parent / "shared" / "real"
@@ -96,7 +96,7 @@ def test_load_clusters_refuses_a_pair_of_unknown_candidates(tmp_path):
 @needs_real
 def test_benchmark_scores_a_few_real_clusters_through_the_service():
     clusters = load_clusters(CLUSTERS, limit=8)
-    result = benchmark(clusters, MODEL, kinds=("onnxruntime",), k=3)
+    result = benchmark(views(clusters), MODEL, kinds=("onnxruntime",), k=3)
     methods = result["methods"]
     assert {"model (onnxruntime)", "largest_first", "random (expected)"} <= methods.keys()
     assert any(name.startswith("fitted") for name in methods)
@@ -121,17 +121,26 @@ def test_real_command_writes_figures_and_a_contact_sheet(tmp_path, capsys):
     assert "got wrong somewhere" in printed
 
 
-@needs_real
-def test_realtune_trains_each_fold_scores_its_photos_and_resumes(tmp_path):
-    from export.realtune import TuneConfig, tune
+def small_tune(tmp_path: Path, clusters: int, folds: int):
+    """A one-epoch, one-thread fine-tuning of the shipped weights on the first ``clusters``
+    shared clusters, written to a clusters file under ``tmp_path``."""
+    from export.realtune import TuneConfig
 
     doc = json.loads(CLUSTERS.read_text())
     small = tmp_path / "clusters.json"
-    small.write_text(json.dumps({"root": str(CLUSTERS.parent), "clusters": doc["probes"][:6]}))
-    cfg = TuneConfig(
+    entries = doc["probes"][:clusters]
+    small.write_text(json.dumps({"root": str(CLUSTERS.parent), "clusters": entries}))
+    return TuneConfig(
         init=ROOT / "weights" / "glseqnet.pt", clusters=[small], out=tmp_path / "run",
-        synthetic=[], folds=2, epochs=1, real_batch=3, threads=1,
+        synthetic=[], folds=folds, epochs=1, real_batch=3, threads=1,
     )  # fmt: skip
+
+
+@needs_real
+def test_realtune_trains_each_fold_scores_its_photos_and_resumes(tmp_path):
+    from export.realtune import tune
+
+    cfg = small_tune(tmp_path, 6, folds=2)
     result = tune(cfg)
     assert len(result["scores"]) == 6 and all(len(s) >= 2 for s in result["scores"])
     assert (tmp_path / "run" / "fold-0" / "last.pt").is_file()
@@ -176,15 +185,9 @@ def test_photo_folds_keep_photos_of_one_scene_together(tmp_path):
 
 @needs_real
 def test_realtune_goes_on_from_its_last_epoch(tmp_path):
-    from export.realtune import TuneConfig, tune
+    from export.realtune import tune
 
-    doc = json.loads(CLUSTERS.read_text())
-    small = tmp_path / "clusters.json"
-    small.write_text(json.dumps({"root": str(CLUSTERS.parent), "clusters": doc["probes"][:3]}))
-    cfg = TuneConfig(
-        init=ROOT / "weights" / "glseqnet.pt", clusters=[small], out=tmp_path / "run",
-        synthetic=[], folds=0, epochs=1, real_batch=3, threads=1,
-    )  # fmt: skip
+    cfg = small_tune(tmp_path, 3, folds=0)
     tune(cfg)
     last = tmp_path / "run" / "all" / "metrics.json"
     first = json.loads(last.read_text())

@@ -7,9 +7,6 @@ import base64
 import io
 import json
 import os
-import subprocess
-import sys
-import time
 
 import cv2
 import httpx
@@ -18,7 +15,7 @@ import pytest
 
 from service.http import logs
 from service.http.schemas import EXAMPLE_BOXES, EXAMPLE_IMAGE
-from tests.live import ROOT, free_port, stop_server
+from tests.live import json_logged_server, stop_server
 
 LIBJPEG = "extraneous bytes before marker 0xd9"
 
@@ -32,34 +29,11 @@ def warning_jpeg() -> bytes:
     return jpeg.tobytes()[:-2] + bytes(509) + b"\xff\xd9"
 
 
-def json_server(folder, workers: int) -> tuple[subprocess.Popen, str]:
-    """`python -m service` with JSON logs, its stderr in folder/stderr.log, once ready."""
-    port, log = free_port(), folder / "stderr.log"
-    env = {**os.environ, "PYTHONPATH": str(ROOT), "GLSEQ_SESSION_DB": str(folder / "s.db")}
-    env |= {"GLSEQ_LOG_FORMAT": "json", "GLSEQ_ACCESS_LOG": "true"}
-    env.pop("PROMETHEUS_MULTIPROC_DIR", None)
-    cmd = [sys.executable, "-m", "service", "--port", str(port), "--workers", str(workers)]
-    with log.open("wb") as err:
-        proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stderr=err)
-    url = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 120
-    while True:
-        try:
-            if httpx.get(f"{url}/readyz", timeout=1).status_code == 200:
-                return proc, url
-        except httpx.HTTPError:
-            pass
-        if proc.poll() is not None or time.monotonic() > deadline:
-            stop_server(proc)
-            pytest.fail(log.read_text()[-2000:])
-        time.sleep(0.1)
-
-
 @pytest.mark.parametrize("workers", [1, 2])
 def test_libjpeg_lines_are_json_records(tmp_path, workers):
     """One process, or a supervisor whose workers write to its pipe: every line of stderr,
     start to stop, is a JSON object, and libjpeg's warning is one of service.native."""
-    proc, url = json_server(tmp_path, workers)
+    proc, url, _ = json_logged_server(tmp_path, workers)
     try:
         image = base64.b64encode(warning_jpeg()).decode()
         fruits = [{"id": k, "box": b} for k, b in EXAMPLE_BOXES["xyxy"].items()]

@@ -7,18 +7,15 @@ import json
 import logging
 import os
 import re
-import subprocess
-import sys
 import time
 
-import httpx
 import pytest
 from fastapi.testclient import TestClient
 
 from service.http.app import create_app
 from service.http.logs import JsonFormatter, RequestIdFilter
 from service.http.schemas import RANK_EXAMPLES
-from tests.live import ROOT, clients_per_worker, free_port, make_settings, stop_server
+from tests.live import clients_per_worker, json_logged_server, make_settings, stop_server
 
 RANK = RANK_EXAMPLES["xyxy"]["value"]  # a cluster of two fruit that /rank takes
 
@@ -261,23 +258,7 @@ def test_the_start_warms_the_routes_up_and_counts_none_of_it():
 def workers(tmp_path_factory):
     """`python -m service --workers 2` with JSON logs and the access log, its stderr in a file."""
     folder = tmp_path_factory.mktemp("observability")
-    port, log = free_port(), folder / "stderr.log"
-    env = {**os.environ, "PYTHONPATH": str(ROOT), "GLSEQ_SESSION_DB": str(folder / "s.db")}
-    env |= {"GLSEQ_LOG_FORMAT": "json", "GLSEQ_ACCESS_LOG": "true", "GLSEQ_REPLICA": "replica-a"}
-    env.pop("PROMETHEUS_MULTIPROC_DIR", None)
-    cmd = [sys.executable, "-m", "service", "--port", str(port), "--workers", "2"]
-    with log.open("wb") as err:
-        proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stderr=err)
-    url = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 120
-    while True:
-        try:
-            if httpx.get(f"{url}/readyz", timeout=1).status_code == 200:
-                break
-        except httpx.HTTPError:
-            pass
-        assert proc.poll() is None and time.monotonic() < deadline, log.read_text()[-2000:]
-        time.sleep(0.1)
+    proc, url, log = json_logged_server(folder, 2, {"GLSEQ_REPLICA": "replica-a"})
     clients = clients_per_worker(url)
     assert len(clients) == 2, "did not reach two workers"
     yield clients, log
