@@ -1,10 +1,15 @@
 """What the service reasons about, as plain types: a cluster a client sent, a ranking of its
 fruit, a picking session and one harvest report. No HTTP and no storage format here: the
 routes (service.http.api, service.http.requests) turn requests into these types and answers out of
-them; the store (service.core.sessions) reads and writes them."""
+them; the store (service.core.sessions) reads and writes them.
+
+Beside the types, the few rules on them that every layer applies: a stage's milliseconds
+(``ms_since``) and the region a pick paints out of an image (``painted_bounds``), which the
+painting (service.runtime.inpaint) and the harvest's answers (service.core.harvest) share."""
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from typing import Literal, get_args
 
@@ -22,6 +27,11 @@ BOX_FORMATS: tuple[str, ...] = get_args(BoxFormat)
 Outcome = Literal["picked", "failed", "skipped"]
 OUTCOMES: tuple[str, ...] = get_args(Outcome)
 Timing = dict[str, float]  # milliseconds per stage, in the order Server-Timing lists them
+
+
+def ms_since(t0: float) -> float:
+    """Milliseconds since ``time.perf_counter()`` read ``t0``, to the microsecond."""
+    return round((time.perf_counter() - t0) * 1e3, 3)
 
 
 @dataclass(frozen=True)
@@ -99,6 +109,25 @@ def clip_to_image(fruits: list[Fruit], cluster_box, width: int, height: int):
         f.clipped = bool(np.any(clipped != f.box))
         f.box = clipped
     return None if cluster_box is None else _clip(cluster_box, limit, "cluster_box")
+
+
+# ------------------------------------------------------------------- what a pick paints out
+
+DILATE = 0.12  # the ellipse in the box is grown by this fraction to cover the fruit's rim
+
+
+def painted_rim(box, dilate: float = DILATE) -> float:
+    """How far what a pick paints out reaches past each side of the fruit's box, in its pixels."""
+    x1, y1, x2, y2 = (float(v) for v in box)
+    return max(x2 - x1, y2 - y1) * dilate / 2
+
+
+def painted_bounds(box, dilate: float = DILATE) -> tuple[float, float, float, float]:
+    """The rectangle that holds every pixel painted out for the fruit in ``box`` (the ellipse
+    ``service.runtime.inpaint.remove_fruit`` paints without a polygon)."""
+    grow = painted_rim(box, dilate)
+    x1, y1, x2, y2 = (float(v) for v in box)
+    return x1 - grow, y1 - grow, x2 + grow, y2 + grow
 
 
 # -------------------------------------------------------------------------------- ranking

@@ -43,13 +43,15 @@ from service.core.domain import (
     Step,
     StepAnswer,
     Timing,
+    ms_since,
     order_with_failures,
+    painted_bounds,
 )
 from service.core.errors import BadInput, Conflict
-from service.core.ranking import Scorer, decode, ms_since, score
+from service.core.ranking import Scorer, decode, score
 from service.core.sessions import decode_working_image, encode_working_image
 from service.runtime.imageio import check_image, full_view_scale
-from service.runtime.inpaint import painted_bounds, remove_fruit
+from service.runtime.inpaint import remove_fruit
 from service.runtime.preprocess import PreprocessConfig
 
 NO_TIMING = {"decode": 0.0, "preprocess": 0.0, "inference": 0.0, "total": 0.0}

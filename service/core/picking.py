@@ -16,9 +16,10 @@ from service.core.domain import (
     Session,
     SessionView,
     StepAnswer,
+    ms_since,
 )
 from service.core.harvest import answer_of, apply_step, check_retry, first_state
-from service.core.ranking import ms_since, rank
+from service.core.ranking import rank
 from service.core.sessions import SessionStore, fingerprint
 
 if TYPE_CHECKING:

@@ -7,7 +7,7 @@ from typing import NamedTuple, Protocol
 
 import numpy as np
 
-from service.core.domain import Cluster, Fruit, Limits, Ranking
+from service.core.domain import Cluster, Fruit, Limits, Ranking, ms_since
 from service.runtime.imageio import check_aspect
 from service.runtime.preprocess import PreprocessConfig
 
@@ -30,10 +30,6 @@ class Scorer(Protocol):
     ) -> tuple[np.ndarray, float, np.ndarray | None, tuple[int, int]]: ...
 
     def timed_score(self, image: np.ndarray, boxes, cluster_box=None): ...
-
-
-def ms_since(t0: float) -> float:
-    return round((time.perf_counter() - t0) * 1e3, 3)
 
 
 class Decoded(NamedTuple):

@@ -1,7 +1,8 @@
 """Removing a harvested fruit from an image: OpenCV inpainting over its (dilated) mask.
 
 Shared by the service's harvest step and by ``export.dataset states``. Only a region around
-the fruit is processed, so the cost follows the fruit's size, not the image's.
+the fruit is processed, so the cost follows the fruit's size, not the image's. What the
+ellipse reaches, the fruit's box grown by its rim, is ``service.core.domain.painted_bounds``.
 """
 
 from __future__ import annotations
@@ -9,31 +10,19 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from service.core.domain import DILATE, painted_rim
+
 INPAINT_RADIUS = 5  # pixels of neighbourhood OpenCV's Telea method looks at
-DILATE = 0.12  # the ellipse in the box is grown by this fraction to cover the fruit's rim
 # Telea's cost grows with the hole's area: holes wider than this are filled at reduced scale
 # (the filled pixels are smooth anyway) and only the masked pixels are pasted back.
 MAX_HOLE_PX = 24
-
-
-def _rim(box, dilate: float) -> float:
-    """How far the removed region reaches past each side of the box, in its pixels."""
-    x1, y1, x2, y2 = (float(v) for v in box)
-    return max(x2 - x1, y2 - y1) * dilate / 2
-
-
-def painted_bounds(box, dilate: float = DILATE) -> tuple[float, float, float, float]:
-    """The rectangle that holds every pixel ``remove_fruit`` paints for ``box`` (no polygon)."""
-    grow = _rim(box, dilate)
-    x1, y1, x2, y2 = (float(v) for v in box)
-    return x1 - grow, y1 - grow, x2 + grow, y2 + grow
 
 
 def fruit_mask(shape: tuple[int, int], box, polygon=None, dilate: float = DILATE) -> np.ndarray:
     """uint8 mask (255 = remove): the polygon if given, else the ellipse inscribed in the box."""
     mask = np.zeros(shape[:2], np.uint8)
     x1, y1, x2, y2 = (float(v) for v in box)
-    grow = _rim(box, dilate)
+    grow = painted_rim(box, dilate)
     if polygon is not None and len(polygon) >= 3:
         pts = np.round(np.asarray(polygon, np.float64).reshape(-1, 2) * 4).astype(np.int32)
         cv2.fillPoly(mask, [pts], 255, cv2.LINE_8, 2)
