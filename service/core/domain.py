@@ -233,7 +233,7 @@ class Session:
     step: int  # harvest reports applied
     expires: float  # unix time
     state: HarvestState
-    image: bytes  # the working image (sessions.encode_working_image); empty once none remain
+    image: bytes  # the working image (service.runtime.working), PNG; empty once none remain
 
 
 @dataclass(frozen=True)

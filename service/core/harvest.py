@@ -23,12 +23,10 @@ Nothing here writes: the caller stores the state it returns."""
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import replace
 from typing import NamedTuple
 
-import cv2
 import numpy as np
 
 from service.core.domain import (
@@ -49,10 +47,8 @@ from service.core.domain import (
 )
 from service.core.errors import BadInput, Conflict
 from service.core.ranking import Scorer, decode, score
-from service.core.sessions import decode_working_image, encode_working_image
-from service.runtime.imageio import check_image, full_view_scale
-from service.runtime.inpaint import remove_fruit
-from service.runtime.preprocess import PreprocessConfig
+from service.runtime.imageio import check_image
+from service.runtime.working import paint_out, working_image
 
 NO_TIMING = {"decode": 0.0, "preprocess": 0.0, "inference": 0.0, "total": 0.0}
 
@@ -61,53 +57,6 @@ class StepResult(NamedTuple):
     state: HarvestState
     image: bytes | None  # the new working image; None keeps the stored one
     timing: Timing
-
-
-# ------------------------------------------------------------------------- working image
-
-
-def crop_square(box, margin: float) -> tuple[float, float, float, float]:
-    """The square preprocess crops around ``box``: side ``max(w, h) * (1 + 2 * margin)``."""
-    x1, y1, x2, y2 = (float(v) for v in box)
-    half = max(x2 - x1, y2 - y1) * (1 + 2 * margin) / 2
-    cx, cy = (x1 + x2) / 2, (y1 + y2) / 2
-    return cx - half, cy - half, cx + half, cy + half
-
-
-def working_region(
-    boxes: np.ndarray, cluster_box, width: int, height: int, margin: float
-) -> tuple[int, int, int, int]:
-    """The pixels the model reads, (x0, y0, x1, y1): the whole image for a global view of
-    it; with a cluster box, its square and every fruit's crop square, in the image."""
-    if cluster_box is None:
-        return 0, 0, width, height
-    squares = np.array([crop_square(cluster_box, 0.0), *(crop_square(b, margin) for b in boxes)])
-    (x0, y0), (x1, y1) = squares[:, :2].min(0), squares[:, 2:].max(0)
-    # A pixel of slack for preprocess's rounding of crop corners, and an even origin: round()
-    # takes half pixels to even, so only an even shift leaves every crop where it was.
-    x0, y0 = (max(0, math.floor(v) - 1) for v in (x0, y0))
-    x1, y1 = min(width, math.ceil(x1) + 1), min(height, math.ceil(y1) + 1)
-    return x0 - x0 % 2, y0 - y0 % 2, x1, y1
-
-
-def working_image(
-    cfg: PreprocessConfig, r: Ranking, max_side: int
-) -> tuple[np.ndarray, float, list[float]]:
-    """(working image, its pixels per client pixel, its top-left in client pixels): the
-    part of the decoded image the model reads, scaled down to what the model needs and to
-    ``max_side`` at most."""
-    h, w = r.image.shape[:2]
-    boxes = np.stack([f.box for f in r.fruits]) * r.scale
-    cb = None if r.cluster_box is None else np.asarray(r.cluster_box) * r.scale
-    x0, y0, x1, y1 = working_region(boxes, cb, w, h, cfg.box_margin)
-    side = max(w, h) if cb is None else float(max(cb[2] - cb[0], cb[3] - cb[1]))
-    need = full_view_scale(boxes, side, cfg.global_size, cfg.local_size, cfg.box_margin)
-    s = min(1.0, need, max_side / max(x1 - x0, y1 - y0, 1))
-    work = r.image[y0:y1, x0:x1]
-    if s < 1.0:
-        size = (max(1, round((x1 - x0) * s)), max(1, round((y1 - y0) * s)))
-        work = cv2.resize(work, size, interpolation=cv2.INTER_AREA)
-    return np.ascontiguousarray(work), r.scale * s, [x0 / r.scale, y0 / r.scale]
 
 
 # ----------------------------------------------------------------------------- the states
@@ -165,7 +114,7 @@ def answer_of(state: HarvestState, expires_at: float, timing: Timing | None) -> 
 
 def first_state(ranker: Scorer, r: Ranking, limits: Limits) -> tuple[HarvestState, bytes]:
     """A new session's state and working image, from the ranking of its first photo."""
-    work, scale, origin = working_image(ranker.cfg, r, limits.image_max_side)
+    image, scale, origin = working_image(ranker.cfg, r, limits.image_max_side)
     state = HarvestState(
         fruits={f.id: FruitState(f.box.tolist(), f.clipped, 0, r.scores[f.id]) for f in r.fruits},
         remaining=order_with_failures(r.scores, {}),
@@ -178,7 +127,7 @@ def first_state(ranker: Scorer, r: Ranking, limits: Limits) -> tuple[HarvestStat
         model=ranker.info,
         framed=r.framed,
     )
-    return state, encode_working_image(work)
+    return state, image
 
 
 def check_report(s: Session, report: Report, limits: Limits) -> None:
@@ -258,8 +207,7 @@ def _paint_out(
     t0 = time.perf_counter()
     scale, origin, fruits = state.scale, state.origin, state.fruits
     box = (np.array(fruits[fid].box) - [*origin, *origin]) * scale
-    work = remove_fruit(decode_working_image(stored), box)
-    image = encode_working_image(work)
+    work, image = paint_out(stored, box)
     inpaint_ms = ms_since(t0)
     live = [Fruit(k, np.array(fruits[k].box)) for k in remaining]
     cb = None if state.cluster_box is None else np.array(state.cluster_box)
@@ -316,5 +264,5 @@ def rerank_new_image(
     state.size = list(d.size)
     state.cluster_box = None if d.cluster_box is None else [float(v) for v in d.cluster_box]
     state.framed = d.framed
-    work, state.scale, state.origin = working_image(ranker.cfg, r, limits.image_max_side)
-    return [f.id for f in live], encode_working_image(work), r.timing
+    image, state.scale, state.origin = working_image(ranker.cfg, r, limits.image_max_side)
+    return [f.id for f in live], image, r.timing

@@ -5,7 +5,8 @@ sessions, is ``service.core.store_redis``; ``service.core.stores.open_store`` pi
 A row holds one session: its step, its expiry, its state as a JSON document (the fruit with
 boxes in the client's image, the current order, the flat log of applied steps) and the
 working image (the part of the client's image the model looks at, scaled down to what the
-model needs, as PNG). The harvest logic is ``service.core.harvest``.
+model needs, as PNG: ``service.runtime.working``), as bytes. The harvest logic is
+``service.core.harvest``.
 
 Writes are optimistic: the row is updated only if its step is still the one read, so two
 workers (or a retry racing its original) can never apply a step twice.
@@ -22,14 +23,12 @@ import json
 import math
 import secrets
 import sqlite3
-import struct
 import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Protocol
 
-import cv2
 import numpy as np
 
 from service.core.domain import FruitState, HarvestState, RankedFruit, Session, Step, StepAnswer
@@ -333,43 +332,6 @@ def fingerprint(image: bytes, fruits: list, cluster_box) -> str:
     cb = None if cluster_box is None else np.asarray(cluster_box, np.float64).tolist()
     h.update(json.dumps([boxes, cb]).encode())
     return h.hexdigest()
-
-
-# ------------------------------------------------------------------------- working image
-
-
-_RAW = struct.Struct(">4sII")  # tag, height, width
-PNG_LEVEL = 1  # a 174x138 working image: 27 KB in 1.1 ms (level 6: 23 KB in 3.6 ms)
-# One filter for every row (SUB: each byte less the one to its left) instead of libpng's
-# choice per row: gh-val's working images (median 189x180) encode in 1.11 ms, not 1.58, and
-# decode in 0.67, not 0.84, for 41.2 KB, not 38.4 (docs/latency.md).
-PNG_PARAMS = [
-    cv2.IMWRITE_PNG_COMPRESSION,
-    PNG_LEVEL,
-    cv2.IMWRITE_PNG_FILTER,
-    cv2.IMWRITE_PNG_FILTER_SUB,
-]
-
-
-def encode_working_image(image: np.ndarray) -> bytes:
-    """The working image as PNG: lossless, so each re-rank reads the very pixels of the last
-    step on any worker, and a third of the raw size (README, Picking sessions)."""
-    ok, data = cv2.imencode(".png", image, PNG_PARAMS)
-    if not ok:
-        raise ValueError("working image could not be encoded")
-    return data.tobytes()
-
-
-def decode_working_image(data: bytes) -> np.ndarray:
-    """A stored working image: PNG, or the raw BGR of a store written before PNG."""
-    if data[:4] == b"BGR1":
-        _, h, w = _RAW.unpack_from(data)
-        if len(data) == _RAW.size + h * w * 3:
-            return np.frombuffer(data, np.uint8, offset=_RAW.size).reshape(h, w, 3).copy()
-    image = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR)
-    if image is None:
-        raise ValueError("stored session image is damaged")
-    return image
 
 
 # ------------------------------------------------------------------- the stored documents

@@ -28,8 +28,8 @@ import numpy as np
 import pytest
 
 from service.client import Client
-from service.core.sessions import decode_working_image
 from service.runtime.imageio import PNG_MAGIC
+from service.runtime.working import decode_working_image
 from tests.live import (
     HEALTHZ_MS,
     HOSTILE_ENV,

@@ -20,10 +20,10 @@ from fastapi.testclient import TestClient
 
 from service.client import Client
 from service.core.domain import Report
-from service.core.sessions import decode_working_image
 from service.http.api.answers import session_response
 from service.http.app import create_app
 from service.runtime.imageio import PNG_MAGIC
+from service.runtime.working import decode_working_image
 from tests.live import LoseFirstAnswer, make_settings, synth_clusters
 
 WEIGHTS = Path(__file__).resolve().parents[2] / "weights"
