@@ -158,7 +158,7 @@ def check(root: str | Path) -> list[str]:
     """Every problem of a dataset folder, as 'file: field: message' lines. Images are
     decoded as the service decodes them: whole files only, EXIF orientation applied."""
     from service.core.errors import ServiceError
-    from service.runtime.imageio import decode_image
+    from service.runtime.decode import decode_image
 
     root = Path(root)
     try:

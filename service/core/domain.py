@@ -3,9 +3,11 @@ fruit, a picking session and one harvest report. No HTTP and no storage format h
 routes (service.http.api, service.http.requests) turn requests into these types and answers out of
 them; the store (service.core.sessions) reads and writes them.
 
-Beside the types, the few rules on them that every layer applies: a stage's milliseconds
-(``ms_since``) and the region a pick paints out of an image (``painted_bounds``), which the
-painting (service.runtime.inpaint) and the harvest's answers (service.core.harvest) share."""
+Beside the types, the few rules on them that several layers apply: a stage's milliseconds
+(``ms_since``); the region a pick paints out of an image (``painted_bounds``), which the
+painting (service.runtime.inpaint) and the harvest's answers (service.core.harvest) share;
+the scale of an image that loses nothing the model sees (``full_view_scale``), which the
+decode and the working image share."""
 
 from __future__ import annotations
 
@@ -111,7 +113,7 @@ def clip_to_image(fruits: list[Fruit], cluster_box, width: int, height: int):
     return None if cluster_box is None else _clip(cluster_box, limit, "cluster_box")
 
 
-# ------------------------------------------------------------------- what a pick paints out
+# ---------------------------------------------------------- geometry several layers apply
 
 DILATE = 0.12  # the ellipse in the box is grown by this fraction to cover the fruit's rim
 
@@ -128,6 +130,17 @@ def painted_bounds(box, dilate: float = DILATE) -> tuple[float, float, float, fl
     grow = painted_rim(box, dilate)
     x1, y1, x2, y2 = (float(v) for v in box)
     return x1 - grow, y1 - grow, x2 + grow, y2 + grow
+
+
+def full_view_scale(
+    boxes: np.ndarray, view_side: float, global_size: int, local_size: int, margin: float
+) -> float:
+    """The smallest scale of an image at which the global view (``view_side`` pixels) and
+    every fruit's crop still reach the model's input sizes: scaled down to it, nothing the
+    model sees is lost. The one rule for a reduced decode (``service.runtime.decode``) and a
+    session's working image (``service.runtime.working``)."""
+    crops = np.maximum(boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1]) * (1 + 2 * margin)
+    return max(global_size / max(view_side, 1.0), local_size / max(float(crops.min()), 1.0))
 
 
 # -------------------------------------------------------------------------------- ranking
@@ -160,7 +173,7 @@ class Ranking:
     image: np.ndarray  # as decoded, maybe at reduced scale
     scale: float  # decoded pixels per client pixel
     cluster_box: np.ndarray | None  # client pixels: the one sent, or the frame's (framed)
-    framed: bool = False  # no cluster box was sent; preprocess.frame_cluster chose this one
+    framed: bool = False  # no cluster box was sent; decode.frame_cluster chose this one
 
     def ranked(self) -> list[RankedFruit]:
         """Every fruit, best first."""
@@ -212,7 +225,7 @@ class HarvestState:
     model: dict  # name, version, backend that ranked it
     # Fruit picked and painted out of the working image since the client's last photo.
     painted: list[str] = field(default_factory=list)
-    # The cluster box was framed (preprocess.frame_cluster), not sent: a new photo is framed
+    # The cluster box was framed (decode.frame_cluster), not sent: a new photo is framed
     # anew, since this box is in the last photo's pixels; a sent box holds for later photos.
     framed: bool = False
 

@@ -182,7 +182,7 @@ class Timing(BaseModel):
 
 
 # Answers name the region the global view was cut from, whether the client sent it or the
-# service framed a camera frame (service.runtime.preprocess.frame_cluster).
+# service framed a camera frame (service.runtime.decode.frame_cluster).
 ClusterBoxOut = Annotated[
     Box | None,
     Field(

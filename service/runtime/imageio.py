@@ -1,4 +1,6 @@
-"""Image bytes -> BGR array, refusing what is not a whole JPEG or PNG within the limits.
+"""Image bytes -> what they hold, read from the file's structure alone: refusing what is not
+a whole JPEG or PNG within the limits, before anything is decoded. The decode itself, which
+takes the layout read here, is ``service.runtime.decode``.
 
 The declared size is read from the header before anything is decoded, so a small file that
 claims a huge picture (a decompression bomb) is refused without allocating it.
@@ -12,12 +14,10 @@ is read for it only to know the displayed size before decoding.
 Completeness: the file is walked up to its end marker (JPEG EOI, PNG IEND); what follows
 it (a motion photo's video) is ignored, a file that stops before it is refused. A JPEG cut
 short and given an end marker back decodes without an error (libjpeg fills the missing
-blocks with grey), so its restart markers are counted and, when the stored image's last
-block is that grey or the grey cannot tell (several scans, four components, a last restart
-interval of one MCU: see Layout.grey_if_cut), it is decoded again with filler where the scan
-ended: only a scan that stopped early reads the filler, and changes. A scan may end with one
-restart marker more than its intervals need (some phone cameras write one after the last
-interval, which libjpeg reads past): only a whole scan can hold it.
+blocks with grey): its restart markers are counted here, and the decode probes for the
+rest (``service.runtime.decode``). A scan may end with one restart marker more than its
+intervals need (some phone cameras write one after the last interval, which libjpeg reads
+past): only a whole scan can hold it.
 
 Coding: only Huffman-coded baseline, extended and progressive JPEGs are accepted. Arithmetic
 (SOF9-SOF15), lossless (SOF3) and hierarchical (SOF5-SOF7) frames are refused by name: the
@@ -33,9 +33,6 @@ import re
 import struct
 from dataclasses import dataclass
 
-import cv2
-import numpy as np
-
 from service.core.errors import BadInput, ServiceError, TooLarge, UnsupportedMedia
 
 JPEG_MAGIC = b"\xff\xd8\xff"
@@ -47,7 +44,6 @@ _CHECKED = _SEQUENTIAL_HUFFMAN | {_PROGRESSIVE}  # the codings the truncation ch
 _ALL = (1 << 64) - 1  # coefficients 0..63 of a block
 _SCAN_END = re.compile(rb"\xff(?=[^\x00\xd0-\xd7\xff])")  # the marker after a scan's data
 _RESTART = re.compile(rb"\xff[\xd0-\xd7]")
-_FILLER = bytes(np.random.default_rng(12).integers(0, 255, 512, dtype=np.uint8))  # no 0xFF
 CORRUPT = "image is corrupt or truncated"
 UNCHECKED_CODING = (
     "image must be a baseline or progressive JPEG (not arithmetic, lossless or hierarchical)"
@@ -260,17 +256,21 @@ def check_aspect(data: bytes, max_aspect: float) -> None:
         raise BadInput(f"image aspect ratio exceeds {max_aspect:g}:1")
 
 
-_REDUCED = {
-    1: cv2.IMREAD_COLOR,
-    2: cv2.IMREAD_REDUCED_COLOR_2,
-    4: cv2.IMREAD_REDUCED_COLOR_4,
-    8: cv2.IMREAD_REDUCED_COLOR_8,
-}
-
-
 def check_image(data: bytes, max_bytes: int, max_pixels: int) -> tuple[str, int, int]:
     """(kind, width, height) of a whole JPEG/PNG within the limits, read from its header;
     width and height are as displayed (EXIF orientation applied)."""
+    lay = read_checked(data, max_bytes, max_pixels)
+    w, h = lay.size
+    return lay.kind, w, h
+
+
+def read_checked(
+    data: bytes, max_bytes: int, max_pixels: int, max_aspect: float | None = None
+) -> Layout:
+    """The layout of a whole JPEG/PNG within the limits (``size``: as displayed); with
+    ``max_aspect``, the aspect is checked first (``check_aspect``)."""
+    if max_aspect is not None:
+        check_aspect(data, max_aspect)
     if not data:
         raise BadInput("image is empty")
     if len(data) > max_bytes:
@@ -281,81 +281,7 @@ def check_image(data: bytes, max_bytes: int, max_pixels: int) -> tuple[str, int,
         raise BadInput(CORRUPT)
     if w * h > max_pixels:
         raise TooLarge(f"image exceeds {max_pixels} pixels")
-    return lay.kind, w, h
-
-
-def decode_image(data: bytes, max_bytes: int, max_pixels: int, reduce: int = 1) -> np.ndarray:
-    """BGR uint8 image (JPEGs optionally decoded at 1/reduce scale), or a ServiceError."""
-    return decode_checked(data, *check_image(data, max_bytes, max_pixels), reduce)
-
-
-def decode_checked(data: bytes, kind: str, w: int, h: int, reduce: int = 1) -> np.ndarray:
-    """Decodes an image that check_image has passed as (kind, w, h), its orientation applied;
-    anything after the end marker is left out."""
-    lay = layout(data)
-    if kind != "jpeg":
-        reduce = 1
-    img = cv2.imdecode(np.frombuffer(data, np.uint8, count=lay.end), _REDUCED[reduce])
-    if img is None or img.shape[1] != -(-w // reduce) or img.shape[0] != -(-h // reduce):
-        raise BadInput(CORRUPT)
-    if kind == "jpeg" and _cut_short(data, lay, img, reduce):
-        raise BadInput(CORRUPT)
-    return img
-
-
-# Where the stored image's last block (bottom right) shows, per orientation: top row or
-# bottom (0 / -1), left column or right.
-_LAST_CORNER = {1: (-1, -1), 2: (-1, 0), 3: (0, 0), 4: (0, -1)}
-_LAST_CORNER.update({o + 4: corner for o, corner in _LAST_CORNER.items()})
-
-
-def _last_block_grey(img: np.ndarray, lay: Layout, reduce: int) -> bool:
-    """Whether the stored image's last block shows flat mid-grey (luma 128): what libjpeg
-    decodes a block to when the scan ended before it."""
-    kx = max(1, ((lay.width - 1) % 8 + 1) // reduce)  # its columns inside the image
-    ky = max(1, ((lay.height - 1) % 8 + 1) // reduce)
-    rows, cols = (kx, ky) if lay.orientation >= 5 else (ky, kx)
-    bottom, right = _LAST_CORNER[lay.orientation]
-    patch = img[-rows:] if bottom else img[:rows]
-    patch = patch[:, -cols:] if right else patch[:, :cols]
-    luma = patch.astype(np.float32) @ np.array([0.114, 0.587, 0.299], np.float32)
-    return bool(np.all(np.abs(luma - 128.0) <= 2.0))
-
-
-def _cut_short(data: bytes, lay: Layout, img: np.ndarray, reduce: int) -> bool:
-    """Whether a JPEG's last scan stops before its last block (then given an end marker):
-    decoded again with filler before the end marker, only such a scan reads it and changes.
-    A cut inside the last refinement scans of a progressive JPEG goes unseen: the picture
-    is whole, less sharp where that scan stops."""
-    if lay.grey_if_cut and not _last_block_grey(img, lay, reduce):
-        return False
-    flags = cv2.IMREAD_REDUCED_COLOR_8 | cv2.IMREAD_IGNORE_ORIENTATION
-    scan = data[: lay.end - 2].rstrip(b"\xff")  # fill bytes, or half a stuffed 0xFF 0x00
-    whole = cv2.imdecode(np.frombuffer(data, np.uint8, count=lay.end), flags)
-    probe = cv2.imdecode(np.frombuffer(scan + _FILLER + b"\xff\xd9", np.uint8), flags)
-    return whole is None or probe is None or not np.array_equal(whole, probe)
-
-
-def full_view_scale(
-    boxes: np.ndarray, view_side: float, global_size: int, local_size: int, margin: float
-) -> float:
-    """The smallest scale of an image at which the global view (``view_side`` pixels) and
-    every fruit's crop still reach the model's input sizes: scaled down to it, nothing the
-    model sees is lost. The one rule for a reduced decode and a session's working image."""
-    crops = np.maximum(boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1]) * (1 + 2 * margin)
-    return max(global_size / max(view_side, 1.0), local_size / max(float(crops.min()), 1.0))
-
-
-def reduction(
-    boxes: np.ndarray, region_side: float, global_size: int, local_size: int, margin: float
-) -> int:
-    """The largest JPEG decode reduction (1, 2, 4, 8) at or above ``full_view_scale``, so
-    reduced decoding loses nothing."""
-    need = full_view_scale(boxes, region_side, global_size, local_size, margin)
-    for factor in (8, 4, 2):
-        if need * factor <= 1.0:
-            return factor
-    return 1
+    return lay
 
 
 # Line breaks (MIME wraps at 76 columns) and spaces go; the URL-safe alphabet maps to the

@@ -6,7 +6,7 @@ pixels. The model sees RGB float32 NCHW, normalized with ``mean``/``std`` (0..1 
 Global view: the cluster region (the whole image, or ``cluster_box`` when the image is a
 camera frame) is letterboxed onto a black square, so fruit keep their shape, and resized
 to ``global_size``. A camera frame sent without ``cluster_box`` whose fruit cover a small part
-of it (small fruit) is framed around them first (``frame_cluster``).
+of it (small fruit) is framed around them first (``service.runtime.decode.frame_cluster``).
 
 Local view: each fruit box is grown to a square of side ``max(w, h) * (1 + 2 * margin)``
 around its centre (the margin shows the neighbours that block or are blocked by it);
@@ -103,43 +103,6 @@ def crop_global(image: np.ndarray, size: int, cluster_box=None) -> np.ndarray:
     else:
         x1, y1, x2, y2 = (float(v) for v in cluster_box)
     return _square_crop(image, (x1 + x2) / 2, (y1 + y2) / 2, max(x2 - x1, y2 - y1), size)
-
-
-# A largest fruit box under this fraction of the image's longer side (under 5.6 px of the
-# 112 px global view) is a cluster in a wider camera frame, not a cluster photo. Training
-# never shows fruit that small: in all 3419 states of 300 generated clusters of each style
-# (export.synth, seed 7, harvests included), the largest fruit box is 0.116 of the image's
-# longer side or more, none is framed; in the 48 real plant photos (1600 x 1200) it is 0.107
-# or more; a 4000 x 3000 phone frame's 80 px fruit are 0.02. The rule reads fruit size, not
-# the share of the image the fruit cover: the share falls as fruit are picked (after a pick,
-# 15 % of greenhouse and 31 % of classic states cover under a tenth of their image), the
-# fruit's size does not.
-MIN_FRUIT_SIDE = 0.05
-
-
-def frame_cluster(
-    boxes, width: int, height: int, margin: float, min_fruit: float = MIN_FRUIT_SIDE
-) -> np.ndarray | None:
-    """The cluster box a camera frame sent without one is ranked with, [x1, y1, x2, y2]; None
-    (the whole image, as before) for a cluster photo. A frame is an image whose largest
-    fruit box's longer side is under ``min_fruit`` of the image's longer side; its cluster
-    box is ``grown_union`` of the fruit boxes, clipped to the image. Without it the cluster
-    would fill a few pixels of the global view, which no training image does."""
-    b = np.asarray(boxes, np.float64).reshape(-1, 4)
-    largest = float(np.maximum(b[:, 2] - b[:, 0], b[:, 3] - b[:, 1]).max())
-    if largest >= min_fruit * max(width, height):
-        return None
-    return np.clip(grown_union(b, margin), 0, [width, height, width, height])
-
-
-def grown_union(boxes, margin: float) -> np.ndarray:
-    """The union of ``boxes`` grown by ``margin`` of its width on the left and right and of
-    its height above and below: with the card's ``box_margin``, the context each fruit's own
-    crop gets, around the whole cluster (what a robot's photo of the cluster shows)."""
-    b = np.asarray(boxes, np.float64).reshape(-1, 4)
-    (x1, y1), (x2, y2) = b[:, :2].min(0), b[:, 2:].max(0)
-    dx, dy = (x2 - x1) * margin, (y2 - y1) * margin
-    return np.array([x1 - dx, y1 - dy, x2 + dx, y2 + dy])
 
 
 def global_boxes(shape, boxes, cluster_box=None) -> np.ndarray:

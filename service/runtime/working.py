@@ -13,8 +13,7 @@ import struct
 import cv2
 import numpy as np
 
-from service.core.domain import Ranking
-from service.runtime.imageio import full_view_scale
+from service.core.domain import Ranking, full_view_scale
 from service.runtime.inpaint import remove_fruit
 from service.runtime.preprocess import PreprocessConfig
 

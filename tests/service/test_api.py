@@ -19,7 +19,7 @@ from export.synth import SynthParams, generate
 from service.core.domain import Fruit
 from service.core.harvest import repainted
 from service.http.app import create_app
-from service.runtime.preprocess import frame_cluster, grown_union
+from service.runtime.decode import frame_cluster, grown_union
 from service.runtime.ranker import Ranker
 from tests.live import make_settings
 

@@ -17,7 +17,8 @@ from service.core.errors import BadInput, Conflict
 from service.core.picking import Picker
 from service.core.ranking import rank
 from service.core.sessions import SqliteStore
-from service.runtime.imageio import check_image, decode_checked
+from service.runtime.decode import decode_checked
+from service.runtime.imageio import read_checked
 
 
 def refused(error, call) -> str:
@@ -38,9 +39,10 @@ class FakeRanker:
         self.uncovered_weight = uncovered_weight
 
     def load_cluster(self, data, fruits, cluster_box, max_bytes, max_pixels):
-        kind, w, h = check_image(data, max_bytes, max_pixels)
+        lay = read_checked(data, max_bytes, max_pixels)
+        w, h = lay.size
         cb = clip_to_image(fruits, cluster_box, w, h)
-        return decode_checked(data, kind, w, h), 1.0, cb, (w, h)
+        return decode_checked(data, lay), 1.0, cb, (w, h)
 
     def timed_score(self, image, boxes, cluster_box=None):
         return 1.0 - np.asarray(boxes)[:, 0] / 1000.0, 0.1, 0.2

@@ -17,7 +17,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from service.http.app import create_app
-from service.runtime.imageio import decode_image
+from service.runtime.decode import decode_image
 from service.runtime.preprocess import crop_global
 from tests.live import (
     BASE64_FORMS,

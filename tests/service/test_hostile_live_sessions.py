@@ -142,7 +142,7 @@ def test_huge_image_with_tiny_box_stores_a_small_png(server, peer):
     rewritten at each harvest (0.6 s each)."""
     big = png(np.zeros((4096, 4096, 3), np.uint8))
     # b, 300 px, makes it a cluster photo: with small fruit only, the service would frame
-    # their cluster (preprocess.frame_cluster) and store that region, not the whole image.
+    # their cluster (decode.frame_cluster) and store that region, not the whole image.
     fruits = [{"id": "tiny", "box": [10, 10, 12, 12]}, {"id": "b", "box": [100, 100, 400, 400]}]
     case = f"POST /sessions, a 4096x4096 PNG ({len(big) // 1024} KB) with a 2-pixel box"
     st = opened(server.measured(case, lambda: open_json(server, peer, big, fruits)))

@@ -75,7 +75,7 @@ def test_huge_image_with_tiny_box_stores_a_small_png(client):
     """A 4096 x 4096 PNG (about 50 KB) with a 2-pixel box stored 50 MB raw per session."""
     big = png(np.zeros((4096, 4096, 3), np.uint8))
     # b, 300 px, makes it a cluster photo: with small fruit only, the service would frame
-    # their cluster (preprocess.frame_cluster) and store that region, not the whole image.
+    # their cluster (decode.frame_cluster) and store that region, not the whole image.
     fruits = [{"id": "tiny", "box": [10, 10, 12, 12]}, {"id": "b", "box": [100, 100, 400, 400]}]
     r = open_json(client, big, fruits)
     assert r.status_code == 201

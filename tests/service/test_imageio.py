@@ -7,8 +7,10 @@ import cv2
 import numpy as np
 import pytest
 
+from service.core.domain import full_view_scale
 from service.core.errors import BadInput, TooLarge, UnsupportedMedia
-from service.runtime.imageio import check_aspect, check_image, full_view_scale, reduction
+from service.runtime.decode import reduction
+from service.runtime.imageio import check_aspect, check_image
 
 
 def refused(error, call) -> str:

@@ -1,5 +1,5 @@
 """JPEG layouts that cameras and libraries write (issue 30), through the check the service runs
-on every image (service.runtime.imageio.decode_image under the settings' limits): each whole
+on every image (service.runtime.decode.decode_image under the settings' limits): each whole
 layout is accepted with the pixels a standard decoder gives, and each cut short at several points is
 refused; every real photo under ../shared/real is accepted, and a phone camera's photo ranks
 through POST /rank. Frames whose coding the check cannot verify (arithmetic, lossless,
@@ -27,7 +27,8 @@ from fastapi.testclient import TestClient
 from service.core.domain import Limits
 from service.core.errors import BadInput, ServiceError
 from service.http.app import create_app
-from service.runtime.imageio import CORRUPT, UNCHECKED_CODING, declared_size, decode_image
+from service.runtime.decode import decode_image
+from service.runtime.imageio import CORRUPT, UNCHECKED_CODING, declared_size
 from tests.live import MOTION_VIDEO, make_settings, stored_for
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -7,14 +7,12 @@ import json
 import numpy as np
 import pytest
 
+from service.runtime.decode import MIN_FRUIT_SIDE, frame_cluster, grown_union
 from service.runtime.preprocess import (
-    MIN_FRUIT_SIDE,
     PreprocessConfig,
     crop_all,
     crop_fruit,
     crop_global,
-    frame_cluster,
-    grown_union,
     normalize,
     prepare,
 )
