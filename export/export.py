@@ -26,7 +26,7 @@ from export.gates import parity_check, precision_gates
 from export.quantize import calibration_inputs, quantize
 from export.training.checkpoint import load_checkpoint, save_checkpoint
 from export.training.model import GLSeqNet
-from service.runtime.backends import OUTPUT_NAMES, input_names
+from service.runtime.backends import OUTPUT_NAMES
 from service.runtime.card import (
     Artifacts,
     ModelCard,
@@ -40,7 +40,7 @@ from service.runtime.card import (
     input_specs,
     output_specs,
 )
-from service.runtime.preprocess import PreprocessConfig
+from service.runtime.preprocess import PreprocessConfig, input_names
 from service.runtime.selection import int8_path
 
 OPSET = 17

@@ -17,9 +17,8 @@ import torch
 from torch import nn
 
 from export.training.model import GLSeqNet, GLSeqNetConfig
-from service.runtime.backends import input_names
 from service.runtime.card import dummy_inputs
-from service.runtime.preprocess import PreprocessConfig
+from service.runtime.preprocess import PreprocessConfig, input_names
 
 PAPER_GMAC = {"56/56": 0.734, "112/56": 1.100, "224/56": 2.567}  # Table 2 of the paper
 

@@ -36,15 +36,13 @@ from export.dataset import load_states
 from export.evaluation.metrics import ranking_metrics
 from export.training.model import GLSeqNet
 from service.runtime.backends import (
-    BOXES_INPUT,
     OUTPUT_NAMES,
     BackendError,
     OnnxRuntimeBackend,
     TorchScriptBackend,
-    input_names,
 )
 from service.runtime.card import ModelCard, Parity, PrecisionGate, dummy_inputs, file_sha256
-from service.runtime.preprocess import PreprocessConfig, model_inputs
+from service.runtime.preprocess import BOXES_INPUT, PreprocessConfig, input_names, model_inputs
 from service.runtime.selection import OPENVINO_INT8, REDUCED_PRECISION, load_backend
 from service.runtime.selection import not_reduced as _not_reduced
 

@@ -21,9 +21,7 @@ class Scorer(Protocol):
     def info(self) -> dict:  # name, version, backend
         ...
 
-    @property
-    def uncovered_weight(self) -> float:  # the card's harvest prior (0: none), service.core.harvest
-        ...
+    uncovered_weight: float  # the card's harvest prior (0: none), service.core.harvest
 
     def load_cluster(
         self, data: bytes, fruits: list[Fruit], cluster_box, max_bytes: int, max_pixels: int

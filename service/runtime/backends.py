@@ -1,10 +1,10 @@
 """Inference runtimes behind one small interface: scores = backend.run(inputs).
 
 ``inputs`` maps the model's input names to arrays (``service.runtime.preprocess.model_inputs`` makes
-them for one cluster); each backend reads the names its model file takes (``input_names``:
-``global``, ``local``, ``mask``, and ``boxes`` for a model that needs the fruit boxes) and
-feeds those. ``onnxruntime`` is the default and needs no torch; ``torchscript`` needs the
-``train`` extra.
+them for one cluster, under the names ``preprocess.input_names`` lists: ``global``, ``local``,
+``mask``, and ``boxes`` for a model that needs the fruit boxes); each backend reads the names
+its model file takes and feeds those. ``onnxruntime`` is the default and needs no torch;
+``torchscript`` needs the ``train`` extra.
 ``backend.lanes(n)`` gives n one-thread runners of the same model that may run at once: on a
 small CPU, two requests that overlap each take one core instead of queueing for both.
 """
@@ -18,18 +18,13 @@ from typing import Any, Protocol
 
 import numpy as np
 
-INPUT_NAMES = ("global", "local", "mask")  # every model's
-BOXES_INPUT = "boxes"  # fruit boxes [B, N, 4], 0..1 of the global view: only models that need it
+from service.runtime.preprocess import input_names
+
 OUTPUT_NAMES = ("scores",)
 
 
 class BackendError(RuntimeError):
     """A model file that cannot be loaded by the chosen runtime."""
-
-
-def input_names(with_boxes: bool) -> tuple[str, ...]:
-    """A model's input names, in the order of ``GLSeqNet.forward``."""
-    return (*INPUT_NAMES, BOXES_INPUT) if with_boxes else INPUT_NAMES
 
 
 def _checked_names(names: tuple[str, ...], path) -> tuple[str, ...]:

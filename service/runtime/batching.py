@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from service.runtime.backends import INPUT_NAMES
+from service.runtime.preprocess import INPUT_NAMES
 
 GLOBAL_INPUT = INPUT_NAMES[0]  # the only input without a candidate axis
 MASK_INPUT = INPUT_NAMES[2]

@@ -24,8 +24,8 @@ from typing import Any
 
 import numpy as np
 
-from service.runtime.backends import BOXES_INPUT, OUTPUT_NAMES, input_names
-from service.runtime.preprocess import PreprocessConfig
+from service.runtime.backends import OUTPUT_NAMES
+from service.runtime.preprocess import BOXES_INPUT, PreprocessConfig, input_names
 
 # A field with this metadata is left out of the JSON while it is None (absent in old cards);
 # every other None is written as null, as the export always has.

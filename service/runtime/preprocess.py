@@ -20,8 +20,6 @@ from dataclasses import asdict, dataclass
 import cv2
 import numpy as np
 
-from service.runtime.backends import input_names
-
 
 @dataclass(frozen=True)
 class PreprocessConfig:
@@ -157,6 +155,15 @@ def prepare(
     """Model inputs for one cluster: global [1, 3, G, G] and local [1, N, 3, L, L] float32."""
     g, locs = crop_all(image, boxes, cfg, cluster_box)
     return normalize(g, cfg)[None], normalize(locs, cfg)[None]
+
+
+INPUT_NAMES = ("global", "local", "mask")  # every model's
+BOXES_INPUT = "boxes"  # fruit boxes [B, N, 4], 0..1 of the global view: only models that need it
+
+
+def input_names(with_boxes: bool) -> tuple[str, ...]:
+    """A model's input names, in the order of ``GLSeqNet.forward``."""
+    return (*INPUT_NAMES, BOXES_INPUT) if with_boxes else INPUT_NAMES
 
 
 def model_inputs(

@@ -46,14 +46,12 @@ class Ranker:
         self.card = card
         self.backend = backend
         self.cfg = card.preprocess
+        # The card's harvest prior (``service.core.harvest.uncovered_prior``), 0 without one:
+        # read once, so a harvest step reads it without a call into the card.
+        self.uncovered_weight = card.uncovered_weight
         crops = (self.cfg.global_size / self.cfg.local_size) ** 2  # the views' work ratio
         policy = BatchPolicy(max_batch, max_wait_s, max_padding, crops)
         self.scheduler = LaneScheduler(backend, lanes, policy)
-
-    @property
-    def uncovered_weight(self) -> float:
-        """The card's harvest prior (``service.core.harvest.uncovered_prior``), 0 without one."""
-        return self.card.uncovered_weight
 
     @property
     def lanes(self) -> list[Backend]:

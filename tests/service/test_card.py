@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 
 from service.config import REPO_WEIGHTS
-from service.runtime.backends import input_names
 from service.runtime.card import (
     Artifacts,
     ModelCard,
@@ -22,7 +21,7 @@ from service.runtime.card import (
     dummy_inputs,
     input_specs,
 )
-from service.runtime.preprocess import PreprocessConfig
+from service.runtime.preprocess import PreprocessConfig, input_names
 
 SHIPPED = REPO_WEIGHTS / "model.json"
 
