@@ -65,7 +65,9 @@ def score(ckpt: dict, val: Path) -> dict:
     model = GLSeqNet(GLSeqNetConfig.from_dict(ckpt["config"]))
     model.load_state_dict(ckpt["model"])
     pcfg = PreprocessConfig.from_dict(ckpt["preprocess"])
-    loss_fn = LOSSES[ckpt.get("loss") or "ranknet"]
+    # Only the validation loss depends on it: a fine-tuning on real pairs (export.realtune)
+    # names its mixed loss in words, and is scored with RankNet, as it scores itself.
+    loss_fn = LOSSES.get(ckpt.get("loss") or "ranknet", LOSSES["ranknet"])
     m = evaluate_set(model, StateSet(load_states(val), pcfg), loss_fn, bf16=False)
     return {"top1": m["top1"], "pmr": m["pmr"], "n": m["n"], "data": str(val)}
 

@@ -35,6 +35,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from export.average import average_checkpoints, average_states
 from export.data.realdata import FOLDS, RealCluster, cut, load_clusters, photo_folds
 from export.dataset import load_states
 from export.real import View, read_photos, views
@@ -347,6 +348,51 @@ def tune(cfg: TuneConfig) -> dict:
         "folds": folds,
         "scores": scores,
         "config": {k: str(v) for k, v in asdict(cfg).items()},
+    }
+    (cfg.out / "scores.json").write_text(json.dumps(result, indent=1))
+    return result
+
+
+def soup(parts: list[Path], cfg: TuneConfig) -> dict:
+    """The weight mean of several fine-tunings of one init (``export.average``, a "model
+    soup"), each a run of ``tune`` with other options in a folder of ``parts``.
+
+    With ``cfg.folds`` 0 it is ``<cfg.out>/soup.pt``, from each part's ``all/last.pt``,
+    scored on ``cfg.val``. Otherwise each fold's mean (of the parts' ``fold-K/last.pt``)
+    scores that fold's held-out photos into ``<cfg.out>/scores.json`` as ``tune`` writes it,
+    with its ``cfg.val`` figures beside."""
+    cfg.out.mkdir(parents=True, exist_ok=True)
+    if cfg.folds == 0:
+        checkpoints = [p / "all" / "last.pt" for p in parts]
+        averaged = average_checkpoints(
+            checkpoints, [1.0] * len(parts), cfg.out / "soup.pt", cfg.val
+        )
+        return {"soup": str(cfg.out / "soup.pt"), "val": averaged.get("val")}
+    clusters = [c for path in cfg.clusters for c in load_clusters(path)]
+    folds = photo_folds(clusters, cfg.folds)
+    test_views = views(clusters, read_photos(clusters))
+    scores: list[list[float] | None] = [None] * len(clusters)
+    val, val_set = [], None
+    for k in range(cfg.folds):
+        loaded = [load_checkpoint(p / f"fold-{k}" / "last.pt") for p in parts]
+        model, pcfg, _ = loaded[0]
+        model.load_state_dict(
+            average_states([m.state_dict() for m, _, _ in loaded], [1.0] * len(parts))
+        )
+        test = [i for i, f in enumerate(folds) if f == k]
+        for i, s in zip(test, score_views(model, pcfg, [test_views[i] for i in test]), strict=True):
+            scores[i] = s
+        if cfg.val is not None:
+            val_set = val_set or StateSet(load_states(cfg.val), pcfg)
+            got = evaluate_set(model.eval(), val_set, ranknet_loss, False)
+            val.append({"fold": k, "top1": got["top1"], "pmr": got["pmr"], "n": got["n"]})
+            log.info("soup fold-%d: %s Top-1 %.4f PMR %.4f", k, cfg.val, got["top1"], got["pmr"])
+    result = {
+        "clusters": [str(p) for p in cfg.clusters],
+        "folds": folds,
+        "scores": scores,
+        "soup_of": [str(p) for p in parts],
+        "val": val,
     }
     (cfg.out / "scores.json").write_text(json.dumps(result, indent=1))
     return result

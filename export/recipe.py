@@ -8,17 +8,19 @@ stopped (``<run>/stages.json`` records the stages done; the fine-tuning itself r
 its last epoch; delete that file to run every stage again):
 
 1. ``data``: the synthetic sets the recipe names (``export.synth``).
-2. ``tune``: the committed base checkpoint fine-tuned on every real cluster with synthetic
-   states mixed in (``export.realtune --folds 0``).
+2. ``tune-K``: the committed base checkpoint fine-tuned on every real cluster with synthetic
+   states mixed in (``export.realtune --folds 0``), once per part of the recipe's ``soup``
+   (each part's options over ``tune``'s), into ``<run>/part-K``; then ``soup``: the mean of
+   the parts' weights (``export.realtune.soup``, ``<run>/soup.pt``).
 3. ``export``: TorchScript, ONNX, onnxruntime int8, parity and precision gates
    (``export.export``), then the OpenVINO int8 IR (``export.quantize``).
 4. ``prior``: the harvest prior fitted on synthetic harvests (``export.prior``).
 5. ``gates``: every precision gate measured again, on synthetic states and on the real
    clusters (``export.gates``): ``auto`` serves only a backend that changed nothing there.
 
-``--cv`` runs the same fine-tuning once per fold of photos instead and scores each fold's
-held-out photos (``export.real``), the figures that chose the recipe. Each stage's time is
-printed and kept in ``<run>/stages.json``.
+``--cv`` runs the same fine-tunings once per fold of photos instead, averages each fold's
+parts and scores each fold's held-out photos (``export.real``), the figures that chose the
+recipe. Each stage's time is printed and kept in ``<run>/stages.json``.
 """
 
 from __future__ import annotations
@@ -32,21 +34,28 @@ from pathlib import Path
 
 from export import export as export_cli
 from export import gates, prior, quantize, real, synth
-from export.realtune import TuneConfig, tune
+from export.realtune import TuneConfig, soup, tune
 
 log = logging.getLogger(__name__)
 
 
 def load_recipe(path: Path) -> dict:
     doc = json.loads(path.read_text())
-    unknown = set(doc["tune"]) - {f.name for f in fields(TuneConfig)}
-    if unknown:
-        raise SystemExit(f"{path}: tune has no option {sorted(unknown)}")
+    for where, options in [("tune", doc["tune"]), *(("soup", p) for p in doc.get("soup", []))]:
+        unknown = set(options) - {f.name for f in fields(TuneConfig)}
+        if unknown:
+            raise SystemExit(f"{path}: {where} has no option {sorted(unknown)}")
     return doc
 
 
-def tune_config(recipe: dict, out: Path, folds: int) -> TuneConfig:
-    t = dict(recipe["tune"])
+def parts(recipe: dict) -> list[dict]:
+    """The options of each fine-tuning whose weights are averaged: ``tune`` with each part
+    of ``soup`` over it (one part, ``tune`` itself, without a soup)."""
+    return [recipe["tune"] | part for part in recipe.get("soup", [{}])]
+
+
+def tune_config(recipe: dict, out: Path, folds: int, options: dict | None = None) -> TuneConfig:
+    t = dict(recipe["tune"] if options is None else options)
     if t.get("val"):
         t["val"] = Path(t["val"])
     return TuneConfig(
@@ -113,12 +122,22 @@ class Stages:
         log.info("stage %s: %.1f s", name, self.times[name])
 
 
+def fine_tunings(recipe: dict, stages: Stages, run: Path, folds: int) -> list[Path]:
+    """Runs each part's fine-tuning (stage ``tune-K``) into ``<run>/part-K``."""
+    folders = []
+    for k, options in enumerate(parts(recipe)):
+        folders.append(run / f"part-{k}")
+        stages.run(f"tune-{k}", tune, tune_config(recipe, folders[-1], folds, options))
+    return folders
+
+
 def weights_recipe(recipe: dict, weights: Path) -> None:
     run = Path(recipe["run"])
     stages = Stages(run / "stages.json")
     stages.run("data", make_data, recipe)
-    stages.run("tune", tune, tune_config(recipe, run, 0))
-    stages.run("export", make_export, recipe, run / "all" / "last.pt", weights)
+    folders = fine_tunings(recipe, stages, run, 0)
+    stages.run("soup", soup, folders, tune_config(recipe, run, 0))
+    stages.run("export", make_export, recipe, run / "soup.pt", weights)
     stages.run("prior", make_prior, recipe, weights)
     stages.run("gates", make_gates, recipe, weights)
 
@@ -127,7 +146,8 @@ def cv_recipe(recipe: dict) -> None:
     out = Path(recipe["run"] + "-cv")
     stages = Stages(out / "stages.json")
     stages.run("data", make_data, recipe)
-    stages.run("tune", tune, tune_config(recipe, out, recipe["folds"]))
+    folders = fine_tunings(recipe, stages, out, recipe["folds"])
+    stages.run("soup", soup, folders, tune_config(recipe, out, recipe["folds"]))
     args = ["--fold-scores", str(out / "scores.json"), "--json", str(out / "real.json")]
     stages.run("score", real.main, ["--clusters", *recipe["real_clusters"], *args])
 

@@ -194,3 +194,41 @@ def test_realtune_goes_on_from_its_last_epoch(tmp_path):
     tune(replace(cfg, epochs=2))  # as after an interruption: the run goes on, not over
     history = json.loads(last.read_text())
     assert [h["epoch"] for h in history] == [1, 2] and history[0] == first[0]
+
+
+@needs_real
+def test_soup_is_the_mean_of_its_parts_and_scores_every_held_out_cluster(tmp_path):
+    import torch
+
+    from export.realtune import soup, tune
+    from export.training.checkpoint import read_checkpoint
+
+    cfg = small_tune(tmp_path, 6, folds=2)
+    one = tune(replace(cfg, out=tmp_path / "part-0"))
+    tune(replace(cfg, out=tmp_path / "part-1", lr=1e-3, folds=2))
+    # a part averaged with itself is that part: the same held-out scores
+    alone = soup([tmp_path / "part-0"] * 2, replace(cfg, out=tmp_path / "alone"))
+    for got, want in zip(alone["scores"], one["scores"], strict=True):
+        assert np.allclose(got, want, atol=1e-5)
+    both = soup([tmp_path / "part-0", tmp_path / "part-1"], replace(cfg, out=tmp_path))
+    assert json.loads((tmp_path / "scores.json").read_text())["scores"] == both["scores"]
+    assert len(both["scores"]) == 6 and both["scores"] != one["scores"]
+    # the weights shipped: <out>/soup.pt, each tensor the mean of the parts'
+    for k in (0, 1):
+        tune(replace(cfg, out=tmp_path / f"part-{k}", folds=0, lr=[3e-4, 1e-3][k]))
+    soup([tmp_path / "part-0", tmp_path / "part-1"], replace(cfg, out=tmp_path, folds=0))
+    a, b = (read_checkpoint(tmp_path / f"part-{k}" / "all" / "last.pt")["model"] for k in (0, 1))
+    mean = read_checkpoint(tmp_path / "soup.pt")["model"]
+    name = next(k for k, v in mean.items() if v.is_floating_point() and not torch.equal(a[k], b[k]))
+    assert torch.allclose(mean[name], (a[name] + b[name]) / 2, atol=1e-6)
+
+
+def test_recipe_refuses_a_soup_part_with_an_unknown_option(tmp_path):
+    from export.recipe import load_recipe, parts
+
+    recipe = json.loads((ROOT / "weights" / "recipe.json").read_text())
+    assert [p["lr"] for p in parts(recipe)] == [p["lr"] for p in recipe["soup"]]
+    path = tmp_path / "recipe.json"
+    path.write_text(json.dumps(recipe | {"soup": [{"lr": 1e-3}, {"learning_rate": 1e-3}]}))
+    with pytest.raises(SystemExit, match="soup has no option"):
+        load_recipe(path)
