@@ -173,6 +173,7 @@ class Ranking:
     image: np.ndarray  # as decoded, maybe at reduced scale
     scale: float  # decoded pixels per client pixel
     cluster_box: np.ndarray | None  # client pixels: the one sent, or the frame's (framed)
+    size: tuple[int, int]  # (width, height) of the image as sent
     framed: bool = False  # no cluster box was sent; decode.frame_cluster chose this one
 
     def ranked(self) -> list[RankedFruit]:

@@ -19,7 +19,15 @@ Each answer names the fruit a pick without a new photo may have uncovered (``unc
 their scores rest on the last photo's look; and those a pick of the first fruit would
 (``next_touches``).
 
-Nothing here writes: the caller stores the state it returns."""
+A step reads in one direction, and no module it leaves is entered again
+(tests/service/test_harvest_walk.py): ``service.core.picking`` reads the session from the
+store; ``apply_step`` checks the report, then does the image work of its path, each stage
+one call: a new photo is decoded and its fruit scored (``service.core.ranking.rank``), then
+it becomes the working image (``service.runtime.working.working_image``); a pick without
+one decodes the stored working image and paints the fruit out
+(``service.runtime.working.paint_out``), then the rest are scored on it
+(``service.core.ranking.score``); a failure or a skip does none. Then it orders what is left
+and builds the answer; nothing here writes: ``service.core.picking`` stores the result."""
 
 from __future__ import annotations
 
@@ -30,6 +38,7 @@ from typing import NamedTuple
 import numpy as np
 
 from service.core.domain import (
+    Cluster,
     Fruit,
     FruitState,
     HarvestState,
@@ -46,7 +55,7 @@ from service.core.domain import (
     painted_bounds,
 )
 from service.core.errors import BadInput, Conflict
-from service.core.ranking import Scorer, decode, score
+from service.core.ranking import Scorer, rank, score
 from service.runtime.imageio import check_image
 from service.runtime.working import paint_out, working_image
 
@@ -56,7 +65,8 @@ NO_TIMING = {"decode": 0.0, "preprocess": 0.0, "inference": 0.0, "total": 0.0}
 class StepResult(NamedTuple):
     state: HarvestState
     image: bytes | None  # the new working image; None keeps the stored one
-    timing: Timing
+    expires: float  # unix time: the session's new expiry
+    answer: StepAnswer
 
 
 # ----------------------------------------------------------------------------- the states
@@ -157,9 +167,11 @@ def check_retry(s: Session, report: Report) -> Step:
 
 
 def apply_step(
-    ranker: Scorer, limits: Limits, s: Session, report: Report, t_start: float
+    ranker: Scorer, limits: Limits, s: Session, report: Report, t_start: float, ttl_s: float
 ) -> StepResult:
-    """Session ``s`` after ``report`` (at ``s.step``): the new state, working image, timing."""
+    """Session ``s`` after ``report`` (at ``s.step``): the new state, working image, expiry
+    (``ttl_s`` from now) and answer, stage after stage: check, the image work of the step's
+    path, order, answer."""
     check_report(s, report, limits)
     old = s.state
     fruits = {k: replace(v) for k, v in old.fruits.items()}
@@ -169,10 +181,10 @@ def apply_step(
         fruits[fid].failed += 1
     leaves = picked or report.outcome == "skipped" or fruits[fid].failed >= limits.max_failures
     remaining = [f for f in old.remaining if f != fid or not leaves]
-    timing, image = dict(NO_TIMING), None  # a failed pick leaves the stored image as it is
     photo = report.photo
     if photo is not None and photo.fruits is not None:
         check_frame(old, report, remaining, photo.fruits)
+    timing, image = dict(NO_TIMING), None  # a failed pick leaves the stored image as it is
     if not remaining:
         image = b""  # nothing is ranked again; a last photo is checked, not kept
         state.painted = []
@@ -184,18 +196,19 @@ def apply_step(
         )
         state.painted = []
     elif picked:
-        image, timing = _paint_out(ranker, state, s.image, fid, remaining, t_start)
+        image, timing = paint_and_score(ranker, state, s.image, fid, remaining, t_start)
         state.painted = [*old.painted, fid]
     failed = {k: fruits[k].failed for k in remaining}
     state.remaining = order_with_failures({k: fruits[k].score for k in remaining}, failed)
     if picked:
         state.harvested = [*old.harvested, fid]
     state.history = [*old.history, Step(s.step, fid, report.outcome)]
-    timing["total"] = ms_since(t_start)
-    return StepResult(state, image, timing)
+    timing["total"] = ms_since(t_start)  # stops before the answer and the session write
+    expires = time.time() + ttl_s
+    return StepResult(state, image, expires, answer_of(state, round(expires, 3), timing))
 
 
-def _paint_out(
+def paint_and_score(
     ranker: Scorer,
     state: HarvestState,
     stored: bytes,
@@ -203,7 +216,8 @@ def _paint_out(
     remaining: list[str],
     t_start: float,
 ) -> tuple[bytes, Timing]:
-    """The picked fruit painted out of the working image, and the rest scored on it."""
+    """The picked fruit painted out of the working image, and the rest scored on it, each
+    plus the card's prior for what the pick uncovered: (working image, timing)."""
     t0 = time.perf_counter()
     scale, origin, fruits = state.scale, state.origin, state.fruits
     box = (np.array(fruits[fid].box) - [*origin, *origin]) * scale
@@ -211,11 +225,11 @@ def _paint_out(
     inpaint_ms = ms_since(t0)
     live = [Fruit(k, np.array(fruits[k].box)) for k in remaining]
     cb = None if state.cluster_box is None else np.array(state.cluster_box)
-    r = score(ranker, work, scale, live, cb, 0.0, t_start, origin)
+    scores, timing = score(ranker, work, scale, live, cb, 0.0, t_start, origin)
     prior = uncovered_prior(ranker.uncovered_weight, [f.box for f in live], fruits[fid].box)
     for f, extra in zip(live, prior, strict=True):
-        fruits[f.id].score = r.scores[f.id] + float(extra)
-    return image, {"inpaint": inpaint_ms, **r.timing}
+        fruits[f.id].score = scores[f.id] + float(extra)
+    return image, {"inpaint": inpaint_ms, **timing}
 
 
 def check_frame(old: HarvestState, report: Report, remaining: list[str], frame: list[Fruit]):
@@ -254,15 +268,13 @@ def rerank_new_image(
         cb = np.array(state.cluster_box)  # the client's box holds for its later photos
     # A framed box is not carried over: it is in the last photo's pixels, and the new one's
     # fruit boxes say where the cluster is now; it is framed anew, as POST /rank would.
-    d = decode(ranker, limits, photo.image, live, cb)
-    if photo.fruits is None and list(d.size) != state.size:
-        raise BadInput("fruits: required when the new image has another size")
-    r = score(ranker, d.image, d.scale, live, d.cluster_box, d.ms, t_start, framed=d.framed)
+    same_size = state.size if photo.fruits is None else None  # the boxes are the last photo's
+    r = rank(ranker, limits, Cluster(photo.image, live, cb), t_start, same_size)
     for f in live:
         fs = fruits[f.id]
         fs.box, fs.clipped, fs.score = f.box.tolist(), f.clipped, r.scores[f.id]
-    state.size = list(d.size)
-    state.cluster_box = None if d.cluster_box is None else [float(v) for v in d.cluster_box]
-    state.framed = d.framed
+    state.size = list(r.size)
+    state.cluster_box = None if r.cluster_box is None else [float(v) for v in r.cluster_box]
+    state.framed = r.framed
     image, state.scale, state.origin = working_image(ranker.cfg, r, limits.image_max_side)
     return [f.id for f in live], image, r.timing

@@ -4,7 +4,6 @@ harvest (with its retries), close it. The routes call these; the harvest step it
 
 from __future__ import annotations
 
-import time
 from typing import TYPE_CHECKING
 
 from service.core.domain import (
@@ -70,19 +69,19 @@ class Picker:
 
     def harvest(self, sid: str, report: Report, t_start: float) -> SessionView | KeptAnswer:
         """The answer to ``report``: applied at the session's step, or, at an earlier step,
-        the answer that step was first given."""
+        the answer that step was first given. The store is read once, at the start, and
+        written once, at the end (``service.core.harvest.apply_step`` does the rest)."""
         s = self.store.get(sid)
         if report.step < s.step:
             return self._retry(s, report)
-        state, image, timing = apply_step(self.ranker, self.limits, s, report, t_start)
-        expires = time.time() + self.store.ttl_s
-        answer = answer_of(state, round(expires, 3), timing)
-        if not self.store.advance(s, state, image, expires, answer):
+        step = apply_step(self.ranker, self.limits, s, report, t_start, self.store.ttl_s)
+        if not self.store.advance(s, step.state, step.image, step.expires, step.answer):
             # Another request applied this step first.
             return self._retry(self.store.get(sid), report)
         # A retry rebuilds this answer from the stored one, byte for byte; its total timing
         # stops before the session write.
-        return SessionView(sid, s.step + 1, answer, state.history[: s.step + 1], state.model)
+        history = step.state.history[: s.step + 1]
+        return SessionView(sid, s.step + 1, step.answer, history, step.state.model)
 
     def _retry(self, s: Session, report: Report) -> SessionView | KeptAnswer:
         kept = check_retry(s, report).response

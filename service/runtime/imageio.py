@@ -31,7 +31,7 @@ import base64
 import binascii
 import re
 import struct
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from service.core.errors import BadInput, ServiceError, TooLarge, UnsupportedMedia
 
@@ -72,11 +72,14 @@ class Layout:
     # or three components (most cameras' output), unless its last restart interval is one MCU
     # (decoded from zero bits when cut); a missing CMYK block decodes to another grey.
     grey_if_cut: bool = True
+    # (width, height) as displayed, the frame boxes are in: set with the layout, so that the
+    # decode reads it without a call back into this module.
+    size: tuple[int, int] = field(init=False)
 
-    @property
-    def size(self) -> tuple[int, int]:
-        """(width, height) as displayed: the frame boxes are in."""
-        return (self.height, self.width) if self.orientation >= 5 else (self.width, self.height)
+    def __post_init__(self) -> None:
+        turned = self.orientation >= 5
+        size = (self.height, self.width) if turned else (self.width, self.height)
+        object.__setattr__(self, "size", size)  # frozen: set once, here
 
 
 def _exif_orientation(tiff: bytes) -> int:

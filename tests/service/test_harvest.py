@@ -12,13 +12,11 @@ import cv2
 import numpy as np
 import pytest
 
-from service.core.domain import Cluster, Fruit, Limits, Report, clip_to_image
+from service.core.domain import Cluster, Fruit, Limits, Report
 from service.core.errors import BadInput, Conflict
 from service.core.picking import Picker
 from service.core.ranking import rank
 from service.core.sessions import SqliteStore
-from service.runtime.decode import decode_checked
-from service.runtime.imageio import read_checked
 
 
 def refused(error, call) -> str:
@@ -37,12 +35,6 @@ class FakeRanker:
     def __init__(self, uncovered_weight: float = 0.0):
         self.info = {"name": "fake", "version": "0", "backend": "none"}
         self.uncovered_weight = uncovered_weight
-
-    def load_cluster(self, data, fruits, cluster_box, max_bytes, max_pixels):
-        lay = read_checked(data, max_bytes, max_pixels)
-        w, h = lay.size
-        cb = clip_to_image(fruits, cluster_box, w, h)
-        return decode_checked(data, lay), 1.0, cb, (w, h)
 
     def timed_score(self, image, boxes, cluster_box=None):
         return 1.0 - np.asarray(boxes)[:, 0] / 1000.0, 0.1, 0.2
