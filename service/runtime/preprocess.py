@@ -11,6 +11,9 @@ of it (small fruit) is framed around them first (``service.runtime.decode.frame_
 Local view: each fruit box is grown to a square of side ``max(w, h) * (1 + 2 * margin)``
 around its centre (the margin shows the neighbours that block or are blocked by it);
 pixels outside the image are black; the square is resized to ``local_size``.
+
+The views, a mask and maybe the boxes become the model's named inputs (``model_inputs``,
+under the names ``input_names`` lists), which every backend feeds by those names.
 """
 
 from __future__ import annotations
