@@ -132,7 +132,7 @@ def first_state(ranker: Scorer, r: Ranking, limits: Limits) -> tuple[HarvestStat
         history=[],
         scale=scale,
         origin=origin,
-        size=[round(r.image.shape[1] / r.scale), round(r.image.shape[0] / r.scale)],
+        size=list(r.size),
         cluster_box=None if r.cluster_box is None else r.cluster_box.tolist(),
         model=ranker.info,
         framed=r.framed,

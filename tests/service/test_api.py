@@ -309,6 +309,28 @@ def test_session_on_a_camera_frame_keeps_its_box_and_frames_a_new_photo_anew(cli
     assert scores_of(after) == pytest.approx(scores_of(alone), abs=1e-9)
 
 
+def test_a_later_photo_of_an_odd_sized_image_without_fruits_is_taken(client, clusters):
+    """A 4001 x 3000 JPEG of large fruit, decoded at an eighth of its size, keeps the size it
+    was sent at: a later photo of that size needs no fruit boxes (it was refused as "another
+    size", the size read back from the reduced decode being 4001 x 2995)."""
+    c = clusters[0]
+    photo = cv2.imdecode(np.frombuffer(c["jpeg"], np.uint8), cv2.IMREAD_COLOR)
+    sx, sy = 4001 / photo.shape[1], 3000 / photo.shape[0]
+    big = cv2.resize(photo, (4001, 3000), interpolation=cv2.INTER_LINEAR)
+    jpeg = cv2.imencode(".jpg", big, [cv2.IMWRITE_JPEG_QUALITY, 95])[1].tobytes()
+    boxes = [
+        {"id": f["id"], "box": np.multiply(f["box"], [sx, sy, sx, sy]).tolist()}
+        for f in c["fruits"]
+    ]
+    image = {"image": ("f.jpg", jpeg, "image/jpeg")}
+    st = client.post("/sessions", files=image, data={"fruits": json.dumps(boxes)})
+    assert st.status_code == 201, st.text
+    sid, pick = st.json()["session_id"], st.json()["next"]
+    r = client.post(f"/sessions/{sid}/harvest", files=image, data={"fruit_id": pick, "step": "0"})
+    assert r.status_code == 200, r.text
+    assert pick not in r.json()["order"] and len(r.json()["order"]) == len(boxes) - 1
+
+
 def test_session_keeps_a_sent_cluster_box_for_a_later_photo(client, clusters):
     c = clusters[1]
     boxes = {f["id"]: f["box"] for f in c["fruits"]}
