@@ -46,7 +46,7 @@ def score_encoded(ranker: Ranker, blob: bytes, ids, boxes: np.ndarray):
     fruits = [Fruit(fid, b) for fid, b in zip(ids, boxes, strict=True)]
     image, scale, cb, _ = ranker.load_cluster(blob, fruits)
     boxes = np.stack([f.box for f in fruits])
-    # A camera frame's cluster box (service.runtime.preprocess.frame_cluster), as /rank reads it.
+    # A camera frame's cluster box (service.runtime.decode.frame_cluster), as /rank reads it.
     return ranker.score(image, boxes * scale, None if cb is None else cb * scale), boxes
 
 
