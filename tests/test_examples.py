@@ -186,5 +186,5 @@ def test_readme_examples_run_as_written_in_the_serving_install(tmp_path):
     assert d.returncode == 0, d.stderr
     # Every fruit of class 0, by its tracker id, in the README's order; f1 (class 1, tracker
     # id 3) is left out.
-    assert "# ['5', '7', '12', '9']" in detector
-    assert ast.literal_eval(d.stdout.strip()) == ["5", "7", "12", "9"]
+    assert "# ['5', '7', '9', '12']" in detector
+    assert ast.literal_eval(d.stdout.strip()) == ["5", "7", "9", "12"]

@@ -6,6 +6,7 @@ status and its exact message; the tall image's memory is measured in a fresh pro
 from __future__ import annotations
 
 import base64
+import itertools
 import json
 import subprocess
 import sys
@@ -85,7 +86,9 @@ def refused(r) -> tuple[int, str]:
 @pytest.mark.parametrize("encode", [png, jpeg], ids=["png", "jpeg"])
 def test_rank_same_for_all_eight_exif_orientations(client, scene, encode):
     """The same scene stored eight ways, each with the EXIF orientation that shows it upright,
-    and boxes drawn on the upright picture: one ranking (scores equal for lossless PNG)."""
+    and boxes drawn on the upright picture: one ranking. Lossless PNG gives equal scores;
+    JPEG, whose 8x8 blocks fall elsewhere on a turned picture, moves each score by under 1 %
+    of the scores' spread, so only fruit that close may trade places."""
     image, fruits = scene
     answers = []
     for o in range(1, 9):
@@ -94,11 +97,20 @@ def test_rank_same_for_all_eight_exif_orientations(client, scene, encode):
         assert r.status_code == 200, (o, r.text)
         assert r.json()["image_frame"] == "exif-oriented"
         answers.append(r.json())
-    orders = [a["order"] for a in answers]
-    assert all(order == orders[0] for order in orders), orders
+    ids = [f["id"] for f in fruits]
+    scores = np.array(
+        [[{f["id"]: f["score"] for f in a["fruits"]}[i] for i in ids] for a in answers]
+    )
     if encode is png:
-        scores = [[f["score"] for f in a["fruits"]] for a in answers]
         assert np.allclose(scores, scores[0], atol=1e-6)
+    tol = 0.01 * np.ptp(scores[0])
+    assert np.abs(scores - scores[0]).max() < tol, scores
+    for a, s in zip(answers, scores, strict=True):
+        rank_of = {fid: k for k, fid in enumerate(a["order"])}
+        for i, j in itertools.combinations(range(len(ids)), 2):
+            if abs(scores[0][i] - scores[0][j]) >= 2 * tol:  # apart: the same order every time
+                first = (scores[0][i] > scores[0][j]) == (rank_of[ids[i]] < rank_of[ids[j]])
+                assert first, (a["order"], s)
 
 
 @pytest.mark.parametrize("o", range(1, 9))
