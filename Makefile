@@ -46,7 +46,7 @@ redis-server:  ## install redis-server for the Redis store's tests, where it is 
 		($(SUDO) apt-get update -qq && $(SUDO) apt-get install -y -qq redis-server)
 
 # Resumable: run it again after an interruption and it goes on where it stopped.
-weights: $(VENV)/.all  ## reproduce weights/ from the recipe (data, fine-tune, export, gates)
+weights: $(VENV)/.all  ## reproduce weights/ from the recipe (data, fine-tunings averaged, export, gates)
 	$(BIN)/python -m export.recipe $(RECIPE)
 
 cv: $(VENV)/.all  ## the recipe once per fold of real photos, scored on the held-out photos
