@@ -54,8 +54,14 @@ def one_line(text: str) -> str:
     return "".join(c if c.isprintable() else ascii(c)[1:-1] for c in text)
 
 
+def is_refusal(status: int | None) -> bool:
+    """4xx, and 503: what the service declines to do now (a full store, too many
+    connections), which a client retries."""
+    return status is not None and (400 <= status < 500 or status == 503)
+
+
 def log_refusal(status: int, detail: str | None, method: str = "-", route: str = "-") -> None:
-    """One INFO line for a refused request (4xx), access log or not: a client's "why 422?" is
+    """One INFO line for a refused request (4xx, 503), access log or not: a client's "why 422?" is
     the question an operator gets first. It carries what the client was answered (``detail``)
     and the route's template, never the request's body, headers or path."""
     shown = "-" if detail is None else one_line(detail)

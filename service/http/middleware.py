@@ -20,7 +20,7 @@ from fastapi.responses import JSONResponse
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.core.errors import ServiceError, SlowBody, TooLarge
-from service.http.logs import client_request_id, log_refusal, request_id
+from service.http.logs import client_request_id, is_refusal, log_refusal, request_id
 from service.http.metrics import Metrics
 from service.http.server import request_start
 from service.http.warmup import is_warmup
@@ -83,10 +83,6 @@ class RouteLabels:
 MAX_DETAIL_BODY = 4096  # an error answer of ours is a short {"detail": ...}; more is not one
 
 
-def is_refusal(status: int | None) -> bool:
-    return status is not None and 400 <= status < 500
-
-
 def answered_detail(body: bytes) -> str | None:
     """The ``detail`` of a JSON error answer (every refusal of ours, and Starlette's), else
     None: read from the answer, so every refusal is logged alike wherever it was made."""
@@ -103,7 +99,8 @@ def answered_detail(body: bytes) -> str | None:
 class Observe:
     """Counts and times every answer by route and status, tags it with the worker and with
     its request id (the client's ``X-Request-ID``, or a new one), which every log record of
-    the request carries (service.http.logs). A refusal (4xx) is logged with its ``detail``.
+    the request carries (service.http.logs). A refusal (4xx, or 503 with a ``detail``) is
+    logged with its ``detail``.
 
     The edge of the application: an unexpected error is logged once and answered 500 with
     ``Connection: close`` (what the connection holds after it is unknown); a client that went
@@ -140,7 +137,10 @@ class Observe:
             if not gone and (status or 500) >= 400:
                 self.metrics.errors.labels(label, code).inc()
             if not gone and is_refusal(status):
-                log_refusal(int(code), answered_detail(bytes(answer)), method, label)
+                detail = answered_detail(bytes(answer))
+                # /readyz's 503 before the model is warm is a state, not a refusal: no detail.
+                if status != 503 or detail is not None:
+                    log_refusal(int(code), detail, method, label)
             if self.access_log_of():
                 # The route's template, not the path: no session id or client text in logs.
                 access.info(

@@ -24,7 +24,7 @@ from uvicorn.protocols.http.httptools_impl import STATUS_LINE, HttpToolsProtocol
 from uvicorn.server import ServerState
 
 from service.config import get_settings
-from service.http.logs import log_refusal
+from service.http.logs import is_refusal, log_refusal
 
 REQUEST_START = "glseq.request_start"  # scope["extensions"] key: {"monotonic": first byte}
 
@@ -122,7 +122,7 @@ class LimitedHttpToolsProtocol(HttpToolsProtocol):
 
     def refuse(self, status: int, detail: str, extra_headers: bytes = b"") -> None:
         """Answers before (or instead of) the application, and closes the connection."""
-        if 400 <= status < 500:  # the application never saw it: logged here as it would be
+        if is_refusal(status):  # the application never saw it: logged here as it would be
             log_refusal(status, detail)
         body = json.dumps({"detail": detail}, separators=(",", ":")).encode()  # as JSONResponse
         head = [STATUS_LINE[status]]

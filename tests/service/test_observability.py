@@ -165,6 +165,22 @@ def test_every_refusal_is_logged_and_an_answer_is_not(quiet, caplog):
     assert [s for s, _ in got] == [401, 404, 405, 404, 422]
 
 
+def test_a_full_store_is_logged_as_a_refusal(caplog):
+    """503 for a full store is a refusal a client retries: logged as a 4xx is, with its
+    detail; /readyz answering 503 before the model is warm carries no detail and is not."""
+    caplog.set_level(logging.INFO, logger="service")
+    with TestClient(create_app(make_settings(max_sessions=1))) as c:
+        assert c.post("/sessions", json=RANK).status_code == 201
+        r = c.post("/sessions", json=RANK)
+        assert r.status_code == 503, r.text
+        [line] = refused(caplog)
+        assert (line.status, line.detail, line.route) == (503, r.json()["detail"], "/sessions")
+        assert line.getMessage() == f"refused POST /sessions 503: {r.json()['detail']}"
+        c.app.state.ready = False  # as before the warm-up ends
+        assert c.get("/readyz").status_code == 503
+        assert len(refused(caplog)) == 1
+
+
 def test_a_refusal_quoting_the_path_cannot_forge_a_log_line(quiet, caplog):
     caplog.set_level(logging.INFO, logger="service")
     r = quiet.get("/sessions/x%0A2026-01-01 INFO service forged")
