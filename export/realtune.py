@@ -327,28 +327,36 @@ def tune(cfg: TuneConfig) -> dict:
         Tuner(cfg, clusters, photos, folder).run()
         return {"clusters": len(clusters)}
     folds = photo_folds(clusters, cfg.folds)
-    test_views = views(clusters, photos)
-    scores: list[list[float] | None] = [None] * len(clusters)
-    for k in range(cfg.folds):
+
+    def score_fold(k: int, test: list[View]) -> list[list[float]]:
         folder = cfg.out / f"fold-{k}"
         folder.mkdir(exist_ok=True)
         done = folder / "scores.json"
-        test = [i for i, f in enumerate(folds) if f == k]
         if not done.is_file():
             train = [c for c, f in zip(clusters, folds, strict=True) if f != k]
             tuner = Tuner(cfg, train, photos, folder)
-            model = tuner.run()
-            done.write_text(
-                json.dumps(score_views(model, tuner.pcfg, [test_views[i] for i in test]))
-            )
-        for i, s in zip(test, json.loads(done.read_text()), strict=True):
+            done.write_text(json.dumps(score_views(tuner.run(), tuner.pcfg, test)))
+        return json.loads(done.read_text())
+
+    scores = held_out_scores(clusters, photos, folds, score_fold)
+    return write_scores(cfg, folds, scores, config={k: str(v) for k, v in asdict(cfg).items()})
+
+
+def held_out_scores(clusters: list[RealCluster], photos, folds: list[int], score_fold) -> list:
+    """Each cluster's scores from ``score_fold(k, views of fold k's clusters)``, fold by fold:
+    every cluster scored by the model of the fold that never saw its photo."""
+    test_views = views(clusters, photos)
+    scores: list[list[float] | None] = [None] * len(clusters)
+    for k in sorted(set(folds)):
+        test = [i for i, f in enumerate(folds) if f == k]
+        for i, s in zip(test, score_fold(k, [test_views[i] for i in test]), strict=True):
             scores[i] = s
-    result = {
-        "clusters": [str(p) for p in cfg.clusters],
-        "folds": folds,
-        "scores": scores,
-        "config": {k: str(v) for k, v in asdict(cfg).items()},
-    }
+    return scores
+
+
+def write_scores(cfg: TuneConfig, folds: list[int], scores: list, **extra) -> dict:
+    """``<cfg.out>/scores.json``, what ``python -m export.real --fold-scores`` reads."""
+    result = {"clusters": [str(p) for p in cfg.clusters], "folds": folds, "scores": scores, **extra}
     (cfg.out / "scores.json").write_text(json.dumps(result, indent=1))
     return result
 
@@ -370,32 +378,25 @@ def soup(parts: list[Path], cfg: TuneConfig) -> dict:
         return {"soup": str(cfg.out / "soup.pt"), "val": averaged.get("val")}
     clusters = [c for path in cfg.clusters for c in load_clusters(path)]
     folds = photo_folds(clusters, cfg.folds)
-    test_views = views(clusters, read_photos(clusters))
-    scores: list[list[float] | None] = [None] * len(clusters)
-    val, val_set = [], None
-    for k in range(cfg.folds):
+    val: list[dict] = []
+    val_set: list[StateSet] = []  # read once, at the first fold
+
+    def score_fold(k: int, test: list[View]) -> list[list[float]]:
         loaded = [load_checkpoint(p / f"fold-{k}" / "last.pt") for p in parts]
         model, pcfg, _ = loaded[0]
         model.load_state_dict(
             average_states([m.state_dict() for m, _, _ in loaded], [1.0] * len(parts))
         )
-        test = [i for i, f in enumerate(folds) if f == k]
-        for i, s in zip(test, score_views(model, pcfg, [test_views[i] for i in test]), strict=True):
-            scores[i] = s
         if cfg.val is not None:
-            val_set = val_set or StateSet(load_states(cfg.val), pcfg)
-            got = evaluate_set(model.eval(), val_set, ranknet_loss, False)
+            if not val_set:
+                val_set.append(StateSet(load_states(cfg.val), pcfg))
+            got = evaluate_set(model.eval(), val_set[0], ranknet_loss, False)
             val.append({"fold": k, "top1": got["top1"], "pmr": got["pmr"], "n": got["n"]})
             log.info("soup fold-%d: %s Top-1 %.4f PMR %.4f", k, cfg.val, got["top1"], got["pmr"])
-    result = {
-        "clusters": [str(p) for p in cfg.clusters],
-        "folds": folds,
-        "scores": scores,
-        "soup_of": [str(p) for p in parts],
-        "val": val,
-    }
-    (cfg.out / "scores.json").write_text(json.dumps(result, indent=1))
-    return result
+        return score_views(model, pcfg, test)
+
+    scores = held_out_scores(clusters, read_photos(clusters), folds, score_fold)
+    return write_scores(cfg, folds, scores, soup_of=[str(p) for p in parts], val=val)
 
 
 def parse_args(argv: list[str] | None = None) -> TuneConfig:
