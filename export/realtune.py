@@ -31,6 +31,7 @@ import time
 from dataclasses import MISSING, asdict, dataclass, fields
 from pathlib import Path
 
+import cv2
 import numpy as np
 import torch
 import torch.nn.functional as F
@@ -51,7 +52,7 @@ from export.train import (
     seed_everything,
 )
 from export.training.checkpoint import load_checkpoint, save_checkpoint
-from export.training.losses import blocked_pair_weights, ranknet_loss
+from export.training.losses import blocked_pair_weights, distill_loss, ranknet_loss
 from export.training.model import GLSeqNet
 from service.runtime.preprocess import PreprocessConfig, crop_all, global_boxes, model_inputs
 
@@ -83,6 +84,15 @@ class TuneConfig:
     crop_jitter: float = 0.08  # each crop edge moves by up to this fraction of the crop side
     box_jitter: float = 0.05  # each box edge moves by up to this fraction of the box side
     color_jitter: float = 0.2
+    # Chance that a crop is defocused (a Gaussian blur of 0.3 to 1.5 % of its short side) and
+    # that a stem is painted across one of its fruit: neither changes a label (a stem in front
+    # does not block a fruit), so the network learns to look past both. 0: off.
+    blur: float = 0.0
+    stems: float = 0.0
+    # A recipe's run folder whose model each fine-tuning also follows (export.train's
+    # distillation): its parts' mean of the same fold, so a fold's teacher never saw its photos.
+    teacher: Path | None = None
+    distill_weight: float = 0.5  # share of each loss (real and synthetic) following the teacher
     seed: int = 1024
     threads: int = 0  # torch threads (0: torch's default)
     val: Path | None = None  # a synthetic set scored after training (Top-1, PMR), or none
@@ -126,6 +136,11 @@ def jittered_view(s: RealSample, rng: np.random.Generator, jitter: float):
 def real_sample(s: RealSample, pcfg: PreprocessConfig, rng: np.random.Generator, cfg: TuneConfig):
     """(global, locals, dummy ranks, global boxes) as ``collate`` takes them."""
     crop, boxes = jittered_view(s, rng, cfg.crop_jitter)
+    if cfg.stems and rng.random() < cfg.stems:
+        crop = paint_stem(crop, boxes[rng.integers(len(boxes))], rng)
+    if cfg.blur and rng.random() < cfg.blur:
+        sigma = rng.uniform(0.003, 0.015) * min(crop.shape[:2])
+        crop = cv2.GaussianBlur(crop, (0, 0), sigma)
     wh = np.tile(boxes[:, 2:] - boxes[:, :2], 2)
     boxes = boxes + rng.uniform(-cfg.box_jitter, cfg.box_jitter, boxes.shape) * wh
     g, locs = crop_all(crop, boxes, pcfg)
@@ -133,6 +148,29 @@ def real_sample(s: RealSample, pcfg: PreprocessConfig, rng: np.random.Generator,
     aug = Augment(box_jitter=0.0, color_jitter=cfg.color_jitter)
     g, locs, gbox = photometric(g, locs, gbox, rng, aug)
     return g, locs, np.zeros(len(boxes), np.int64), gbox
+
+
+def paint_stem(crop: np.ndarray, box: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """A copy of ``crop`` with a gently curved green-grey stem drawn across the fruit ``box``
+    (x1 y1 x2 y2 in the crop's pixels), 10 to 25 % of its side wide, soft-edged and mottled."""
+    h, w = crop.shape[:2]
+    side = float(max(box[2] - box[0], box[3] - box[1], 4.0))
+    centre = (box[:2] + box[2:]) / 2 + rng.uniform(-0.3, 0.3, 2) * side
+    angle = rng.uniform(0, np.pi)
+    along = np.array([np.cos(angle), np.sin(angle)])
+    half = rng.uniform(0.75, 1.5) * side
+    bend = np.array([-along[1], along[0]]) * rng.uniform(-0.25, 0.25) * side
+    t = np.linspace(-1, 1, 24)[:, None]
+    pts = centre + t * half * along + (1 - t**2) * bend  # a quadratic curve through the fruit
+    mask = np.zeros((h, w), np.float32)
+    width = max(2, round(rng.uniform(0.1, 0.25) * side))
+    cv2.polylines(mask, [np.round(pts * 4).astype(np.int32)], False, 1.0, width, cv2.LINE_AA, 2)
+    alpha = cv2.GaussianBlur(mask, (0, 0), max(0.6, width / 8))[..., None]
+    green = rng.uniform(100, 170)  # stems' green to grey-green: green over red over blue
+    bgr = green * np.array([rng.uniform(0.4, 0.8), 1.0, rng.uniform(0.65, 0.95)])
+    mottle = 1 + rng.normal(0, 0.08, (h, w, 1)).astype(np.float32)
+    out = crop.astype(np.float32) * (1 - alpha) + (bgr * mottle) * alpha
+    return np.clip(out, 0, 255).astype(np.uint8)
 
 
 def pair_loss(scores: torch.Tensor, batch: list[RealSample]) -> torch.Tensor:
@@ -145,6 +183,21 @@ def pair_loss(scores: torch.Tensor, batch: list[RealSample]) -> torch.Tensor:
     if not terms:
         return scores.sum() * 0.0
     return torch.stack(terms).sum() / sum(weights)
+
+
+def load_teacher(run: Path, part: str) -> GLSeqNet:
+    """The weight mean of ``<run>/part-*/<part>/last.pt`` (``part`` is ``all`` or ``fold-K``):
+    the model a recipe's run made from the same real clusters as the run that distils it."""
+    files = sorted(run.glob(f"part-*/{part}/last.pt"))
+    if not files:
+        raise SystemExit(f"no {run}/part-*/{part}/last.pt: run the teacher's recipe first")
+    loaded = [load_checkpoint(f) for f in files]
+    model = loaded[0][0]
+    states = [m.state_dict() for m, _, _ in loaded]
+    model.load_state_dict(average_states(states, [1.0] * len(files)))
+    for p in model.parameters():
+        p.requires_grad_(False)
+    return model.eval()
 
 
 def freeze_batch_norm(model: torch.nn.Module) -> None:
@@ -186,6 +239,7 @@ class Tuner:
         )
         self.rng = np.random.default_rng(cfg.seed)
         self.bf16 = bf16_supported()
+        self.teacher = None if cfg.teacher is None else load_teacher(cfg.teacher, folder.name)
         self.epoch = 0
         self.history: list[dict] = []
         self._resume()
@@ -229,6 +283,8 @@ class Tuner:
                 "crop_jitter": cfg.crop_jitter,
                 "box_jitter": cfg.box_jitter,
                 "color_jitter": cfg.color_jitter,
+                "blur": cfg.blur,
+                "stems": cfg.stems,
                 "flip": True,
             },
             "seed": cfg.seed,
@@ -249,7 +305,7 @@ class Tuner:
         )
         with bf16_autocast(self.bf16):
             scores = self.model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
-        real = pair_loss(scores.float(), batch)
+        real = self.distilled(pair_loss(scores.float(), batch), scores, (g, loc, mask, boxes))
         synth = real * 0.0
         if self.synth is not None and cfg.synth_batch:
             idx = self.rng.integers(0, len(self.synth), cfg.synth_batch)
@@ -261,12 +317,22 @@ class Tuner:
             flags = blocked_tensor([self.synth.states[int(i)] for i in idx], mask.shape[1])
             weight = blocked_pair_weights(flags, cfg.synth_blocked_weight)
             synth = ranknet_loss(s.float(), ranks, mask, weight)
+            synth = self.distilled(synth, s, (g, loc, mask, boxes))
         loss = real + cfg.synth_weight * synth
         self.opt.zero_grad(set_to_none=True)
         loss.backward()
         self.opt.step()
         self.sched.step()
         return real.item(), synth.item()
+
+    def distilled(self, loss: torch.Tensor, scores: torch.Tensor, inputs) -> torch.Tensor:
+        """``loss`` blended with the teacher's pair targets on the same inputs (if a teacher)."""
+        if self.teacher is None:
+            return loss
+        with torch.no_grad(), bf16_autocast(self.bf16):
+            target = self.teacher(*inputs)
+        a = self.cfg.distill_weight
+        return (1 - a) * loss + a * distill_loss(scores.float(), target.float(), inputs[2])
 
     def run(self) -> GLSeqNet:
         self._train()
@@ -408,7 +474,8 @@ def parse_args(argv: list[str] | None = None) -> TuneConfig:
     p.add_argument("--synthetic", type=Path, nargs="*", default=[])
     p.add_argument("--freeze-bn", action=argparse.BooleanOptionalAction, default=None)
     p.add_argument("--val", type=Path, default=None)
-    skip = {"init", "clusters", "out", "synthetic", "freeze_bn", "val"}
+    p.add_argument("--teacher", type=Path, default=None)
+    skip = {"init", "clusters", "out", "synthetic", "freeze_bn", "val", "teacher"}
     for f in fields(TuneConfig):
         if f.name not in skip:
             p.add_argument("--" + f.name.replace("_", "-"), type=type(f.default), default=None)

@@ -58,6 +58,8 @@ def tune_config(recipe: dict, out: Path, folds: int, options: dict | None = None
     t = dict(recipe["tune"] if options is None else options)
     if t.get("val"):
         t["val"] = Path(t["val"])
+    if recipe.get("teacher"):  # another recipe, whose run (the same folds) is distilled
+        t["teacher"] = Path(load_recipe(Path(recipe["teacher"]))["run"] + ("-cv" if folds else ""))
     return TuneConfig(
         init=Path(recipe["base"]),
         clusters=[Path(p) for p in recipe["real_clusters"]],

@@ -232,3 +232,60 @@ def test_recipe_refuses_a_soup_part_with_an_unknown_option(tmp_path):
     path.write_text(json.dumps(recipe | {"soup": [{"lr": 1e-3}, {"learning_rate": 1e-3}]}))
     with pytest.raises(SystemExit, match="soup has no option"):
         load_recipe(path)
+
+
+def test_a_painted_stem_crosses_its_fruit_and_leaves_the_rest_of_the_crop():
+    from export.realtune import paint_stem
+
+    crop = np.zeros((300, 300, 3), np.uint8)
+    crop[:] = (40, 40, 200)  # red fruit everywhere, BGR
+    before = crop.copy()
+    box = np.array([130.0, 130.0, 170.0, 170.0])
+    for seed in range(5):
+        out = paint_stem(crop, box, np.random.default_rng(seed))
+        assert np.array_equal(crop, before)  # a copy: the photo itself is not drawn on
+        diff = np.abs(out.astype(int) - crop.astype(int)).sum(-1)
+        changed = diff > 30
+        assert changed[130:170, 130:170].mean() > 0.02  # across the fruit
+        assert not changed[:40, :40].any() and not changed[-40:, -40:].any()
+        stem = out[diff > 0.8 * diff.max()]  # its core, not the soft edge over the fruit
+        assert stem[:, 1].mean() > stem[:, 2].mean() + 10  # green over red where it is drawn
+
+
+@needs_real
+def test_a_fine_tuning_that_follows_its_own_start_as_teacher_has_nothing_to_learn(tmp_path):
+    import shutil
+
+    from export.real import read_photos
+    from export.realtune import Tuner, load_teacher
+
+    cfg = small_tune(tmp_path, 3, folds=0)
+    with pytest.raises(SystemExit, match="run the teacher's recipe first"):
+        load_teacher(tmp_path / "teacher", "all")
+    for k in (0, 1):
+        (tmp_path / "teacher" / f"part-{k}" / "all").mkdir(parents=True)
+        shutil.copy(cfg.init, tmp_path / "teacher" / f"part-{k}" / "all" / "last.pt")
+    clusters = load_clusters(cfg.clusters[0])
+    folder = tmp_path / "run" / "all"
+    folder.mkdir(parents=True)
+    photos = read_photos(clusters)
+    plain = Tuner(cfg, clusters, photos, folder)
+    follows = replace(cfg, teacher=tmp_path / "teacher", distill_weight=1.0, lr=0.0)
+    taught = Tuner(follows, clusters, photos, folder)
+    for tuner in (plain, taught):
+        tuner.model.dropout.p = 0.0  # the student computes what its teacher does
+    # the annotated pairs alone leave a loss to learn from; the teacher's order is its own
+    assert plain.step(plain.samples)[0] > 1e-3
+    assert abs(taught.step(taught.samples)[0]) < 1e-5
+
+
+def test_a_recipe_with_a_teacher_distils_the_teachers_run_of_the_same_folds(tmp_path):
+    from export.recipe import tune_config
+
+    recipe = json.loads((ROOT / "weights" / "recipe.json").read_text())
+    teacher = tmp_path / "teacher.json"
+    teacher.write_text(json.dumps(recipe | {"run": "runs/big"}))
+    student = recipe | {"teacher": str(teacher)}
+    assert tune_config(student, tmp_path, 0).teacher == Path("runs/big")
+    assert tune_config(student, tmp_path, 5).teacher == Path("runs/big-cv")
+    assert tune_config(recipe, tmp_path, 5).teacher is None
