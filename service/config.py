@@ -135,6 +135,12 @@ class Settings(BaseSettings):
     session_image_max_side: int = Field(
         1024, ge=128, le=16384, description="longest side of a session's stored image, pixels"
     )
+    session_image_format: Literal["auto", "png", "raw"] = Field(
+        "auto",
+        description="how a session's working image is stored: raw BGR takes no encoding "
+        "(about 1.2 ms of a harvest step) at 2.5 times PNG's bytes; auto: raw up to 256x256 "
+        "pixels in SQLite, else PNG (always PNG in Redis, whose bytes cross the network)",
+    )
     session_sync: Literal["FULL", "NORMAL", "OFF"] = Field(
         "FULL", description="SQLite synchronous mode: FULL survives power loss at each step"
     )
@@ -180,7 +186,15 @@ class Settings(BaseSettings):
             self.max_failures_per_fruit,
             self.max_field_bytes,
             self.render_max_side,
+            self.session_image_format_used,
         )
+
+    @property
+    def session_image_format_used(self) -> str:
+        """GLSEQ_SESSION_IMAGE_FORMAT for this store: ``auto`` is PNG in Redis."""
+        if self.session_image_format == "auto" and not self.store_url.startswith("sqlite:"):
+            return "png"
+        return self.session_image_format
 
     @model_validator(mode="after")
     def _files_exist(self) -> Settings:

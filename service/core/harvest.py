@@ -124,7 +124,7 @@ def answer_of(state: HarvestState, expires_at: float, timing: Timing | None) -> 
 
 def first_state(ranker: Scorer, r: Ranking, limits: Limits) -> tuple[HarvestState, bytes]:
     """A new session's state and working image, from the ranking of its first photo."""
-    image, scale, origin = working_image(ranker.cfg, r, limits.image_max_side)
+    image, scale, origin = working_image(ranker.cfg, r, limits.image_max_side, limits.image_format)
     state = HarvestState(
         fruits={f.id: FruitState(f.box.tolist(), f.clipped, 0, r.scores[f.id]) for f in r.fruits},
         remaining=order_with_failures(r.scores, {}),
@@ -196,7 +196,9 @@ def apply_step(
         )
         state.painted = []
     elif picked:
-        image, timing = paint_and_score(ranker, state, s.image, fid, remaining, t_start)
+        image, timing = paint_and_score(
+            ranker, state, s.image, fid, remaining, t_start, limits.image_format
+        )
         state.painted = [*old.painted, fid]
     failed = {k: fruits[k].failed for k in remaining}
     state.remaining = order_with_failures({k: fruits[k].score for k in remaining}, failed)
@@ -215,13 +217,14 @@ def paint_and_score(
     fid: str,
     remaining: list[str],
     t_start: float,
+    fmt: str = "png",
 ) -> tuple[bytes, Timing]:
     """The picked fruit painted out of the working image, and the rest scored on it, each
     plus the card's prior for what the pick uncovered: (working image, timing)."""
     t0 = time.perf_counter()
     scale, origin, fruits = state.scale, state.origin, state.fruits
     box = (np.array(fruits[fid].box) - [*origin, *origin]) * scale
-    work, image = paint_out(stored, box)
+    work, image = paint_out(stored, box, fmt)
     inpaint_ms = ms_since(t0)
     live = [Fruit(k, np.array(fruits[k].box)) for k in remaining]
     cb = None if state.cluster_box is None else np.array(state.cluster_box)
@@ -276,5 +279,7 @@ def rerank_new_image(
     state.size = list(r.size)
     state.cluster_box = None if r.cluster_box is None else [float(v) for v in r.cluster_box]
     state.framed = r.framed
-    image, state.scale, state.origin = working_image(ranker.cfg, r, limits.image_max_side)
+    image, state.scale, state.origin = working_image(
+        ranker.cfg, r, limits.image_max_side, limits.image_format
+    )
     return [f.id for f in live], image, r.timing

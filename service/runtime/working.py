@@ -18,6 +18,9 @@ from service.runtime.inpaint import remove_fruit
 from service.runtime.preprocess import PreprocessConfig
 
 _RAW = struct.Struct(">4sII")  # tag, height, width
+# The largest working image ``auto`` stores raw (196 KB): a model's view of a cluster is
+# rarely larger (gh-val's median is 189x180), and a store of big ones stays PNG-sized.
+RAW_MAX_PIXELS = 256 * 256
 PNG_LEVEL = 1  # a 174x138 working image: 27 KB in 1.1 ms (level 6: 23 KB in 3.6 ms)
 # One filter for every row (SUB: each byte less the one to its left) instead of libpng's
 # choice per row: gh-val's working images (median 189x180) encode in 1.11 ms, not 1.58, and
@@ -55,11 +58,11 @@ def working_region(
 
 
 def working_image(
-    cfg: PreprocessConfig, r: Ranking, max_side: int
+    cfg: PreprocessConfig, r: Ranking, max_side: int, fmt: str = "png"
 ) -> tuple[bytes, float, list[float]]:
-    """(working image as PNG, its pixels per client pixel, its top-left in client pixels): the
-    part of the decoded image of ``r`` that the model reads, scaled down to what the model
-    needs and to ``max_side`` at most."""
+    """(working image as ``fmt`` stores it, its pixels per client pixel, its top-left in
+    client pixels): the part of the decoded image of ``r`` that the model reads, scaled down
+    to what the model needs and to ``max_side`` at most."""
     h, w = r.image.shape[:2]
     boxes = np.stack([f.box for f in r.fruits]) * r.scale
     cb = None if r.cluster_box is None else np.asarray(r.cluster_box) * r.scale
@@ -71,20 +74,30 @@ def working_image(
     if s < 1.0:
         size = (max(1, round((x1 - x0) * s)), max(1, round((y1 - y0) * s)))
         work = cv2.resize(work, size, interpolation=cv2.INTER_AREA)
-    image = encode_working_image(np.ascontiguousarray(work))
+    image = encode_working_image(np.ascontiguousarray(work), fmt)
     return image, r.scale * s, [x0 / r.scale, y0 / r.scale]
 
 
-def paint_out(stored: bytes, box) -> tuple[np.ndarray, bytes]:
+def paint_out(stored: bytes, box, fmt: str = "png") -> tuple[np.ndarray, bytes]:
     """The stored working image with the fruit in ``box`` (its pixels) painted out: (its
-    pixels, to score the fruit left on, and its PNG, to store)."""
+    pixels, to score the fruit left on, and its bytes as ``fmt`` stores them)."""
     work = remove_fruit(decode_working_image(stored), box)
-    return work, encode_working_image(work)
+    return work, encode_working_image(work, fmt)
 
 
-def encode_working_image(image: np.ndarray) -> bytes:
-    """The working image as PNG: lossless, so each re-rank reads the very pixels of the last
-    step on any worker, and a third of the raw size (README, Picking sessions)."""
+def encode_working_image(image: np.ndarray, fmt: str = "png") -> bytes:
+    """The working image, losslessly, so each re-rank reads the very pixels of the last step
+    on any worker: ``png`` (about 0.4 of the raw size, 0.8 ms to encode and 0.4 to decode a
+    190x180 image on the AMD EPYC), ``raw``, its BGR bytes behind a 12-byte header
+    (microseconds either way), or ``auto``: raw up to RAW_MAX_PIXELS, PNG above, so a store
+    of large working images stays as small as before (docs/service.md, Picking sessions)."""
+    h, w = image.shape[:2]
+    if fmt == "auto":
+        fmt = "raw" if h * w <= RAW_MAX_PIXELS else "png"
+    if fmt == "raw":
+        return _RAW.pack(b"BGR1", h, w) + np.ascontiguousarray(image, np.uint8).tobytes()
+    if fmt != "png":
+        raise ValueError(f"no working image format {fmt!r}")
     ok, data = cv2.imencode(".png", image, PNG_PARAMS)
     if not ok:
         raise ValueError("working image could not be encoded")
@@ -92,7 +105,7 @@ def encode_working_image(image: np.ndarray) -> bytes:
 
 
 def decode_working_image(data: bytes) -> np.ndarray:
-    """A stored working image: PNG, or the raw BGR of a store written before PNG."""
+    """A stored working image, PNG or raw BGR (whichever it was stored as)."""
     if data[:4] == b"BGR1":
         _, h, w = _RAW.unpack_from(data)
         if len(data) == _RAW.size + h * w * 3:

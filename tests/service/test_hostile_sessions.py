@@ -89,6 +89,35 @@ def test_huge_image_with_tiny_box_stores_a_small_png(client):
     assert decode_working_image(store_of(client).get(sid).image).shape == (1024, 1024, 3)
 
 
+VARY = ("session_id", "timing_ms", "expires_at")  # what two sessions' answers may differ in
+
+
+def test_a_session_answers_the_same_whichever_way_its_image_is_stored(clusters):
+    """Raw BGR and PNG hold the same pixels: every answer of a session, opened and then
+    harvested without a photo, is the same in both; auto keeps a cluster's small working
+    image raw in SQLite and a 4096 x 4096 photo's 1024 x 1024 one as PNG."""
+    c = clusters[0]
+    fruits = [{"id": f["id"], "box": f["box"]} for f in c["fruits"]]
+    answers, heads = {}, {}
+    for fmt in ("png", "raw", "auto"):
+        with TestClient(create_app(make_settings(session_image_format=fmt))) as tc:
+            opened = open_json(tc, c["jpeg"], fruits).json()
+            sid, steps = opened.pop("session_id"), [opened]
+            heads[fmt] = store_of(tc).get(sid).image[:4]
+            for k in range(len(fruits) - 1):
+                r = harvest(tc, sid, steps[-1]["next"], k)
+                assert r.status_code == 200
+                steps.append(r.json())
+            answers[fmt] = [{k: v for k, v in a.items() if k not in VARY} for a in steps]
+            if fmt == "auto":
+                big = png(np.zeros((4096, 4096, 3), np.uint8))
+                box = [{"id": "b", "box": [100, 100, 400, 400]}]
+                huge = open_json(tc, big, box).json()["session_id"]
+                assert store_of(tc).get(huge).image.startswith(PNG_MAGIC)
+    assert answers["raw"] == answers["png"] == answers["auto"]
+    assert heads == {"png": PNG_MAGIC[:4], "raw": b"BGR1", "auto": b"BGR1"}
+
+
 def framed(image: np.ndarray, fruits: list[dict]):
     """The cluster at the centre of a black frame three times its size (even offsets, so
     that preprocess's rounding of half pixels falls the same way), its boxes moved there."""
@@ -454,7 +483,8 @@ def test_store_written_before_this_format_continues(tmp_path, clusters):
             "INSERT INTO sessions VALUES ('old', 1, ?, ?, ?)",
             (time.time() + 600, json.dumps(doc), raw),
         )
-    with TestClient(create_app(make_settings(session_db=str(db)))) as tc:
+    settings = make_settings(session_db=str(db), session_image_format="png")
+    with TestClient(create_app(settings)) as tc:
         assert tc.get("/sessions/old").json()["history"] == [
             {"step": 0, "fruit_id": a, "outcome": "failed"}
         ]

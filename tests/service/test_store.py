@@ -265,3 +265,14 @@ def test_deleted_session_frees_its_place(store):
     assert store.count_live() == 2
     with pytest.raises(NotFound, match=f"^session {a.id} not found$"):
         store.delete(a.id)
+
+
+def test_auto_stores_working_images_raw_in_sqlite_and_as_png_in_redis():
+    from service.config import Settings
+
+    weights = {"model_path": "weights/glseqnet.onnx"}
+    assert Settings(**weights).limits().image_format == "auto"  # SQLite: raw up to 256 x 256
+    redis = Settings(**weights, session_store="redis://127.0.0.1:6379/0")
+    assert redis.limits().image_format == "png"  # bytes that cross the network
+    chosen = Settings(**weights, session_store="redis://h:1/0", session_image_format="raw")
+    assert chosen.limits().image_format == "raw"  # what the operator names, kept
