@@ -191,13 +191,21 @@ def load_teacher(run: Path, part: str) -> GLSeqNet:
     files = sorted(run.glob(f"part-*/{part}/last.pt"))
     if not files:
         raise SystemExit(f"no {run}/part-*/{part}/last.pt: run the teacher's recipe first")
-    loaded = [load_checkpoint(f) for f in files]
-    model = loaded[0][0]
-    states = [m.state_dict() for m, _, _ in loaded]
-    model.load_state_dict(average_states(states, [1.0] * len(files)))
+    model, _ = mean_model(files)
     for p in model.parameters():
         p.requires_grad_(False)
-    return model.eval()
+    return model
+
+
+def mean_model(files: list[Path]) -> tuple[GLSeqNet, PreprocessConfig]:
+    """The model whose weights are the equal mean of the checkpoints ``files`` (eval mode),
+    and their preprocessing."""
+    loaded = [load_checkpoint(f) for f in files]
+    model, pcfg, _ = loaded[0]
+    model.load_state_dict(
+        average_states([m.state_dict() for m, _, _ in loaded], [1.0] * len(files))
+    )
+    return model.eval(), pcfg
 
 
 def freeze_batch_norm(model: torch.nn.Module) -> None:
@@ -448,11 +456,7 @@ def soup(parts: list[Path], cfg: TuneConfig) -> dict:
     val_set: list[StateSet] = []  # read once, at the first fold
 
     def score_fold(k: int, test: list[View]) -> list[list[float]]:
-        loaded = [load_checkpoint(p / f"fold-{k}" / "last.pt") for p in parts]
-        model, pcfg, _ = loaded[0]
-        model.load_state_dict(
-            average_states([m.state_dict() for m, _, _ in loaded], [1.0] * len(parts))
-        )
+        model, pcfg = mean_model([p / f"fold-{k}" / "last.pt" for p in parts])
         if cfg.val is not None:
             if not val_set:
                 val_set.append(StateSet(load_states(cfg.val), pcfg))
