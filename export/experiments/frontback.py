@@ -35,6 +35,7 @@ from torch import nn
 
 from export.data.images import read_bgr
 from export.data.realdata import load_clusters, photo_folds
+from export.evaluate import jitter_boxes
 from export.evaluation.baselines import overlaps
 from export.real import outcome, rate, read_photos, views
 from export.train import seed_everything
@@ -160,11 +161,6 @@ def front_probability(model: PairNet, x: np.ndarray) -> np.ndarray:
     return torch.sigmoid(model.eval()(torch.from_numpy(x))).numpy()
 
 
-def _jittered(box, rng: np.random.Generator, f: float = 0.05) -> np.ndarray:
-    b = np.asarray(box, np.float64)
-    return b + rng.uniform(-f, f, 4) * np.tile(b[2:] - b[:2], 2)
-
-
 def real_training_pairs(vs, rng: np.random.Generator, copies: int):
     """Each occlusion pair of the views ``copies`` times, boxes jittered, in a random order."""
     xs, ys = [], []
@@ -174,9 +170,11 @@ def real_training_pairs(vs, rng: np.random.Generator, copies: int):
             i, j = c.index(front), c.index(back)
             for _ in range(copies):
                 a, b, y = (i, j, 1.0) if rng.random() < 0.5 else (j, i, 0.0)
-                xs.append(
-                    pair_input(v.image, _jittered(v.boxes[a], rng), _jittered(v.boxes[b], rng))
+                # each box's edges moved by up to 5 % of its side, a box at a time
+                ja, jb = (
+                    jitter_boxes(v.boxes[[k]].astype(np.float64), 0.05, rng)[0] for k in (a, b)
                 )
+                xs.append(pair_input(v.image, ja, jb))
                 ys.append(y)
     return np.stack(xs), np.array(ys, np.float32)
 
