@@ -217,7 +217,7 @@ def paint_and_score(
     fid: str,
     remaining: list[str],
     t_start: float,
-    fmt: str = "png",
+    fmt: str,
 ) -> tuple[bytes, Timing]:
     """The picked fruit painted out of the working image, and the rest scored on it, each
     plus the card's prior for what the pick uncovered: (working image, timing)."""

@@ -58,7 +58,7 @@ def working_region(
 
 
 def working_image(
-    cfg: PreprocessConfig, r: Ranking, max_side: int, fmt: str = "png"
+    cfg: PreprocessConfig, r: Ranking, max_side: int, fmt: str
 ) -> tuple[bytes, float, list[float]]:
     """(working image as ``fmt`` stores it, its pixels per client pixel, its top-left in
     client pixels): the part of the decoded image of ``r`` that the model reads, scaled down
@@ -78,14 +78,14 @@ def working_image(
     return image, r.scale * s, [x0 / r.scale, y0 / r.scale]
 
 
-def paint_out(stored: bytes, box, fmt: str = "png") -> tuple[np.ndarray, bytes]:
+def paint_out(stored: bytes, box, fmt: str) -> tuple[np.ndarray, bytes]:
     """The stored working image with the fruit in ``box`` (its pixels) painted out: (its
     pixels, to score the fruit left on, and its bytes as ``fmt`` stores them)."""
     work = remove_fruit(decode_working_image(stored), box)
     return work, encode_working_image(work, fmt)
 
 
-def encode_working_image(image: np.ndarray, fmt: str = "png") -> bytes:
+def encode_working_image(image: np.ndarray, fmt: str) -> bytes:
     """The working image, losslessly, so each re-rank reads the very pixels of the last step
     on any worker: ``png`` (about 0.4 of the raw size, 0.8 ms to encode and 0.4 to decode a
     190x180 image on the AMD EPYC), ``raw``, its BGR bytes behind a 12-byte header
