@@ -28,7 +28,7 @@ import json
 import logging
 import math
 import time
-from dataclasses import MISSING, asdict, dataclass, fields
+from dataclasses import MISSING, asdict, dataclass, fields, replace
 from pathlib import Path
 
 import cv2
@@ -93,6 +93,10 @@ class TuneConfig:
     # distillation): its parts' mean of the same fold, so a fold's teacher never saw its photos.
     teacher: Path | None = None
     distill_weight: float = 0.5  # share of each loss (real and synthetic) following the teacher
+    # Sides of the cluster view and of each fruit's crop, px; 0: the checkpoint's. The
+    # backbones pool globally, so a checkpoint goes on at other sides (as export.train's --init).
+    global_size: int = 0
+    local_size: int = 0
     seed: int = 1024
     threads: int = 0  # torch threads (0: torch's default)
     val: Path | None = None  # a synthetic set scored after training (Top-1, PMR), or none
@@ -232,6 +236,8 @@ class Tuner:
     def __init__(self, cfg: TuneConfig, train: list[RealCluster], photos, folder: Path):
         self.cfg, self.folder = cfg, folder
         self.model, self.pcfg, _ = load_checkpoint(cfg.init)
+        sizes = {"global_size": cfg.global_size, "local_size": cfg.local_size}
+        self.pcfg = replace(self.pcfg, **{k: v for k, v in sizes.items() if v})
         self.samples = [RealSample(c, photos[c.photo], weighted_pairs(c, cfg)) for c in train]
         states = [st for p in cfg.synthetic for st in load_states(p)]
         self.synth = StateSet(states, self.pcfg) if states else None

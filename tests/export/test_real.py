@@ -197,6 +197,17 @@ def test_realtune_goes_on_from_its_last_epoch(tmp_path):
 
 
 @needs_real
+def test_a_fine_tuning_at_other_input_sizes_trains_and_records_them(tmp_path):
+    from export.realtune import tune
+    from export.training.checkpoint import load_checkpoint
+
+    start = load_checkpoint(ROOT / "weights" / "glseqnet.pt")[1]
+    tune(replace(small_tune(tmp_path, 3, folds=0), global_size=96, local_size=80))
+    _, pcfg, _ = load_checkpoint(tmp_path / "run" / "all" / "last.pt")
+    assert pcfg == replace(start, global_size=96, local_size=80)  # what export and serving read
+
+
+@needs_real
 def test_soup_is_the_mean_of_its_parts_and_scores_every_held_out_cluster(tmp_path):
     import torch
 
