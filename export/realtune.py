@@ -236,8 +236,11 @@ class Tuner:
     def __init__(self, cfg: TuneConfig, train: list[RealCluster], photos, folder: Path):
         self.cfg, self.folder = cfg, folder
         self.model, self.pcfg, _ = load_checkpoint(cfg.init)
-        sizes = {"global_size": cfg.global_size, "local_size": cfg.local_size}
-        self.pcfg = replace(self.pcfg, **{k: v for k, v in sizes.items() if v})
+        self.pcfg = replace(
+            self.pcfg,
+            global_size=cfg.global_size or self.pcfg.global_size,
+            local_size=cfg.local_size or self.pcfg.local_size,
+        )
         self.samples = [RealSample(c, photos[c.photo], weighted_pairs(c, cfg)) for c in train]
         states = [st for p in cfg.synthetic for st in load_states(p)]
         self.synth = StateSet(states, self.pcfg) if states else None
