@@ -170,10 +170,8 @@ def real_training_pairs(vs, rng: np.random.Generator, copies: int):
             i, j = c.index(front), c.index(back)
             for _ in range(copies):
                 a, b, y = (i, j, 1.0) if rng.random() < 0.5 else (j, i, 0.0)
-                # each box's edges moved by up to 5 % of its side, a box at a time
-                ja, jb = (
-                    jitter_boxes(v.boxes[[k]].astype(np.float64), 0.05, rng)[0] for k in (a, b)
-                )
+                # each box's edges moved by up to 5 % of its side
+                ja, jb = jitter_boxes(v.boxes[[a, b]].astype(np.float64), 0.05, rng)
                 xs.append(pair_input(v.image, ja, jb))
                 ys.append(y)
     return np.stack(xs), np.array(ys, np.float32)
