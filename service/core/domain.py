@@ -49,7 +49,7 @@ class Limits:
     max_failures: int = 3  # failed picks of one fruit, after which it leaves the order
     max_field_bytes: int = 1024 * 1024  # a multipart text field (fruits, cluster_box, ...)
     render_max_side: int = 1600  # longest side of a ?render=png|jpeg answer, pixels
-    image_format: str = "png"  # a session's working image: "png", "raw" or "auto" (by size)
+    image_format: str = "auto"  # a session's working image: "png", "raw" or "auto" (by size)
 
 
 # ------------------------------------------------------------------------------ a request
