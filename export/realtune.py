@@ -36,7 +36,9 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from export.annotate import photo_boxes
 from export.average import average_checkpoints, average_states
+from export.data.pastes import Background, Patch, compose, lone_fruit
 from export.data.realdata import FOLDS, RealCluster, cut, load_clusters, photo_folds
 from export.dataset import load_states
 from export.real import View, read_photos, views
@@ -89,6 +91,11 @@ class TuneConfig:
     # does not block a fruit), so the network learns to look past both. 0: off.
     blur: float = 0.0
     stems: float = 0.0
+    # Composites of real fruit per step (export.data.pastes: fruit that hang alone in the
+    # fold's training photos, laid over each other with exact front and back; 0: off), and
+    # the weight of their pair loss against the real clusters'.
+    paste_batch: int = 0
+    paste_weight: float = 1.0
     # A recipe's run folder whose model each fine-tuning also follows (export.train's
     # distillation): its parts' mean of the same fold, so a fold's teacher never saw its photos.
     teacher: Path | None = None
@@ -242,6 +249,15 @@ class Tuner:
             local_size=cfg.local_size or self.pcfg.local_size,
         )
         self.samples = [RealSample(c, photos[c.photo], weighted_pairs(c, cfg)) for c in train]
+        self.patches: list[Patch] = []
+        self.backgrounds: list[Background] = []
+        if cfg.paste_batch:
+            self.patches, self.backgrounds = paste_sources(train, photos)
+            if len(self.patches) < 2:
+                raise SystemExit(
+                    f"--paste-batch: {len(self.patches)} fruit hang alone in the training "
+                    "photos, composites need two or more"
+                )
         states = [st for p in cfg.synthetic for st in load_states(p)]
         self.synth = StateSet(states, self.pcfg) if states else None
         self.steps_per_epoch = math.ceil(len(self.samples) / cfg.real_batch)
@@ -302,6 +318,7 @@ class Tuner:
                 "color_jitter": cfg.color_jitter,
                 "blur": cfg.blur,
                 "stems": cfg.stems,
+                "paste_batch": cfg.paste_batch,
                 "flip": True,
             },
             "seed": cfg.seed,
@@ -336,11 +353,24 @@ class Tuner:
             synth = ranknet_loss(s.float(), ranks, mask, weight)
             synth = self.distilled(synth, s, (g, loc, mask, boxes))
         loss = real + cfg.synth_weight * synth
+        if cfg.paste_batch:
+            pasted = [self.composite() for _ in range(cfg.paste_batch)]
+            g, loc, mask, _, boxes = collate(
+                [real_sample(s, self.pcfg, self.rng, cfg) for s in pasted], self.pcfg
+            )
+            with bf16_autocast(self.bf16):
+                s = self.model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
+            paste = self.distilled(pair_loss(s.float(), pasted), s, (g, loc, mask, boxes))
+            loss = loss + cfg.paste_weight * paste
         self.opt.zero_grad(set_to_none=True)
         loss.backward()
         self.opt.step()
         self.sched.step()
         return real.item(), synth.item()
+
+    def composite(self) -> RealSample:
+        cluster, image = compose(self.patches, self.backgrounds, self.rng, stem=paint_stem)
+        return RealSample(cluster, image, weighted_pairs(cluster, self.cfg))
 
     def distilled(self, loss: torch.Tensor, scores: torch.Tensor, inputs) -> torch.Tensor:
         """``loss`` blended with the teacher's pair targets on the same inputs (if a teacher)."""
@@ -394,6 +424,23 @@ class Tuner:
                 time.perf_counter() - t0,
             )
             self._save()
+
+
+def paste_sources(train: list[RealCluster], photos) -> tuple[list[Patch], list[Background]]:
+    """(fruit to paste, backgrounds) for composites: the lone ripe fruit of each photo the
+    clusters ``train`` come from (its every box, from the COCO file beside its images or its
+    YOLO labels), and those photos with their boxes."""
+    patches: list[Patch] = []
+    backgrounds = []
+    used = sorted({c.photo for c in train})
+    for path in used:
+        coco = path.parent.parent / "annotations.json"
+        boxes = photo_boxes(path, coco if coco.is_file() else None)
+        patches += lone_fruit(photos[path], boxes)
+        arr = np.array(list(boxes.values()), np.float64).reshape(-1, 4)
+        backgrounds.append(Background(photos[path], arr))
+    log.info("composites: %d lone fruit from %d photos", len(patches), len(used))
+    return patches, backgrounds
 
 
 def tune(cfg: TuneConfig) -> dict:

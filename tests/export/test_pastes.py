@@ -1,0 +1,124 @@
+"""Composites of real fruit (export.data.pastes) and the fine-tuning that mixes them in."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from export.data.pastes import Background, Patch, compose, lone_fruit, skin_share
+
+# Pure BGR colours, one per pasted fruit, so that a pixel tells which fruit it shows (where
+# two meet, their blend is none of them).
+HUES = [(0, 0, 255), (0, 255, 0), (255, 0, 0)]
+
+
+def disc(colour, w: int = 40, h: int = 40) -> np.ndarray:
+    out = np.zeros((h, w, 3), np.uint8)
+    yy, xx = np.mgrid[0:h, 0:w]
+    inside = ((xx + 0.5 - w / 2) / (w / 2)) ** 2 + ((yy + 0.5 - h / 2) / (h / 2)) ** 2 <= 1
+    out[inside] = colour
+    return out
+
+
+def owner(image: np.ndarray) -> np.ndarray:
+    """Per pixel, the index of the HUES colour it shows, -1 for the grey background and the
+    dark rim where a fruit's soft edge meets what lies behind it."""
+    px = image.astype(np.float64)
+    norm = np.linalg.norm(px, axis=-1, keepdims=True).clip(1e-6)
+    ref = np.array(HUES, np.float64)
+    ref /= np.linalg.norm(ref, axis=-1, keepdims=True)
+    sim = (px / norm) @ ref.T  # [H, W, K]
+    grey = (px.std(-1) < 20) | (px.max(-1) < 40) | (sim.max(-1) < 0.98)
+    return np.where(grey, -1, sim.argmax(-1))
+
+
+def iou(a, b) -> float:
+    w = max(0.0, min(a[2], b[2]) - max(a[0], b[0]))
+    h = max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
+    union = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - w * h
+    return w * h / union
+
+
+def test_lone_fruit_keeps_round_fruit_that_no_other_box_touches():
+    photo = np.full((200, 300, 3), 90, np.uint8)
+    boxes = {
+        "r1": (20.0, 20.0, 60.0, 60.0),  # alone: kept
+        "r2": (100.0, 20.0, 140.0, 60.0),  # touched by r3
+        "r3": (130.0, 40.0, 170.0, 80.0),
+        "r4": (0.0, 120.0, 40.0, 160.0),  # on the photo's edge: may be cut
+        "r5": (200.0, 120.0, 240.0, 160.0),  # a leaf fills it
+        "r6": (60.0, 150.0, 140.0, 175.0),  # long and flat: not a whole fruit
+        "g1": (250.0, 20.0, 290.0, 60.0),  # green: not a candidate
+    }
+    for fid, (x1, y1, x2, y2) in boxes.items():
+        colour = (40, 160, 60) if fid in ("r5", "g1") else (40, 40, 210)
+        photo[int(y1) : int(y2), int(x1) : int(x2)] = disc(colour, int(x2 - x1), int(y2 - y1))
+    got = lone_fruit(photo, boxes)
+    assert len(got) == 1 and got[0].bgr.shape == (40, 40, 3)
+    assert skin_share(got[0].bgr) > 0.9 and skin_share(disc((40, 160, 60))) < 0.1
+
+
+def test_a_composites_labels_are_what_its_pixels_show():
+    patches = [Patch(disc(c)) for c in HUES]
+    grey = [Background(np.full((600, 600, 3), 128, np.uint8), np.zeros((0, 4)))]
+    rng = np.random.default_rng(3)
+    pairs = 0
+    for k in range(40):
+        cluster, image = compose(patches, grey, rng, blur=0.0)
+        assert image.shape[:2] == (cluster.crop[3], cluster.crop[2])
+        assert cluster.first_in and not cluster.first_in & cluster.blocked.keys()
+        who = owner(image)
+        regions = {}  # colour -> the box around its pixels
+        for c in set(np.unique(who)) - {-1}:
+            ys, xs = np.nonzero(who == c)
+            if len(xs):
+                regions[c] = np.array([xs.min(), ys.min(), xs.max() + 1, ys.max() + 1])
+        colour = {}
+        for fid, box in zip(cluster.ids, cluster.boxes, strict=True):
+            # a box is its fruit's visible part: the box around one colour's pixels
+            c = max(regions, key=lambda c: iou(regions[c], box))
+            assert iou(regions[c], box) > 0.8, f"composite {k}: {fid} {box}"
+            colour[fid] = c
+        assert len(set(colour.values())) == len(colour)
+        for front, back in cluster.before:
+            assert (front, back) in {(f, b) for b, fs in cluster.blocked.items() for f in fs}
+            if front not in cluster.first_in:
+                continue
+            # a free front fruit shows whole: none of the back one inside its outline
+            x1, y1, x2, y2 = cluster.boxes[cluster.index(front)]
+            yy, xx = np.mgrid[0 : image.shape[0], 0 : image.shape[1]] + 0.5
+            ax, ay = (x2 - x1) / 2 - 2, (y2 - y1) / 2 - 2
+            inner = ((xx - (x1 + x2) / 2) / ax) ** 2 + ((yy - (y1 + y2) / 2) / ay) ** 2 <= 1
+            assert (who[inner] == colour[front]).mean() > 0.97, f"composite {k}: {front}"
+            assert not (who[inner] == colour[back]).any(), f"composite {k}: {back} in front"
+            pairs += 1
+    assert pairs >= 20  # composites hold occlusion pairs, the lesson they are for
+
+
+def test_compose_refuses_a_single_fruit():
+    one = [Patch(disc(HUES[0]))]
+    with pytest.raises(ValueError, match="two or more fruit"):
+        compose(one, [Background(np.zeros((100, 100, 3), np.uint8), np.zeros((0, 4)))],
+                np.random.default_rng(0))  # fmt: skip
+
+
+from tests.export.test_real import CLUSTERS, needs_real, small_tune  # noqa: E402
+
+
+@needs_real
+def test_a_fine_tuning_with_composites_pastes_only_its_training_photos_fruit(tmp_path):
+    from export.data.realdata import load_clusters
+    from export.real import read_photos
+    from export.realtune import paste_sources, tune
+    from export.training.checkpoint import read_checkpoint
+
+    train = load_clusters(CLUSTERS)[:8]
+    photos = read_photos(load_clusters(CLUSTERS)[:12])
+    patches, backgrounds = paste_sources(train, photos)
+    used = {id(photos[c.photo]) for c in train}
+    assert patches and {id(b.bgr) for b in backgrounds} == used  # no other photo's pixels
+    tune(replace(small_tune(tmp_path, 8, folds=0), paste_batch=2))
+    meta = read_checkpoint(tmp_path / "run" / "all" / "last.pt")
+    assert meta["augment"]["paste_batch"] == 2
