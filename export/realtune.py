@@ -319,6 +319,7 @@ class Tuner:
                 "blur": cfg.blur,
                 "stems": cfg.stems,
                 "paste_batch": cfg.paste_batch,
+                "paste_weight": cfg.paste_weight,
                 "flip": True,
             },
             "seed": cfg.seed,
@@ -329,7 +330,7 @@ class Tuner:
             out |= {"val_data": {"path": str(cfg.val), "states": val["n"]}, "val": val}
         return out
 
-    def step(self, batch: list[RealSample]) -> tuple[float, float]:
+    def step(self, batch: list[RealSample]) -> tuple[float, float, float]:
         cfg = self.cfg
         self.model.train()
         if cfg.freeze_bn:
@@ -353,6 +354,7 @@ class Tuner:
             synth = ranknet_loss(s.float(), ranks, mask, weight)
             synth = self.distilled(synth, s, (g, loc, mask, boxes))
         loss = real + cfg.synth_weight * synth
+        paste = real * 0.0
         if cfg.paste_batch:
             pasted = [self.composite() for _ in range(cfg.paste_batch)]
             g, loc, mask, _, boxes = collate(
@@ -366,7 +368,7 @@ class Tuner:
         loss.backward()
         self.opt.step()
         self.sched.step()
-        return real.item(), synth.item()
+        return real.item(), synth.item(), paste.item()
 
     def composite(self) -> RealSample:
         cluster, image = compose(self.patches, self.backgrounds, self.rng, stem=paint_stem)
@@ -406,21 +408,23 @@ class Tuner:
                 idx = perm[k * self.cfg.real_batch : (k + 1) * self.cfg.real_batch]
                 losses.append(self.step([self.samples[int(i)] for i in idx]))
             self.epoch += 1
-            real, synth = np.mean(losses, 0)
+            real, synth, paste = np.mean(losses, 0)
             self.history.append(
                 {
                     "epoch": self.epoch,
                     "real_loss": float(real),
                     "synth_loss": float(synth),
+                    "paste_loss": float(paste),
                     "seconds": round(time.perf_counter() - t0, 1),
                 }
             )
             log.info(
-                "%s epoch %d: real %.4f synth %.4f (%.0f s)",
+                "%s epoch %d: real %.4f synth %.4f paste %.4f (%.0f s)",
                 self.folder.name,
                 self.epoch,
                 real,
                 synth,
+                paste,
                 time.perf_counter() - t0,
             )
             self._save()
@@ -436,7 +440,7 @@ def paste_sources(train: list[RealCluster], photos) -> tuple[list[Patch], list[B
     for path in used:
         coco = path.parent.parent / "annotations.json"
         boxes = photo_boxes(path, coco if coco.is_file() else None)
-        patches += lone_fruit(photos[path], boxes)
+        patches += lone_fruit(photos[path], boxes, path)
         arr = np.array(list(boxes.values()), np.float64).reshape(-1, 4)
         backgrounds.append(Background(photos[path], arr))
     log.info("composites: %d lone fruit from %d photos", len(patches), len(used))

@@ -33,14 +33,16 @@ MIN_SIDE = 24  # px: a fruit cut from a photo is at least this wide and tall
 ROUND = (0.7, 1.4)  # width / height of a fruit's box: roughly round, not cut by a neighbour
 SKIN = 0.6  # share of the ellipse in a ripe fruit's box that has a ripe fruit's hue
 REGION_TRIES = 8  # background regions drawn; the one the photo's fruit cover least is kept
+TRIM = 0.05  # share of a fruit's crop cut off each side before it is pasted
 TRIES = 20  # attempts at a composite whose labels are all far from the threshold
 
 
 @dataclass(frozen=True)
 class Patch:
-    """A ripe fruit cut from a photo: its box's pixels (BGR)."""
+    """A ripe fruit cut from a photo: its box's pixels (BGR), and the photo."""
 
     bgr: np.ndarray
+    source: Path | None = None
 
 
 def skin_share(bgr: np.ndarray) -> float:
@@ -54,7 +56,9 @@ def skin_share(bgr: np.ndarray) -> float:
     return float((skin & inside).sum() / max(1, inside.sum()))
 
 
-def lone_fruit(photo: np.ndarray, boxes: Mapping[str, Sequence[float]]) -> list[Patch]:
+def lone_fruit(
+    photo: np.ndarray, boxes: Mapping[str, Sequence[float]], source: Path | None = None
+) -> list[Patch]:
     """The ripe fruit of ``photo`` fit to paste: ``boxes`` (id -> x1 y1 x2 y2, ids r* ripe)
     whose box no other box touches, inside the photo, roughly round, not too small, and
     mostly skin (``skin_share``)."""
@@ -76,7 +80,7 @@ def lone_fruit(photo: np.ndarray, boxes: Mapping[str, Sequence[float]]) -> list[
             continue
         crop = np.ascontiguousarray(photo[int(y1) : int(np.ceil(y2)), int(x1) : int(np.ceil(x2))])
         if fid.startswith("r") and skin_share(crop) >= SKIN:
-            out.append(Patch(crop))
+            out.append(Patch(crop, source))
     return out
 
 
@@ -138,13 +142,14 @@ def _labels_clear(full: list[np.ndarray], depth: list[int]) -> np.ndarray | None
 
 
 def _place(chosen: list[Patch], w: int, h: int, rng: np.random.Generator):
-    """(fruit, soft masks, radii, depths, cover matrix) of those of ``chosen`` hung with
+    """(fruit, soft masks, ellipses, depths, cover matrix) of those of ``chosen`` hung with
     clear labels: each near an earlier one (so neighbours overlap about as often as on a
     truss), at a random depth; a fruit whose spots all make a label unsure is left out."""
     base = rng.uniform(0.13, 0.24) * min(w, h)
     masks: list[np.ndarray] = []
     spots: list[tuple[float, float, float, float]] = []  # cx, cy, radius, depth draw
     placed: list[Patch] = []
+    shapes: list[tuple[float, float, float, float]] = []  # cx, cy and half-axes
     depth: list[int] = []
     cover = np.zeros((0, 0))
     for p in chosen:
@@ -158,17 +163,20 @@ def _place(chosen: list[Patch], w: int, h: int, rng: np.random.Generator):
                 px, py, pr, _ = spots[int(rng.integers(len(spots)))]
                 angle, gap = rng.uniform(0, 2 * np.pi), (pr + r) * rng.uniform(0.45, 1.2)
                 cx, cy = px + np.cos(angle) * gap, py + np.sin(angle) * gap
-            cx, cy = float(np.clip(cx, r, w - r)), float(np.clip(cy, r, h - r))
-            m = _ellipse((h, w), cx, cy, r * np.sqrt(aspect), r / np.sqrt(aspect))
+            ax, ay = r * np.sqrt(aspect), r / np.sqrt(aspect)  # half-axes: the box's shape
+            # the whole fruit on the canvas: its box's pixels fill exactly its ellipse
+            cx, cy = float(np.clip(cx, ax, w - ax)), float(np.clip(cy, ay, h - ay))
+            m = _ellipse((h, w), cx, cy, ax, ay)
             ranks = list(np.argsort(np.argsort([*[s[3] for s in spots], d])))
             got = _labels_clear([x > 0.5 for x in [*masks, m]], ranks)
             if got is not None:
                 masks.append(m)
                 spots.append((cx, cy, r, d))
+                shapes.append((cx, cy, ax, ay))
                 placed.append(p)
                 depth, cover = ranks, got
                 break
-    return placed, masks, [s[2] for s in spots], depth, cover
+    return placed, masks, shapes, depth, cover
 
 
 def compose(
@@ -196,7 +204,7 @@ def _try_compose(patches, backgrounds, rng, name, stem, blur):
     w, h = (int(v) for v in rng.integers(240, 480, 2))
     n = min(len(patches), int(rng.integers(2, 7)))
     chosen = [patches[int(k)] for k in rng.choice(len(patches), n, replace=False)]
-    chosen, masks, radii, depth, cover = _place(chosen, w, h, rng)
+    chosen, masks, shapes, depth, cover = _place(chosen, w, h, rng)
     if len(masks) < 2:
         return None
     full = [m > 0.5 for m in masks]
@@ -206,10 +214,16 @@ def _try_compose(patches, backgrounds, rng, name, stem, blur):
         visible.append(full[i] & ~np.logical_or.reduce(ahead) if ahead else full[i])
     image = _canvas(backgrounds, w, h, rng)
     for i in np.argsort(depth)[::-1]:  # back to front
-        r = radii[i]
-        ys, xs = np.nonzero(full[i])
-        x1, y1, x2, y2 = xs.min(), ys.min(), xs.max() + 1, ys.max() + 1
+        cx, cy, ax, ay = shapes[i]
+        r = np.sqrt(ax * ay)
+        x1, y1 = max(0, int(np.floor(cx - ax))), max(0, int(np.floor(cy - ay)))
+        x2, y2 = min(w, int(np.ceil(cx + ax))), min(h, int(np.ceil(cy + ay)))
         patch = chosen[i].bgr[:, ::-1] if rng.random() < 0.5 else chosen[i].bgr
+        ph, pw = patch.shape[:2]
+        dx, dy = round(TRIM * pw), round(TRIM * ph)
+        # the crop's own outline lies a little inside its box: trimmed, no rim of what was
+        # around the fruit in its photo shows at the pasted outline
+        patch = patch[dy : ph - dy, dx : pw - dx]
         tile = cv2.resize(patch, (x2 - x1, y2 - y1), interpolation=cv2.INTER_LINEAR)
         tile = tile.astype(np.float32) * rng.uniform(0.85, 1.15)
         alpha = masks[i][y1:y2, x1:x2, None]

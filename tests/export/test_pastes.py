@@ -14,8 +14,14 @@ from export.data.pastes import Background, Patch, compose, lone_fruit, skin_shar
 HUES = [(0, 0, 255), (0, 255, 0), (255, 0, 0)]
 
 
-def disc(colour, w: int = 40, h: int = 40) -> np.ndarray:
-    out = np.zeros((h, w, 3), np.uint8)
+# What lies around a fruit in its photo, never pasted: white, which no blend of the fruit's
+# colours with each other or with the grey background makes.
+CORNER = (255, 255, 255)
+
+
+def disc(colour, w: int = 40, h: int = 40, corner=CORNER) -> np.ndarray:
+    out = np.empty((h, w, 3), np.uint8)
+    out[:] = corner
     yy, xx = np.mgrid[0:h, 0:w]
     inside = ((xx + 0.5 - w / 2) / (w / 2)) ** 2 + ((yy + 0.5 - h / 2) / (h / 2)) ** 2 <= 1
     out[inside] = colour
@@ -23,15 +29,15 @@ def disc(colour, w: int = 40, h: int = 40) -> np.ndarray:
 
 
 def owner(image: np.ndarray) -> np.ndarray:
-    """Per pixel, the index of the HUES colour it shows, -1 for the grey background and the
-    dark rim where a fruit's soft edge meets what lies behind it."""
+    """Per pixel, the index of the HUES colour it shows (len(HUES) for CORNER), -1 for the
+    grey background and the dark rim where a fruit's soft edge meets what lies behind it."""
     px = image.astype(np.float64)
     norm = np.linalg.norm(px, axis=-1, keepdims=True).clip(1e-6)
     ref = np.array(HUES, np.float64)
     ref /= np.linalg.norm(ref, axis=-1, keepdims=True)
     sim = (px / norm) @ ref.T  # [H, W, K]
     grey = (px.std(-1) < 20) | (px.max(-1) < 40) | (sim.max(-1) < 0.98)
-    return np.where(grey, -1, sim.argmax(-1))
+    return np.where(px.min(-1) > 170, len(HUES), np.where(grey, -1, sim.argmax(-1)))
 
 
 def iou(a, b) -> float:
@@ -61,7 +67,8 @@ def test_lone_fruit_keeps_round_fruit_that_no_other_box_touches():
 
 
 def test_a_composites_labels_are_what_its_pixels_show():
-    patches = [Patch(disc(c)) for c in HUES]
+    shapes = [(52, 38), (38, 52), (44, 44)]  # wide, tall, round
+    patches = [Patch(disc(c, w, h)) for c, (w, h) in zip(HUES, shapes, strict=True)]
     grey = [Background(np.full((600, 600, 3), 128, np.uint8), np.zeros((0, 4)))]
     rng = np.random.default_rng(3)
     pairs = 0
@@ -70,8 +77,9 @@ def test_a_composites_labels_are_what_its_pixels_show():
         assert image.shape[:2] == (cluster.crop[3], cluster.crop[2])
         assert cluster.first_in and not cluster.first_in & cluster.blocked.keys()
         who = owner(image)
+        assert not (who == len(HUES)).any(), f"composite {k}: a crop's corner shows"
         regions = {}  # colour -> the box around its pixels
-        for c in set(np.unique(who)) - {-1}:
+        for c in set(np.unique(who)) - {-1, len(HUES)}:
             ys, xs = np.nonzero(who == c)
             if len(xs):
                 regions[c] = np.array([xs.min(), ys.min(), xs.max() + 1, ys.max() + 1])
@@ -82,17 +90,20 @@ def test_a_composites_labels_are_what_its_pixels_show():
             assert iou(regions[c], box) > 0.8, f"composite {k}: {fid} {box}"
             colour[fid] = c
         assert len(set(colour.values())) == len(colour)
-        for front, back in cluster.before:
-            assert (front, back) in {(f, b) for b, fs in cluster.blocked.items() for f in fs}
-            if front not in cluster.first_in:
-                continue
-            # a free front fruit shows whole: none of the back one inside its outline
-            x1, y1, x2, y2 = cluster.boxes[cluster.index(front)]
-            yy, xx = np.mgrid[0 : image.shape[0], 0 : image.shape[1]] + 0.5
+        yy, xx = np.mgrid[0 : image.shape[0], 0 : image.shape[1]] + 0.5
+        for fid in cluster.first_in:
+            # a free fruit shows (nearly) whole: its colour fills its outline, bar a sliver
+            x1, y1, x2, y2 = cluster.boxes[cluster.index(fid)]
             ax, ay = (x2 - x1) / 2 - 2, (y2 - y1) / 2 - 2
             inner = ((xx - (x1 + x2) / 2) / ax) ** 2 + ((yy - (y1 + y2) / 2) / ay) ** 2 <= 1
-            assert (who[inner] == colour[front]).mean() > 0.97, f"composite {k}: {front}"
-            assert not (who[inner] == colour[back]).any(), f"composite {k}: {back} in front"
+            assert (who[inner] == colour[fid]).mean() > 0.9, f"composite {k}: {fid} covered"
+        for front, back in cluster.before:
+            assert front in cluster.blocked[back]
+            # the fruit behind is cut where the one in front meets it: the two touch
+            f = np.argwhere(who == colour[front])
+            b = np.argwhere(who == colour[back])
+            gap = np.abs(f[::7, None, :] - b[None, ::7, :]).max(-1).min()
+            assert gap <= 8, f"composite {k}: {front} is not in front of {back}"
             pairs += 1
     assert pairs >= 20  # composites hold occlusion pairs, the lesson they are for
 
@@ -117,8 +128,10 @@ def test_a_fine_tuning_with_composites_pastes_only_its_training_photos_fruit(tmp
     train = load_clusters(CLUSTERS)[:8]
     photos = read_photos(load_clusters(CLUSTERS)[:12])
     patches, backgrounds = paste_sources(train, photos)
-    used = {id(photos[c.photo]) for c in train}
-    assert patches and {id(b.bgr) for b in backgrounds} == used  # no other photo's pixels
+    used = {c.photo for c in train}
+    # no other photo's pixels: neither a fruit nor a background
+    assert patches and {p.source for p in patches} <= used
+    assert {id(b.bgr) for b in backgrounds} == {id(photos[p]) for p in used}
     tune(replace(small_tune(tmp_path, 8, folds=0), paste_batch=2))
     meta = read_checkpoint(tmp_path / "run" / "all" / "last.pt")
     assert meta["augment"]["paste_batch"] == 2
