@@ -96,6 +96,9 @@ class TuneConfig:
     # the weight of their pair loss against the real clusters'.
     paste_batch: int = 0
     paste_weight: float = 1.0
+    # The weight of a composite's (free, blocked) pairs, against 1 for its [front, back] ones:
+    # 0 keeps only the lesson of which of two overlapping fruit is in front.
+    paste_free_weight: float = 1.0
     # A recipe's run folder whose model each fine-tuning also follows (export.train's
     # distillation): its parts' mean of the same fold, so a fold's teacher never saw its photos.
     teacher: Path | None = None
@@ -129,7 +132,7 @@ def weighted_pairs(c: RealCluster, cfg: TuneConfig) -> list[tuple[int, int, floa
         for a, b in pairs:
             key = (c.index(a), c.index(b))
             out[key] = max(out.get(key, 0.0), w)
-    return [(i, j, w) for (i, j), w in sorted(out.items())]
+    return [(i, j, w) for (i, j), w in sorted(out.items()) if w > 0]
 
 
 def jittered_view(s: RealSample, rng: np.random.Generator, jitter: float):
@@ -320,6 +323,7 @@ class Tuner:
                 "stems": cfg.stems,
                 "paste_batch": cfg.paste_batch,
                 "paste_weight": cfg.paste_weight,
+                "paste_free_weight": cfg.paste_free_weight,
                 "flip": True,
             },
             "seed": cfg.seed,
@@ -372,7 +376,8 @@ class Tuner:
 
     def composite(self) -> RealSample:
         cluster, image = compose(self.patches, self.backgrounds, self.rng, stem=paint_stem)
-        return RealSample(cluster, image, weighted_pairs(cluster, self.cfg))
+        cfg = replace(self.cfg, free_weight=self.cfg.paste_free_weight)
+        return RealSample(cluster, image, weighted_pairs(cluster, cfg))
 
     def distilled(self, loss: torch.Tensor, scores: torch.Tensor, inputs) -> torch.Tensor:
         """``loss`` blended with the teacher's pair targets on the same inputs (if a teacher)."""
