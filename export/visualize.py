@@ -6,6 +6,8 @@
     python -m export.visualize styles --data data/proxy --out docs/generator_styles.png
     python -m export.visualize hard --model weights/glseqnet.onnx --data data/proxy/hard \
         --out docs/hard_cases.png
+    python -m export.visualize composites --clusters annotations/tomato_plant.json \
+        annotations/field_farm1.json --out docs/composites.jpg
 
 ``sheet``: each strip is one cluster, left to right its states (a fruit is harvested between
 two states); every mature fruit carries its box and its annotated rank (1 = pick first).
@@ -15,6 +17,9 @@ two states); every mature fruit carries its box and its annotated rank (1 = pick
 ``styles``: one row per generator style (the first states of the proxy's sets of
 ``export.proxy``), annotated ranks. ``hard``: one row per hard-case family, each state with
 the model's predicted (P) and the rule's (G) rank of every fruit; a red box is misplaced.
+``composites``: composites of real fruit as ``export.realtune --paste-batch`` trains on them
+(``export.data.pastes``), from the photos of the clusters files: each fruit's visible box,
+green where free, red where blocked, and the [front, back] pairs.
 """
 
 from __future__ import annotations
@@ -212,6 +217,38 @@ def hard_sheet(model: Path, data: Path, out: Path, per_family: int = 4) -> Path:
     )
 
 
+def composites_sheet(clusters: list[Path], out: Path, n: int = 4, seed: int = 11) -> Path:
+    """``n`` composites with an occlusion pair each, side by side, 320 px tiles."""
+    from export.data.pastes import compose
+    from export.data.realdata import load_clusters
+    from export.real import read_photos
+    from export.realtune import paint_stem, paste_sources
+
+    found = [c for path in clusters for c in load_clusters(path)]
+    patches, backgrounds = paste_sources(found, read_photos(found))
+    rng = np.random.default_rng(seed)
+    tiles: list[np.ndarray] = []
+    while len(tiles) < n:
+        cluster, image = compose(patches, backgrounds, rng, stem=paint_stem)
+        if not cluster.before:
+            continue
+        scale = 320 / max(image.shape[:2])
+        small = cv2.resize(image, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA)
+        tile = np.zeros((320, 320, 3), np.uint8)
+        tile[: small.shape[0], : small.shape[1]] = small
+        for fid, box in zip(cluster.ids, cluster.boxes * scale, strict=True):
+            colour = (80, 255, 80) if fid in cluster.first_in else (60, 60, 255)
+            x1, y1, x2, y2 = (int(v) for v in box)
+            cv2.rectangle(tile, (x1, y1), (x2, y2), colour, 1)
+            cv2.putText(tile, fid, (x1 + 2, y1 + 13), cv2.FONT_HERSHEY_SIMPLEX, 0.45, colour, 1,
+                        cv2.LINE_AA)  # fmt: skip
+        pairs = " ".join(f"{a}>{b}" for a, b in cluster.before)
+        cv2.putText(tile, f"front first: {pairs}", (4, 314), cv2.FONT_HERSHEY_SIMPLEX, 0.42,
+                    (255, 255, 255), 1, cv2.LINE_AA)  # fmt: skip
+        tiles.append(tile)
+    return _write(out, np.hstack(tiles))
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -231,8 +268,13 @@ def main(argv: list[str] | None = None) -> None:
     hd.add_argument("--model", type=Path, required=True)
     hd.add_argument("--data", type=Path, default=Path("data/proxy/hard"))
     hd.add_argument("--out", type=Path, required=True)
+    cp = sub.add_parser("composites", help="composites of real fruit, as fine-tuning sees them")
+    cp.add_argument("--clusters", type=Path, nargs="+", required=True)
+    cp.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
-    if args.cmd == "sheet":
+    if args.cmd == "composites":
+        print(composites_sheet(args.clusters, args.out))
+    elif args.cmd == "sheet":
         print(contact_sheet(args.data, args.out, args.clusters, args.states))
     elif args.cmd == "styles":
         print(styles_sheet(args.data, args.out))

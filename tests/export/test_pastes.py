@@ -135,3 +135,15 @@ def test_a_fine_tuning_with_composites_pastes_only_its_training_photos_fruit(tmp
     tune(replace(small_tune(tmp_path, 8, folds=0), paste_batch=2))
     meta = read_checkpoint(tmp_path / "run" / "all" / "last.pt")
     assert meta["augment"]["paste_batch"] == 2
+
+
+@needs_real
+def test_the_composites_picture_shows_one_tile_per_composite(tmp_path):
+    import cv2
+
+    from export.visualize import composites_sheet
+
+    clusters = small_tune(tmp_path, 8, folds=0).clusters
+    out = composites_sheet(clusters, tmp_path / "composites.jpg", n=2)
+    image = cv2.imread(str(out))
+    assert image.shape == (320, 640, 3) and image.std() > 20  # two photos' worth, not blank
