@@ -25,6 +25,7 @@ import cv2
 import numpy as np
 
 from export.data.realdata import RealCluster
+from export.evaluation.baselines import overlaps
 
 COVER = 0.15  # the protocol's threshold: covered this much in front, a fruit is blocked
 UNSURE = (0.05, 0.22)  # a pair covered this much is near the threshold: composed again
@@ -64,19 +65,14 @@ def lone_fruit(
     mostly skin (``skin_share``)."""
     h, w = photo.shape[:2]
     arr = np.array(list(boxes.values()), np.float64).reshape(-1, 4)
+    alone = overlaps(arr).max(1, initial=0) == 0
     out = []
     for k, fid in enumerate(boxes):
         x1, y1, x2, y2 = arr[k]
         bw, bh = x2 - x1, y2 - y1
         if min(bw, bh) < MIN_SIDE or not ROUND[0] <= bw / bh <= ROUND[1]:
             continue
-        if x1 < 1 or y1 < 1 or x2 > w - 1 or y2 > h - 1:
-            continue
-        others = np.delete(arr, k, 0)
-        touch = (
-            (others[:, 0] < x2) & (others[:, 2] > x1) & (others[:, 1] < y2) & (others[:, 3] > y1)
-        )
-        if touch.any():
+        if x1 < 1 or y1 < 1 or x2 > w - 1 or y2 > h - 1 or not alone[k]:
             continue
         crop = np.ascontiguousarray(photo[int(y1) : int(np.ceil(y2)), int(x1) : int(np.ceil(x2))])
         if fid.startswith("r") and skin_share(crop) >= SKIN:
@@ -121,62 +117,73 @@ def _canvas(backgrounds: list[Background], w: int, h: int, rng: np.random.Genera
     return cv2.resize(region, (w, h), interpolation=cv2.INTER_LINEAR).astype(np.float32)
 
 
-def _labels_clear(full: list[np.ndarray], depth: list[int]) -> np.ndarray | None:
-    """The cover matrix [i, j] (share of fruit i that fruit j in front hides) of the fruit
-    masks ``full`` at ``depth`` (0 in front), or None where a label would be unsure: a pair
-    covered near the protocol's threshold, or a fruit showing less than ``MIN_VISIBLE``."""
+def _labels_clear(full: list[np.ndarray], depth: list[int]):
+    """(cover matrix [i, j], the share of fruit i that fruit j in front hides; each fruit's
+    visible mask) of the fruit masks ``full`` at ``depth`` (0 in front), or None where a
+    label would be unsure: a pair covered near the protocol's threshold, or a fruit showing
+    less than ``MIN_VISIBLE``."""
     n = len(full)
-    areas = [max(1, int(f.sum())) for f in full]
     cover = np.zeros((n, n))
+    visible = []
     for i in range(n):
+        area = max(1, int(full[i].sum()))
         ahead = np.zeros_like(full[i])
         for j in range(n):
             if depth[j] < depth[i]:
-                cover[i, j] = (full[i] & full[j]).sum() / areas[i]
+                cover[i, j] = (full[i] & full[j]).sum() / area
                 ahead |= full[j]
-        if (full[i] & ~ahead).sum() < MIN_VISIBLE * areas[i]:
+        visible.append(full[i] & ~ahead)
+        if visible[-1].sum() < MIN_VISIBLE * area:
             return None
     if ((cover > UNSURE[0]) & (cover < UNSURE[1])).any():
         return None
-    return cover
+    return cover, visible
+
+
+@dataclass(frozen=True)
+class _Hung:
+    """A fruit placed on a composite: its patch, ellipse (centre, half-axes, radius), the
+    depth drawn for it (smaller is nearer) and its soft mask over the canvas."""
+
+    patch: Patch
+    cx: float
+    cy: float
+    ax: float
+    ay: float
+    r: float
+    draw: float
+    mask: np.ndarray
 
 
 def _place(chosen: list[Patch], w: int, h: int, rng: np.random.Generator):
-    """(fruit, soft masks, ellipses, depths, cover matrix) of those of ``chosen`` hung with
-    clear labels: each near an earlier one (so neighbours overlap about as often as on a
-    truss), at a random depth; a fruit whose spots all make a label unsure is left out."""
+    """(hung fruit, depth ranks, cover matrix, visible masks) of those of ``chosen`` hung
+    with clear labels: each near an earlier one (so neighbours overlap about as often as on
+    a truss), at a random depth; a fruit whose spots all make a label unsure is left out."""
     base = rng.uniform(0.13, 0.24) * min(w, h)
-    masks: list[np.ndarray] = []
-    spots: list[tuple[float, float, float, float]] = []  # cx, cy, radius, depth draw
-    placed: list[Patch] = []
-    shapes: list[tuple[float, float, float, float]] = []  # cx, cy and half-axes
-    depth: list[int] = []
-    cover = np.zeros((0, 0))
+    hung: list[_Hung] = []
+    labels: tuple = ([], np.zeros((0, 0)), [])
     for p in chosen:
         r = base * rng.uniform(0.7, 1.35)
         aspect = p.bgr.shape[1] / p.bgr.shape[0]
         d = float(rng.uniform())
         for _ in range(TRIES):
-            if not spots:
+            if not hung:
                 cx, cy = w / 2 + rng.uniform(-0.1, 0.1) * w, h / 2 + rng.uniform(-0.1, 0.1) * h
             else:
-                px, py, pr, _ = spots[int(rng.integers(len(spots)))]
-                angle, gap = rng.uniform(0, 2 * np.pi), (pr + r) * rng.uniform(0.45, 1.2)
-                cx, cy = px + np.cos(angle) * gap, py + np.sin(angle) * gap
+                near = hung[int(rng.integers(len(hung)))]
+                angle, gap = rng.uniform(0, 2 * np.pi), (near.r + r) * rng.uniform(0.45, 1.2)
+                cx, cy = near.cx + np.cos(angle) * gap, near.cy + np.sin(angle) * gap
             ax, ay = r * np.sqrt(aspect), r / np.sqrt(aspect)  # half-axes: the box's shape
             # the whole fruit on the canvas: its box's pixels fill exactly its ellipse
             cx, cy = float(np.clip(cx, ax, w - ax)), float(np.clip(cy, ay, h - ay))
-            m = _ellipse((h, w), cx, cy, ax, ay)
-            ranks = list(np.argsort(np.argsort([*[s[3] for s in spots], d])))
-            got = _labels_clear([x > 0.5 for x in [*masks, m]], ranks)
+            fruit = _Hung(p, cx, cy, ax, ay, r, d, _ellipse((h, w), cx, cy, ax, ay))
+            ranks = list(np.argsort(np.argsort([f.draw for f in [*hung, fruit]])))
+            got = _labels_clear([f.mask > 0.5 for f in [*hung, fruit]], ranks)
             if got is not None:
-                masks.append(m)
-                spots.append((cx, cy, r, d))
-                shapes.append((cx, cy, ax, ay))
-                placed.append(p)
-                depth, cover = ranks, got
+                hung.append(fruit)
+                labels = (ranks, *got)
                 break
-    return placed, masks, shapes, depth, cover
+    return (hung, *labels)
 
 
 def compose(
@@ -204,21 +211,15 @@ def _try_compose(patches, backgrounds, rng, name, stem, blur):
     w, h = (int(v) for v in rng.integers(240, 480, 2))
     n = min(len(patches), int(rng.integers(2, 7)))
     chosen = [patches[int(k)] for k in rng.choice(len(patches), n, replace=False)]
-    chosen, masks, shapes, depth, cover = _place(chosen, w, h, rng)
-    if len(masks) < 2:
+    hung, depth, cover, visible = _place(chosen, w, h, rng)
+    if len(hung) < 2:
         return None
-    full = [m > 0.5 for m in masks]
-    visible = []
-    for i in range(len(masks)):
-        ahead = [full[j] for j in range(len(masks)) if depth[j] < depth[i]]
-        visible.append(full[i] & ~np.logical_or.reduce(ahead) if ahead else full[i])
     image = _canvas(backgrounds, w, h, rng)
     for i in np.argsort(depth)[::-1]:  # back to front
-        cx, cy, ax, ay = shapes[i]
-        r = np.sqrt(ax * ay)
-        x1, y1 = max(0, int(np.floor(cx - ax))), max(0, int(np.floor(cy - ay)))
-        x2, y2 = min(w, int(np.ceil(cx + ax))), min(h, int(np.ceil(cy + ay)))
-        patch = chosen[i].bgr[:, ::-1] if rng.random() < 0.5 else chosen[i].bgr
+        f = hung[i]
+        x1, y1 = max(0, int(np.floor(f.cx - f.ax))), max(0, int(np.floor(f.cy - f.ay)))
+        x2, y2 = min(w, int(np.ceil(f.cx + f.ax))), min(h, int(np.ceil(f.cy + f.ay)))
+        patch = f.patch.bgr[:, ::-1] if rng.random() < 0.5 else f.patch.bgr
         ph, pw = patch.shape[:2]
         dx, dy = round(TRIM * pw), round(TRIM * ph)
         # the crop's own outline lies a little inside its box: trimmed, no rim of what was
@@ -226,20 +227,20 @@ def _try_compose(patches, backgrounds, rng, name, stem, blur):
         patch = patch[dy : ph - dy, dx : pw - dx]
         tile = cv2.resize(patch, (x2 - x1, y2 - y1), interpolation=cv2.INTER_LINEAR)
         tile = tile.astype(np.float32) * rng.uniform(0.85, 1.15)
-        alpha = masks[i][y1:y2, x1:x2, None]
-        shadow = cv2.GaussianBlur(masks[i], (0, 0), max(1.0, 0.12 * r))
-        shift = np.float32([[1, 0, 0.06 * r], [0, 1, 0.1 * r]])
+        alpha = f.mask[y1:y2, x1:x2, None]
+        shadow = cv2.GaussianBlur(f.mask, (0, 0), max(1.0, 0.12 * f.r))
+        shift = np.float32([[1, 0, 0.06 * f.r], [0, 1, 0.1 * f.r]])
         shadow = cv2.warpAffine(shadow, shift, (w, h))[..., None]
         image *= 1 - 0.35 * shadow
         image[y1:y2, x1:x2] = image[y1:y2, x1:x2] * (1 - alpha) + tile * alpha
-    ids = tuple(f"r{i + 1}" for i in range(len(masks)))
+    ids = tuple(f"r{i + 1}" for i in range(len(hung)))
     boxes = []
     for v in visible:
         ys, xs = np.nonzero(v)
         boxes.append([xs.min(), ys.min(), xs.max() + 1, ys.max() + 1])
     blocked = {
         ids[i]: tuple(ids[j] for j in np.nonzero(cover[i] >= COVER)[0])
-        for i in range(len(masks))
+        for i in range(len(hung))
         if (cover[i] >= COVER).any()
     }
     before = tuple((front_id, back) for back, fronts in blocked.items() for front_id in fronts)
