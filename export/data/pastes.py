@@ -25,7 +25,6 @@ import cv2
 import numpy as np
 
 from export.data.realdata import RealCluster
-from export.evaluation.baselines import overlaps
 
 COVER = 0.15  # the protocol's threshold: covered this much in front, a fruit is blocked
 UNSURE = (0.05, 0.22)  # a pair covered this much is near the threshold: composed again
@@ -65,14 +64,19 @@ def lone_fruit(
     mostly skin (``skin_share``)."""
     h, w = photo.shape[:2]
     arr = np.array(list(boxes.values()), np.float64).reshape(-1, 4)
-    alone = overlaps(arr).max(1, initial=0) == 0
     out = []
     for k, fid in enumerate(boxes):
         x1, y1, x2, y2 = arr[k]
         bw, bh = x2 - x1, y2 - y1
         if min(bw, bh) < MIN_SIDE or not ROUND[0] <= bw / bh <= ROUND[1]:
             continue
-        if x1 < 1 or y1 < 1 or x2 > w - 1 or y2 > h - 1 or not alone[k]:
+        if x1 < 1 or y1 < 1 or x2 > w - 1 or y2 > h - 1:
+            continue
+        others = np.delete(arr, k, 0)  # export.data imports no other export code
+        touch = (
+            (others[:, 0] < x2) & (others[:, 2] > x1) & (others[:, 1] < y2) & (others[:, 3] > y1)
+        )
+        if touch.any():
             continue
         crop = np.ascontiguousarray(photo[int(y1) : int(np.ceil(y2)), int(x1) : int(np.ceil(x2))])
         if fid.startswith("r") and skin_share(crop) >= SKIN:
