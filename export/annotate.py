@@ -75,20 +75,32 @@ def coco_boxes(coco: Path, photo: Path) -> dict[str, Box]:
     return _numbered(ripe_boxes)
 
 
-def yolo_boxes(photo: Path) -> dict[str, Box]:
-    """The numbered boxes of ``photo`` from its YOLO label file, in photo pixels."""
+def _yolo(photo: Path) -> list[tuple[int, Box]]:
+    """(class, box in photo pixels) of each line of ``photo``'s YOLO label file, in order."""
     labels = photo.parent.parent / "labels" / f"{photo.stem}.txt"
     if not labels.is_file():
         raise RealDataError(f"{photo}: no --coco given and no YOLO labels at {labels}")
     h, w = read_bgr(photo).shape[:2]
-    ripe_boxes = []
+    out = []
     for line in labels.read_text().splitlines():
         if not line.strip():
             continue
         c, x, y, bw, bh = line.split()[:5]
         cx, cy, hw, hh = float(x) * w, float(y) * h, float(bw) * w / 2, float(bh) * h / 2
-        ripe_boxes.append((int(c) in YOLO_RED, _xyxy(cx - hw, cy - hh, cx + hw, cy + hh)))
-    return _numbered(ripe_boxes)
+        out.append((int(c), _xyxy(cx - hw, cy - hh, cx + hw, cy + hh)))
+    return out
+
+
+def yolo_boxes(photo: Path) -> dict[str, Box]:
+    """The numbered boxes of ``photo`` from its YOLO label file, in photo pixels."""
+    return _numbered([(c in YOLO_RED, box) for c, box in _yolo(photo)])
+
+
+def yolo_classes(photo: Path) -> dict[str, int]:
+    """The YOLO class of each numbered box of ``photo`` (the ids of ``yolo_boxes``)."""
+    lines = _yolo(photo)
+    ids = _numbered([(c in YOLO_RED, box) for c, box in lines])
+    return {fid: c for fid, (c, _) in zip(ids, lines, strict=True)}
 
 
 def photo_boxes(photo: Path, coco: Path | None) -> dict[str, Box]:

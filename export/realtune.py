@@ -28,6 +28,7 @@ import json
 import logging
 import math
 import time
+from collections import Counter
 from dataclasses import MISSING, asdict, dataclass, fields, replace
 from pathlib import Path
 
@@ -36,8 +37,10 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from export.annotate import photo_boxes
+from export.annotate import photo_boxes, yolo_classes
 from export.average import average_checkpoints, average_states
+from export.data.formats import IMAGE_SUFFIXES
+from export.data.images import read_bgr
 from export.data.pastes import Background, Patch, compose, lone_fruit
 from export.data.realdata import FOLDS, RealCluster, cut, load_clusters, photo_folds
 from export.dataset import load_states
@@ -99,10 +102,17 @@ class TuneConfig:
     # The weight of a composite's (free, blocked) pairs, against 1 for its [front, back] ones:
     # 0 keeps only the lesson of which of two overlapping fruit is in front.
     paste_free_weight: float = 1.0
+    # A folder of more photos (with their COCO file or YOLO labels) whose lone fruit are
+    # pasted too; a photo of a cluster that the fold does not train on is left out. "": none.
+    paste_photos: str = ""
     # A recipe's run folder whose model each fine-tuning also follows (export.train's
     # distillation): its parts' mean of the same fold, so a fold's teacher never saw its photos.
     teacher: Path | None = None
     distill_weight: float = 0.5  # share of each loss (real and synthetic) following the teacher
+    # Share of the synthetic loss that follows ``init``'s own answers on the same states (its
+    # pair targets, kept frozen), so that what the fine-tuning unlearns of the generator's
+    # clusters is held back: the synthetic sets are those ``init`` was trained and chosen on.
+    anchor_weight: float = 0.0
     # Sides of the cluster view and of each fruit's crop, px; 0: the checkpoint's. The
     # backbones pool globally, so a checkpoint goes on at other sides (as export.train's --init).
     global_size: int = 0
@@ -205,10 +215,14 @@ def load_teacher(run: Path, part: str) -> GLSeqNet:
     files = sorted(run.glob(f"part-*/{part}/last.pt"))
     if not files:
         raise SystemExit(f"no {run}/part-*/{part}/last.pt: run the teacher's recipe first")
-    model, _ = mean_model(files)
+    return frozen(mean_model(files)[0])
+
+
+def frozen(model: GLSeqNet) -> GLSeqNet:
+    """``model`` in eval mode with no gradients: a fixed target that a fine-tuning follows."""
     for p in model.parameters():
         p.requires_grad_(False)
-    return model
+    return model.eval()
 
 
 def mean_model(files: list[Path]) -> tuple[GLSeqNet, PreprocessConfig]:
@@ -255,7 +269,8 @@ class Tuner:
         self.patches: list[Patch] = []
         self.backgrounds: list[Background] = []
         if cfg.paste_batch:
-            self.patches, self.backgrounds = paste_sources(train, photos)
+            extra = Path(cfg.paste_photos) if cfg.paste_photos else None
+            self.patches, self.backgrounds = paste_sources(train, photos, extra)
             if len(self.patches) < 2:
                 raise SystemExit(
                     f"--paste-batch: {len(self.patches)} fruit hang alone in the training "
@@ -276,6 +291,7 @@ class Tuner:
         self.rng = np.random.default_rng(cfg.seed)
         self.bf16 = bf16_supported()
         self.teacher = None if cfg.teacher is None else load_teacher(cfg.teacher, folder.name)
+        self.anchor = frozen(load_checkpoint(cfg.init)[0]) if cfg.anchor_weight else None
         self.epoch = 0
         self.history: list[dict] = []
         self._resume()
@@ -324,6 +340,7 @@ class Tuner:
                 "paste_batch": cfg.paste_batch,
                 "paste_weight": cfg.paste_weight,
                 "paste_free_weight": cfg.paste_free_weight,
+                "paste_photos": cfg.paste_photos,
                 "flip": True,
             },
             "seed": cfg.seed,
@@ -344,7 +361,13 @@ class Tuner:
         )
         with bf16_autocast(self.bf16):
             scores = self.model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
-        real = self.distilled(pair_loss(scores.float(), batch), scores, (g, loc, mask, boxes))
+        real = self.followed(
+            pair_loss(scores.float(), batch),
+            scores,
+            (g, loc, mask, boxes),
+            self.teacher,
+            cfg.distill_weight,
+        )
         synth = real * 0.0
         if self.synth is not None and cfg.synth_batch:
             idx = self.rng.integers(0, len(self.synth), cfg.synth_batch)
@@ -356,7 +379,8 @@ class Tuner:
             flags = blocked_tensor([self.synth.states[int(i)] for i in idx], mask.shape[1])
             weight = blocked_pair_weights(flags, cfg.synth_blocked_weight)
             synth = ranknet_loss(s.float(), ranks, mask, weight)
-            synth = self.distilled(synth, s, (g, loc, mask, boxes))
+            synth = self.followed(synth, s, (g, loc, mask, boxes), self.anchor, cfg.anchor_weight)
+            synth = self.followed(synth, s, (g, loc, mask, boxes), self.teacher, cfg.distill_weight)
         loss = real + cfg.synth_weight * synth
         paste = real * 0.0
         if cfg.paste_batch:
@@ -366,7 +390,13 @@ class Tuner:
             )
             with bf16_autocast(self.bf16):
                 s = self.model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
-            paste = self.distilled(pair_loss(s.float(), pasted), s, (g, loc, mask, boxes))
+            paste = self.followed(
+                pair_loss(s.float(), pasted),
+                s,
+                (g, loc, mask, boxes),
+                self.teacher,
+                cfg.distill_weight,
+            )
             loss = loss + cfg.paste_weight * paste
         self.opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -379,14 +409,16 @@ class Tuner:
         cfg = replace(self.cfg, free_weight=self.cfg.paste_free_weight)
         return RealSample(cluster, image, weighted_pairs(cluster, cfg))
 
-    def distilled(self, loss: torch.Tensor, scores: torch.Tensor, inputs) -> torch.Tensor:
-        """``loss`` blended with the teacher's pair targets on the same inputs (if a teacher)."""
-        if self.teacher is None:
+    def followed(
+        self, loss: torch.Tensor, scores: torch.Tensor, inputs, model: GLSeqNet | None, share: float
+    ) -> torch.Tensor:
+        """``loss`` blended, ``share`` of it, with ``model``'s pair targets on the same inputs
+        (the teacher's or the anchor's; ``loss`` itself where there is no such model)."""
+        if model is None:
             return loss
         with torch.no_grad(), bf16_autocast(self.bf16):
-            target = self.teacher(*inputs)
-        a = self.cfg.distill_weight
-        return (1 - a) * loss + a * distill_loss(scores.float(), target.float(), inputs[2])
+            target = model(*inputs)
+        return (1 - share) * loss + share * distill_loss(scores.float(), target.float(), inputs[2])
 
     def run(self) -> GLSeqNet:
         self._train()
@@ -435,20 +467,36 @@ class Tuner:
             self._save()
 
 
-def paste_sources(train: list[RealCluster], photos) -> tuple[list[Patch], list[Background]]:
+def paste_sources(
+    train: list[RealCluster], photos, extra: Path | None = None
+) -> tuple[list[Patch], list[Background]]:
     """(fruit to paste, backgrounds) for composites: the lone ripe fruit of each photo the
-    clusters ``train`` come from (its every box, from the COCO file beside its images or its
-    YOLO labels), and those photos with their boxes."""
+    clusters ``train`` come from and of each photo in the folder ``extra`` that holds no
+    other cluster of ``photos`` (every box of a photo from the COCO file beside its images
+    folder or its YOLO labels, whose classes give each fruit's ripeness), and the training
+    photos with their boxes as backgrounds."""
+    used = sorted({c.photo for c in train})
+    clustered = {p.resolve() for p in photos} | {p.resolve() for p in used}
+    found = [] if extra is None else sorted(extra.iterdir())
+    more = [p for p in found if p.suffix.lower() in IMAGE_SUFFIXES and p.resolve() not in clustered]
     patches: list[Patch] = []
     backgrounds = []
-    used = sorted({c.photo for c in train})
-    for path in used:
+    for path in [*used, *more]:
         coco = path.parent.parent / "annotations.json"
-        boxes = photo_boxes(path, coco if coco.is_file() else None)
-        patches += lone_fruit(photos[path], boxes, path)
-        arr = np.array(list(boxes.values()), np.float64).reshape(-1, 4)
-        backgrounds.append(Background(photos[path], arr))
-    log.info("composites: %d lone fruit from %d photos", len(patches), len(used))
+        coco_file = coco if coco.is_file() else None
+        boxes = photo_boxes(path, coco_file)
+        image = photos[path] if path in photos else read_bgr(path)
+        patches += lone_fruit(image, boxes, path, None if coco_file else yolo_classes(path))
+        if path in photos:
+            arr = np.array(list(boxes.values()), np.float64).reshape(-1, 4)
+            backgrounds.append(Background(image, arr))
+    ripe = Counter(p.ripeness for p in patches)
+    log.info(
+        "composites: %d lone fruit from %d photos (ripeness classes %s)",
+        len(patches),
+        len(used) + len(more),
+        dict(sorted(ripe.items(), key=str)),
+    )
     return patches, backgrounds
 
 

@@ -7,9 +7,12 @@ training photo, back to front, the way fruit of a truss overlap: which fruit is 
 and how much of the one behind it hides, is then known exactly. A person's protocol gives
 the labels (docs/annotating.md): a fruit covered in front by ``COVER`` or more of itself is
 blocked, each such [front, back] pair of candidates is a ``before`` pair, and the free
-candidates are ``first_in``. Sizes are drawn independently of depth, so "larger is in front"
-earns nothing; a stem painted across a front fruit or a blurred composite leave the labels
-as they are, as in the photos the network gets wrong.
+candidates are ``first_in``; of two free fruit whose photos' labels give their ripeness
+classes, the riper is a ``ripe_before`` pair's first (the field photos' fully ripened before
+half-ripened), so that composites teach colour where they can as well. Sizes are drawn
+independently of depth, so "larger is in front" earns nothing; a stem painted across a
+front fruit or a blurred composite leave the labels as they are, as in the photos the
+network gets wrong.
 
 Built for ``export.realtune --paste-batch``: the fruit and backgrounds come only from the
 photos a fold trains on, so no test photo's fruit is ever pasted.
@@ -39,10 +42,13 @@ TRIES = 20  # attempts at a composite whose labels are all far from the threshol
 
 @dataclass(frozen=True)
 class Patch:
-    """A ripe fruit cut from a photo: its box's pixels (BGR), and the photo."""
+    """A ripe fruit cut from a photo: its box's pixels (BGR), the photo, and how ripe its
+    annotator called it where the photo's labels say (a higher class is riper: the field
+    photos' 1 half-ripened, 2 fully ripened), else None."""
 
     bgr: np.ndarray
     source: Path | None = None
+    ripeness: int | None = None
 
 
 def skin_share(bgr: np.ndarray) -> float:
@@ -57,11 +63,15 @@ def skin_share(bgr: np.ndarray) -> float:
 
 
 def lone_fruit(
-    photo: np.ndarray, boxes: Mapping[str, Sequence[float]], source: Path | None = None
+    photo: np.ndarray,
+    boxes: Mapping[str, Sequence[float]],
+    source: Path | None = None,
+    ripeness: Mapping[str, int] | None = None,
 ) -> list[Patch]:
     """The ripe fruit of ``photo`` fit to paste: ``boxes`` (id -> x1 y1 x2 y2, ids r* ripe)
     whose box no other box touches, inside the photo, roughly round, not too small, and
-    mostly skin (``skin_share``)."""
+    mostly skin (``skin_share``); each with its class in ``ripeness`` (id -> class), if
+    given."""
     h, w = photo.shape[:2]
     arr = np.array(list(boxes.values()), np.float64).reshape(-1, 4)
     out = []
@@ -80,7 +90,7 @@ def lone_fruit(
             continue
         crop = np.ascontiguousarray(photo[int(y1) : int(np.ceil(y2)), int(x1) : int(np.ceil(x2))])
         if fid.startswith("r") and skin_share(crop) >= SKIN:
-            out.append(Patch(crop, source))
+            out.append(Patch(crop, source, None if ripeness is None else ripeness.get(fid)))
     return out
 
 
@@ -251,6 +261,10 @@ def _try_compose(patches, backgrounds, rng, name, stem, blur):
     first_in = frozenset(fid for fid in ids if fid not in blocked)
     if not first_in:
         return None
+    # the protocol's ripeness pairs: both free, the first of a riper class
+    ripe = {fid: f.patch.ripeness for fid, f in zip(ids, hung, strict=True) if fid in first_in}
+    known = [fid for fid in ids if ripe.get(fid) is not None]
+    ripe_before = tuple((a, b) for a in known for b in known if ripe[a] > ripe[b])
     box_arr = np.array(boxes, np.float64)
     if stem is not None and before and rng.random() < 0.5:
         front_id = before[int(rng.integers(len(before)))][0]
@@ -265,6 +279,6 @@ def _try_compose(patches, backgrounds, rng, name, stem, blur):
         blocked=blocked,
         first_in=first_in,
         before=before,
-        ripe_before=(),
+        ripe_before=ripe_before,
     )
     return cluster, np.clip(image, 0, 255).astype(np.uint8)

@@ -108,6 +108,47 @@ def test_a_composites_labels_are_what_its_pixels_show():
     assert pairs >= 20  # composites hold occlusion pairs, the lesson they are for
 
 
+def test_a_composites_ripeness_pairs_put_the_riper_of_two_free_fruit_first():
+    # Three fruit of classes 2 (fully ripe), 1 (half-ripe) and unknown: a pair only where
+    # both are free and both classes are known, the riper first.
+    ripeness = [2, 1, None]
+    patches = [Patch(disc(c), ripeness=r) for c, r in zip(HUES, ripeness, strict=True)]
+    grey = [Background(np.full((600, 600, 3), 128, np.uint8), np.zeros((0, 4)))]
+    rng = np.random.default_rng(5)
+    pairs = 0
+    for _ in range(40):
+        cluster, image = compose(patches, grey, rng, blur=0.0)
+        who = owner(image)
+        cls = {}  # id -> the class of the fruit whose colour fills its box
+        for fid, (x1, y1, x2, y2) in zip(cluster.ids, cluster.boxes, strict=True):
+            inner = who[int(y1) : int(y2), int(x1) : int(x2)]
+            cls[fid] = ripeness[int(np.bincount(inner[inner >= 0]).argmax())]
+        want = {
+            (a, b)
+            for a in cluster.first_in
+            for b in cluster.first_in
+            if cls[a] is not None and cls[b] is not None and cls[a] > cls[b]
+        }
+        assert set(cluster.ripe_before) == want
+        pairs += len(want)
+    assert pairs >= 5  # the two known fruit are both free often enough to teach colour
+
+
+def test_yolo_classes_give_each_numbered_box_its_class(tmp_path):
+    import cv2
+
+    from export.annotate import yolo_boxes, yolo_classes
+
+    (tmp_path / "images").mkdir()
+    (tmp_path / "labels").mkdir()
+    cv2.imwrite(str(tmp_path / "images" / "a.jpg"), np.zeros((100, 200, 3), np.uint8))
+    lines = ["2 0.1 0.1 0.1 0.1", "0 0.5 0.5 0.1 0.1", "1 0.8 0.5 0.1 0.2", ""]
+    (tmp_path / "labels" / "a.txt").write_text("\n".join(lines))
+    photo = tmp_path / "images" / "a.jpg"
+    assert yolo_classes(photo) == {"r1": 2, "g1": 0, "r2": 1}
+    assert yolo_boxes(photo)["r2"] == (150.0, 40.0, 170.0, 60.0)
+
+
 def test_compose_refuses_a_single_fruit():
     one = [Patch(disc(HUES[0]))]
     with pytest.raises(ValueError, match="two or more fruit"):
@@ -132,6 +173,12 @@ def test_a_fine_tuning_with_composites_pastes_only_its_training_photos_fruit(tmp
     # no other photo's pixels: neither a fruit nor a background
     assert patches and {p.source for p in patches} <= used
     assert {id(b.bgr) for b in backgrounds} == {id(photos[p]) for p in used}
+    # a folder of more photos: only those of no cluster held out of training give fruit
+    extra = CLUSTERS.parent / "images"
+    more, _ = paste_sources(train, photos, extra)
+    held = {c.photo.resolve() for c in load_clusters(CLUSTERS)[:12]} - {p.resolve() for p in used}
+    sources = {p.source.resolve() for p in more if p.source is not None}
+    assert len(more) > len(patches) and not sources & held
     tune(replace(small_tune(tmp_path, 8, folds=0), paste_batch=2))
     meta = read_checkpoint(tmp_path / "run" / "all" / "last.pt")
     assert meta["augment"]["paste_batch"] == 2
