@@ -73,9 +73,14 @@ def score(ckpt: dict, val: Path) -> dict:
 
 
 def average_checkpoints(
-    paths: list[Path], weights: list[float], out: Path, val: Path | None = None
+    paths: list[Path],
+    weights: list[float],
+    out: Path,
+    val: Path | None = None,
+    facts_of: int | None = None,
 ) -> dict:
-    """Writes the averaged checkpoint to ``out`` and returns it."""
+    """Writes the averaged checkpoint to ``out`` and returns it; its training facts are
+    those of ``paths[facts_of]`` where given, else of the heaviest that has them."""
     ckpts = [read_checkpoint(p) for p in paths]
     for p, c in zip(paths[1:], ckpts[1:], strict=True):
         for field in ("config", "preprocess"):
@@ -85,6 +90,8 @@ def average_checkpoints(
     total = float(sum(weights))
     by_weight = sorted(zip(weights, range(len(ckpts)), strict=True), reverse=True)
     facts = next((ckpts[i] for _, i in by_weight if ckpts[i].get("train_data")), ckpts[0])
+    if facts_of is not None:
+        facts = ckpts[facts_of]
     averaged = {
         "model": state,
         "config": ckpts[0]["config"],

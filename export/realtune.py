@@ -225,13 +225,15 @@ def frozen(model: GLSeqNet) -> GLSeqNet:
     return model.eval()
 
 
-def mean_model(files: list[Path]) -> tuple[GLSeqNet, PreprocessConfig]:
-    """The model whose weights are the equal mean of the checkpoints ``files`` (eval mode),
-    and their preprocessing."""
+def mean_model(
+    files: list[Path], weights: list[float] | None = None
+) -> tuple[GLSeqNet, PreprocessConfig]:
+    """The model whose weights are the mean of the checkpoints ``files`` (eval mode; equal
+    weights unless ``weights`` are given), and their preprocessing."""
     loaded = [load_checkpoint(f) for f in files]
     model, pcfg, _ = loaded[0]
     model.load_state_dict(
-        average_states([m.state_dict() for m, _, _ in loaded], [1.0] * len(files))
+        average_states([m.state_dict() for m, _, _ in loaded], weights or [1.0] * len(files))
     )
     return model.eval(), pcfg
 
@@ -548,20 +550,27 @@ def write_scores(cfg: TuneConfig, folds: list[int], scores: list, **extra) -> di
     return result
 
 
-def soup(parts: list[Path], cfg: TuneConfig) -> dict:
+def soup(parts: list[Path], cfg: TuneConfig, base_share: float = 0.0) -> dict:
     """The weight mean of several fine-tunings of one init (``export.average``, a "model
     soup"), each a run of ``tune`` with other options in a folder of ``parts``.
+
+    ``base_share`` of the mean is ``cfg.init`` itself and the parts share the rest equally:
+    a point on the line from the fine-tunings' mean back to the checkpoint they started
+    from, which keeps more of what that checkpoint knew of the synthetic clusters.
 
     With ``cfg.folds`` 0 it is ``<cfg.out>/soup.pt``, from each part's ``all/last.pt``,
     scored on ``cfg.val``. Otherwise each fold's mean (of the parts' ``fold-K/last.pt``)
     scores that fold's held-out photos into ``<cfg.out>/scores.json`` as ``tune`` writes it,
     with its ``cfg.val`` figures beside."""
+    if not 0.0 <= base_share < 1.0:
+        raise ValueError(f"base_share {base_share}: give a share from 0 up to, not including, 1")
     cfg.out.mkdir(parents=True, exist_ok=True)
+    weights = [(1.0 - base_share) / len(parts)] * len(parts) + ([base_share] if base_share else [])
+    base = [cfg.init] if base_share else []
     if cfg.folds == 0:
-        checkpoints = [p / "all" / "last.pt" for p in parts]
-        averaged = average_checkpoints(
-            checkpoints, [1.0] * len(parts), cfg.out / "soup.pt", cfg.val
-        )
+        checkpoints = [p / "all" / "last.pt" for p in parts] + base
+        # the card describes the fine-tuning (its data, its augmentation), not the base
+        averaged = average_checkpoints(checkpoints, weights, cfg.out / "soup.pt", cfg.val, 0)
         return {"soup": str(cfg.out / "soup.pt"), "val": averaged.get("val")}
     clusters = [c for path in cfg.clusters for c in load_clusters(path)]
     folds = photo_folds(clusters, cfg.folds)
@@ -569,7 +578,7 @@ def soup(parts: list[Path], cfg: TuneConfig) -> dict:
     val_set: list[StateSet] = []  # read once, at the first fold
 
     def score_fold(k: int, test: list[View]) -> list[list[float]]:
-        model, pcfg = mean_model([p / f"fold-{k}" / "last.pt" for p in parts])
+        model, pcfg = mean_model([p / f"fold-{k}" / "last.pt" for p in parts] + base, weights)
         if cfg.val is not None:
             if not val_set:
                 val_set.append(StateSet(load_states(cfg.val), pcfg))
@@ -579,7 +588,9 @@ def soup(parts: list[Path], cfg: TuneConfig) -> dict:
         return score_views(model, pcfg, test)
 
     scores = held_out_scores(clusters, read_photos(clusters), folds, score_fold)
-    return write_scores(cfg, folds, scores, soup_of=[str(p) for p in parts], val=val)
+    return write_scores(
+        cfg, folds, scores, soup_of=[str(p) for p in parts], base_share=base_share, val=val
+    )
 
 
 def parse_args(argv: list[str] | None = None) -> TuneConfig:

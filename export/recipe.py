@@ -11,7 +11,8 @@ its last epoch; delete that file to run every stage again):
 2. ``tune-K``: the committed base checkpoint fine-tuned on every real cluster with synthetic
    states mixed in (``export.realtune --folds 0``), once per part of the recipe's ``soup``
    (each part's options over ``tune``'s), into ``<run>/part-K``; then ``soup``: the mean of
-   the parts' weights (``export.realtune.soup``, ``<run>/soup.pt``).
+   the parts' weights (``export.realtune.soup``, ``<run>/soup.pt``), with the base's own
+   weights in it at the recipe's ``base_share`` (0 where absent).
 3. ``export``: TorchScript, ONNX, onnxruntime int8, parity and precision gates
    (``export.export``), then the OpenVINO int8 IR (``export.quantize``).
 4. ``prior``: the harvest prior fitted on synthetic harvests (``export.prior``).
@@ -138,7 +139,7 @@ def weights_recipe(recipe: dict, weights: Path) -> None:
     stages = Stages(run / "stages.json")
     stages.run("data", make_data, recipe)
     folders = fine_tunings(recipe, stages, run, 0)
-    stages.run("soup", soup, folders, tune_config(recipe, run, 0))
+    stages.run("soup", soup, folders, tune_config(recipe, run, 0), recipe.get("base_share", 0.0))
     stages.run("export", make_export, recipe, run / "soup.pt", weights)
     stages.run("prior", make_prior, recipe, weights)
     stages.run("gates", make_gates, recipe, weights)
@@ -149,7 +150,8 @@ def cv_recipe(recipe: dict) -> None:
     stages = Stages(out / "stages.json")
     stages.run("data", make_data, recipe)
     folders = fine_tunings(recipe, stages, out, recipe["folds"])
-    stages.run("soup", soup, folders, tune_config(recipe, out, recipe["folds"]))
+    config = tune_config(recipe, out, recipe["folds"])
+    stages.run("soup", soup, folders, config, recipe.get("base_share", 0.0))
     args = ["--fold-scores", str(out / "scores.json"), "--json", str(out / "real.json")]
     stages.run("score", real.main, ["--clusters", *recipe["real_clusters"], *args])
 

@@ -232,6 +232,16 @@ def test_soup_is_the_mean_of_its_parts_and_scores_every_held_out_cluster(tmp_pat
     mean = read_checkpoint(tmp_path / "soup.pt")["model"]
     name = next(k for k, v in mean.items() if v.is_floating_point() and not torch.equal(a[k], b[k]))
     assert torch.allclose(mean[name], (a[name] + b[name]) / 2, atol=1e-6)
+    # a base share: a quarter each part, half the init; the card still tells the fine-tuning
+    soup([tmp_path / "part-0", tmp_path / "part-1"], replace(cfg, out=tmp_path, folds=0), 0.5)
+    init = read_checkpoint(cfg.init)
+    back = read_checkpoint(tmp_path / "soup.pt")
+    want = (a[name] + b[name]) / 4 + init["model"][name] / 2
+    assert torch.allclose(back["model"][name], want, atol=1e-6)
+    assert not torch.allclose(back["model"][name], mean[name])
+    part = read_checkpoint(tmp_path / "part-0" / "all" / "last.pt")
+    assert "augment" in part and "augment" not in init  # the shipped weights: an average
+    assert back["augment"] == part["augment"]
 
 
 def test_recipe_refuses_a_soup_part_with_an_unknown_option(tmp_path):
