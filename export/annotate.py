@@ -75,12 +75,13 @@ def coco_boxes(coco: Path, photo: Path) -> dict[str, Box]:
     return _numbered(ripe_boxes)
 
 
-def _yolo(photo: Path) -> list[tuple[int, Box]]:
-    """(class, box in photo pixels) of each line of ``photo``'s YOLO label file, in order."""
+def _yolo(photo: Path, shape: tuple[int, ...] | None) -> list[tuple[int, Box]]:
+    """(class, box in photo pixels) of each line of ``photo``'s YOLO label file, in order;
+    ``shape`` (height, width, ...) where the photo has been read already."""
     labels = photo.parent.parent / "labels" / f"{photo.stem}.txt"
     if not labels.is_file():
         raise RealDataError(f"{photo}: no --coco given and no YOLO labels at {labels}")
-    h, w = read_bgr(photo).shape[:2]
+    h, w = (shape or read_bgr(photo).shape)[:2]
     out = []
     for line in labels.read_text().splitlines():
         if not line.strip():
@@ -91,16 +92,19 @@ def _yolo(photo: Path) -> list[tuple[int, Box]]:
     return out
 
 
+def yolo_labels(
+    photo: Path, shape: tuple[int, ...] | None = None
+) -> tuple[dict[str, Box], dict[str, int]]:
+    """The numbered boxes of ``photo`` from its YOLO label file, in photo pixels, and each
+    one's YOLO class; ``shape`` (height, width, ...) where the photo has been read already."""
+    lines = _yolo(photo, shape)
+    boxes = _numbered([(c in YOLO_RED, box) for c, box in lines])
+    return boxes, {fid: c for fid, (c, _) in zip(boxes, lines, strict=True)}
+
+
 def yolo_boxes(photo: Path) -> dict[str, Box]:
     """The numbered boxes of ``photo`` from its YOLO label file, in photo pixels."""
-    return _numbered([(c in YOLO_RED, box) for c, box in _yolo(photo)])
-
-
-def yolo_classes(photo: Path) -> dict[str, int]:
-    """The YOLO class of each numbered box of ``photo`` (the ids of ``yolo_boxes``)."""
-    lines = _yolo(photo)
-    ids = _numbered([(c in YOLO_RED, box) for c, box in lines])
-    return {fid: c for fid, (c, _) in zip(ids, lines, strict=True)}
+    return yolo_labels(photo)[0]
 
 
 def photo_boxes(photo: Path, coco: Path | None) -> dict[str, Box]:

@@ -37,7 +37,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from export.annotate import photo_boxes, yolo_classes
+from export.annotate import coco_boxes, yolo_labels
 from export.average import average_checkpoints, average_states
 from export.data.formats import IMAGE_SUFFIXES
 from export.data.images import read_bgr
@@ -363,13 +363,7 @@ class Tuner:
         )
         with bf16_autocast(self.bf16):
             scores = self.model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
-        real = self.followed(
-            pair_loss(scores.float(), batch),
-            scores,
-            (g, loc, mask, boxes),
-            self.teacher,
-            cfg.distill_weight,
-        )
+        real = self.followed(pair_loss(scores.float(), batch), scores, (g, loc, mask, boxes))
         synth = real * 0.0
         if self.synth is not None and cfg.synth_batch:
             idx = self.rng.integers(0, len(self.synth), cfg.synth_batch)
@@ -381,8 +375,8 @@ class Tuner:
             flags = blocked_tensor([self.synth.states[int(i)] for i in idx], mask.shape[1])
             weight = blocked_pair_weights(flags, cfg.synth_blocked_weight)
             synth = ranknet_loss(s.float(), ranks, mask, weight)
-            synth = self.followed(synth, s, (g, loc, mask, boxes), self.anchor, cfg.anchor_weight)
-            synth = self.followed(synth, s, (g, loc, mask, boxes), self.teacher, cfg.distill_weight)
+            synth = self.followed(synth, s, (g, loc, mask, boxes), anchor=True)
+            synth = self.followed(synth, s, (g, loc, mask, boxes))
         loss = real + cfg.synth_weight * synth
         paste = real * 0.0
         if cfg.paste_batch:
@@ -392,13 +386,7 @@ class Tuner:
             )
             with bf16_autocast(self.bf16):
                 s = self.model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
-            paste = self.followed(
-                pair_loss(s.float(), pasted),
-                s,
-                (g, loc, mask, boxes),
-                self.teacher,
-                cfg.distill_weight,
-            )
+            paste = self.followed(pair_loss(s.float(), pasted), s, (g, loc, mask, boxes))
             loss = loss + cfg.paste_weight * paste
         self.opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -412,10 +400,13 @@ class Tuner:
         return RealSample(cluster, image, weighted_pairs(cluster, cfg))
 
     def followed(
-        self, loss: torch.Tensor, scores: torch.Tensor, inputs, model: GLSeqNet | None, share: float
+        self, loss: torch.Tensor, scores: torch.Tensor, inputs, anchor: bool = False
     ) -> torch.Tensor:
-        """``loss`` blended, ``share`` of it, with ``model``'s pair targets on the same inputs
-        (the teacher's or the anchor's; ``loss`` itself where there is no such model)."""
+        """``loss`` blended with the teacher's pair targets on the same inputs, its
+        ``distill_weight`` of it (with ``anchor``: the anchor's, ``anchor_weight``); ``loss``
+        itself where there is no such model."""
+        model = self.anchor if anchor else self.teacher
+        share = self.cfg.anchor_weight if anchor else self.cfg.distill_weight
         if model is None:
             return loss
         with torch.no_grad(), bf16_autocast(self.bf16):
@@ -484,12 +475,14 @@ def paste_sources(
     patches: list[Patch] = []
     backgrounds = []
     for path in [*used, *more]:
-        coco = path.parent.parent / "annotations.json"
-        coco_file = coco if coco.is_file() else None
-        boxes = photo_boxes(path, coco_file)
         image = photos[path] if path in photos else read_bgr(path)
-        patches += lone_fruit(image, boxes, path, None if coco_file else yolo_classes(path))
-        if path in photos:
+        coco = path.parent.parent / "annotations.json"
+        if coco.is_file():
+            boxes, ripeness = coco_boxes(coco, path), None
+        else:
+            boxes, ripeness = yolo_labels(path, image.shape)
+        patches += lone_fruit(image, boxes, path, ripeness)
+        if path in photos:  # a training photo: no photo of ``more`` is one of ``photos``
             arr = np.array(list(boxes.values()), np.float64).reshape(-1, 4)
             backgrounds.append(Background(image, arr))
     ripe = Counter(p.ripeness for p in patches)

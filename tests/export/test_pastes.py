@@ -137,7 +137,7 @@ def test_a_composites_ripeness_pairs_put_the_riper_of_two_free_fruit_first():
 def test_yolo_classes_give_each_numbered_box_its_class(tmp_path):
     import cv2
 
-    from export.annotate import yolo_boxes, yolo_classes
+    from export.annotate import yolo_labels
 
     (tmp_path / "images").mkdir()
     (tmp_path / "labels").mkdir()
@@ -145,8 +145,10 @@ def test_yolo_classes_give_each_numbered_box_its_class(tmp_path):
     lines = ["2 0.1 0.1 0.1 0.1", "0 0.5 0.5 0.1 0.1", "1 0.8 0.5 0.1 0.2", ""]
     (tmp_path / "labels" / "a.txt").write_text("\n".join(lines))
     photo = tmp_path / "images" / "a.jpg"
-    assert yolo_classes(photo) == {"r1": 2, "g1": 0, "r2": 1}
-    assert yolo_boxes(photo)["r2"] == (150.0, 40.0, 170.0, 60.0)
+    boxes, classes = yolo_labels(photo)
+    assert classes == {"r1": 2, "g1": 0, "r2": 1}
+    assert boxes["r2"] == (150.0, 40.0, 170.0, 60.0)
+    assert yolo_labels(photo, (100, 200, 3)) == (boxes, classes)  # the photo's size given
 
 
 def test_compose_refuses_a_single_fruit():
