@@ -63,6 +63,10 @@ from service.runtime.preprocess import PreprocessConfig, crop_all, global_boxes,
 
 log = logging.getLogger(__name__)
 
+# Options a run cut short may go on with changed: more epochs, another folder or thread count.
+# Any other option changed since ``last.pt`` was written is refused (``Tuner``).
+RESUMABLE = frozenset({"epochs", "out", "threads"})
+
 
 @dataclass(frozen=True)
 class TuneConfig:
@@ -256,6 +260,20 @@ def score_views(model: GLSeqNet, pcfg: PreprocessConfig, views: list[View]) -> l
     return out
 
 
+def same_options(path: Path, ckpt: dict, cfg: TuneConfig) -> None:
+    """Refuses to go on from (or to keep) the checkpoint ``ckpt`` read from ``path`` where it
+    was trained with options other than ``cfg``'s (those of ``RESUMABLE`` aside)."""
+    now = {k: str(v) for k, v in asdict(cfg).items()}
+    then = ckpt.get("tune", {})
+    changed = sorted(k for k, v in then.items() if k not in RESUMABLE and now.get(k) != v)
+    if changed:
+        diff = ", ".join(f"{k} {then[k]} -> {now.get(k)}" for k in changed)
+        raise SystemExit(
+            f"{path} was trained with other options ({diff}): give the run another folder, "
+            "or delete that one to train it again"
+        )
+
+
 class Tuner:
     """One fine-tuning of ``init`` on some real clusters (and the synthetic sets)."""
 
@@ -303,6 +321,7 @@ class Tuner:
         if not path.is_file():
             return
         ckpt = torch.load(path, map_location="cpu", weights_only=False)
+        same_options(path, ckpt, self.cfg)
         self.model.load_state_dict(ckpt["model"])
         self.opt.load_state_dict(ckpt["optimizer"])
         self.sched.load_state_dict(ckpt["scheduler"])
@@ -514,7 +533,10 @@ def tune(cfg: TuneConfig) -> dict:
         folder = cfg.out / f"fold-{k}"
         folder.mkdir(exist_ok=True)
         done = folder / "scores.json"
-        if not done.is_file():
+        last = folder / "last.pt"
+        if done.is_file() and last.is_file():  # finished: kept if trained with these options
+            same_options(last, torch.load(last, map_location="cpu", weights_only=False), cfg)
+        else:
             train = [c for c, f in zip(clusters, folds, strict=True) if f != k]
             tuner = Tuner(cfg, train, photos, folder)
             done.write_text(json.dumps(score_views(tuner.run(), tuner.pcfg, test)))

@@ -3,9 +3,12 @@ r"""The one recipe of the shipped weights: every stage from the repository and t
     python -m export.recipe weights/recipe.json            # make weights
     python -m export.recipe weights/recipe.json --cv       # make cv: the cross-validated figures
 
-Stages, each skipped where its output is already there, so a run cut short goes on where it
-stopped (``<run>/stages.json`` records the stages done; the fine-tuning itself resumes from
-its last epoch; delete that file to run every stage again):
+Stages, each skipped where it ran before with the same arguments, so a run cut short goes on
+where it stopped (``<run>/stages.json`` records the stages done and a fingerprint of each
+one's arguments; the fine-tuning itself resumes from its last epoch). A stage whose arguments
+changed in the recipe runs again, with every stage after it: a new ``base_share`` makes a new
+soup. A fine-tuning trained with other options is refused (``export.realtune``): give the
+recipe another ``run`` folder. Delete ``stages.json`` to run every stage again:
 
 1. ``data``: the synthetic sets the recipe names (``export.synth``).
 2. ``tune-K``: the committed base checkpoint fine-tuned on every real cluster with synthetic
@@ -27,10 +30,11 @@ recipe. Each stage's time is printed and kept in ``<run>/stages.json``.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import logging
 import time
-from dataclasses import fields
+from dataclasses import asdict, fields, is_dataclass
 from pathlib import Path
 
 from export import export as export_cli
@@ -71,6 +75,17 @@ def tune_config(recipe: dict, out: Path, folds: int, options: dict | None = None
     )
 
 
+# The recipe's keys each later stage reads: a change elsewhere in the recipe (its "about")
+# does not make it run again.
+EXPORT = ("gate_data", "calibration_data", "calibration_states")
+PRIOR = ("prior_data", "prior_clusters")
+GATES = ("real_clusters", "gate_data")
+
+
+def only(recipe: dict, *keys: str) -> dict:
+    return {k: recipe[k] for k in keys}
+
+
 def make_data(recipe: dict) -> None:
     for out, spec in recipe["synthetic"].items():
         if (Path(out) / "dataset.json").is_file():
@@ -105,24 +120,43 @@ def make_gates(recipe: dict, weights: Path) -> None:
         log.info("gate %s: passed %s, real %s", kind, gate.passed, gate.real)
 
 
+def fingerprint(args) -> str:
+    """A short hash of a stage's arguments (options, paths, dataclasses)."""
+
+    def simple(v):
+        return asdict(v) if is_dataclass(v) and not isinstance(v, type) else str(v)
+
+    plain = json.dumps(args, sort_keys=True, default=simple)
+    return hashlib.sha256(plain.encode()).hexdigest()[:16]
+
+
 class Stages:
-    """Runs named stages in order, timing each, and records the times in ``path``."""
+    """Runs named stages in order, timing each, and records in ``path`` each one's time and
+    the fingerprint of its arguments. A stage done before with the same arguments is
+    skipped; one whose arguments changed runs again, and so does every stage after it."""
 
     def __init__(self, path: Path):
         self.path = path
-        self.times = json.loads(path.read_text()) if path.is_file() else {}
+        done = json.loads(path.read_text()) if path.is_file() else {}
+        # a record without a fingerprint (written before there were any) counts as changed
+        self.done = {k: v if isinstance(v, dict) else {"s": v} for k, v in done.items()}
+        self.rerun = False  # a stage ran: every later one runs too
 
     def run(self, name: str, fn, *args) -> None:
-        if name in self.times:
-            log.info("stage %s: done before (%.1f s), skipped", name, self.times[name])
+        key, before = fingerprint(args), self.done.get(name)
+        if before is not None and not self.rerun and before.get("key") == key:
+            log.info("stage %s: done before (%.1f s), skipped", name, before["s"])
             return
+        if before is not None:
+            log.info("stage %s: its arguments or an earlier stage changed, run again", name)
+        self.rerun = True
         t0 = time.perf_counter()
         log.info("stage %s", name)
         fn(*args)
-        self.times[name] = round(time.perf_counter() - t0, 1)
+        self.done[name] = {"s": round(time.perf_counter() - t0, 1), "key": key}
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.path.write_text(json.dumps(self.times, indent=1))
-        log.info("stage %s: %.1f s", name, self.times[name])
+        self.path.write_text(json.dumps(self.done, indent=1))
+        log.info("stage %s: %.1f s", name, self.done[name]["s"])
 
 
 def fine_tunings(recipe: dict, stages: Stages, run: Path, folds: int) -> list[Path]:
@@ -137,18 +171,18 @@ def fine_tunings(recipe: dict, stages: Stages, run: Path, folds: int) -> list[Pa
 def weights_recipe(recipe: dict, weights: Path) -> None:
     run = Path(recipe["run"])
     stages = Stages(run / "stages.json")
-    stages.run("data", make_data, recipe)
+    stages.run("data", make_data, only(recipe, "synthetic"))
     folders = fine_tunings(recipe, stages, run, 0)
     stages.run("soup", soup, folders, tune_config(recipe, run, 0), recipe.get("base_share", 0.0))
-    stages.run("export", make_export, recipe, run / "soup.pt", weights)
-    stages.run("prior", make_prior, recipe, weights)
-    stages.run("gates", make_gates, recipe, weights)
+    stages.run("export", make_export, only(recipe, *EXPORT), run / "soup.pt", weights)
+    stages.run("prior", make_prior, only(recipe, *PRIOR), weights)
+    stages.run("gates", make_gates, only(recipe, *GATES), weights)
 
 
 def cv_recipe(recipe: dict) -> None:
     out = Path(recipe["run"] + "-cv")
     stages = Stages(out / "stages.json")
-    stages.run("data", make_data, recipe)
+    stages.run("data", make_data, only(recipe, "synthetic"))
     folders = fine_tunings(recipe, stages, out, recipe["folds"])
     config = tune_config(recipe, out, recipe["folds"])
     stages.run("soup", soup, folders, config, recipe.get("base_share", 0.0))

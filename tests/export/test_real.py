@@ -147,6 +147,10 @@ def test_realtune_trains_each_fold_scores_its_photos_and_resumes(tmp_path):
     stamp = (tmp_path / "run" / "fold-1" / "last.pt").stat().st_mtime_ns
     assert tune(cfg)["scores"] == result["scores"]  # finished folds are not trained again
     assert (tmp_path / "run" / "fold-1" / "last.pt").stat().st_mtime_ns == stamp
+    # a finished fold trained with other options is not taken for this run's
+    changed = r"trained with other options \(occlusion_weight 2.0 -> 8.0\)"
+    with pytest.raises(SystemExit, match=changed):
+        tune(replace(cfg, occlusion_weight=8.0))
 
 
 @needs_real
@@ -194,6 +198,10 @@ def test_realtune_goes_on_from_its_last_epoch(tmp_path):
     tune(replace(cfg, epochs=2))  # as after an interruption: the run goes on, not over
     history = json.loads(last.read_text())
     assert [h["epoch"] for h in history] == [1, 2] and history[0] == first[0]
+    # but not with another learning rate: that would be neither run
+    with pytest.raises(SystemExit, match=r"all/last.pt was trained with other options \(lr"):
+        tune(replace(cfg, epochs=3, lr=1e-3))
+    assert [h["epoch"] for h in json.loads(last.read_text())] == [1, 2]
 
 
 @needs_real
