@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import sys
 from functools import cache
 from pathlib import Path
@@ -32,6 +33,8 @@ import numpy as np
 
 from export.data.images import read_bgr
 from export.data.realdata import RealCluster, RealDataError, load_clusters
+
+log = logging.getLogger(__name__)
 
 Box = tuple[float, float, float, float]
 BOX_TOLERANCE = 1.0  # px: entry boxes are the annotation's, rounded to 0.1 px
@@ -77,16 +80,21 @@ def coco_boxes(coco: Path, photo: Path) -> dict[str, Box]:
 
 def _yolo(photo: Path, shape: tuple[int, ...] | None) -> list[tuple[int, Box]]:
     """(class, box in photo pixels) of each line of ``photo``'s YOLO label file, in order;
-    ``shape`` (height, width, ...) where the photo has been read already."""
+    ``shape`` (height, width, ...) where the photo has been read already. A line whose box
+    has no width or height marks no fruit: it is left out (and numbers none), with a
+    warning that names it."""
     labels = photo.parent.parent / "labels" / f"{photo.stem}.txt"
     if not labels.is_file():
         raise RealDataError(f"{photo}: no --coco given and no YOLO labels at {labels}")
     h, w = (shape or read_bgr(photo).shape)[:2]
     out = []
-    for line in labels.read_text().splitlines():
+    for n, line in enumerate(labels.read_text().splitlines(), 1):
         if not line.strip():
             continue
         c, x, y, bw, bh = line.split()[:5]
+        if float(bw) <= 0 or float(bh) <= 0:
+            log.warning("%s line %d: a box of no size (%s x %s), left out", labels, n, bw, bh)
+            continue
         cx, cy, hw, hh = float(x) * w, float(y) * h, float(bw) * w / 2, float(bh) * h / 2
         out.append((int(c), _xyxy(cx - hw, cy - hh, cx + hw, cy + hh)))
     return out

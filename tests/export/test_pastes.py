@@ -151,6 +151,22 @@ def test_yolo_classes_give_each_numbered_box_its_class(tmp_path):
     assert yolo_labels(photo, (100, 200, 3)) == (boxes, classes)  # the photo's size given
 
 
+def test_a_yolo_box_of_no_size_is_left_out_and_named(tmp_path, caplog):
+    import cv2
+
+    from export.annotate import yolo_labels
+
+    (tmp_path / "images").mkdir()
+    (tmp_path / "labels").mkdir()
+    cv2.imwrite(str(tmp_path / "images" / "a.jpg"), np.zeros((100, 200, 3), np.uint8))
+    lines = ["2 0.1 0.1 0.1 0.1", "2 0.37 0.08 0.000000 0.000000", "1 0.8 0.5 0.1 0.2"]
+    (tmp_path / "labels" / "a.txt").write_text("\n".join(lines))
+    boxes, classes = yolo_labels(tmp_path / "images" / "a.jpg")
+    assert classes == {"r1": 2, "r2": 1}  # the point numbers no fruit
+    assert boxes["r2"] == (150.0, 40.0, 170.0, 60.0)
+    assert "a.txt line 2: a box of no size" in caplog.text
+
+
 def test_compose_refuses_a_single_fruit():
     one = [Patch(disc(HUES[0]))]
     with pytest.raises(ValueError, match="two or more fruit"):
