@@ -318,3 +318,25 @@ def test_a_recipe_with_a_teacher_distils_the_teachers_run_of_the_same_folds(tmp_
     assert tune_config(student, tmp_path, 0).teacher == Path("runs/big")
     assert tune_config(student, tmp_path, 5).teacher == Path("runs/big-cv")
     assert tune_config(recipe, tmp_path, 5).teacher is None
+
+
+@needs_real
+def test_synthetic_states_anchored_to_the_start_have_nothing_to_learn_from_it(
+    tmp_path, tiny_dataset
+):
+    from export.real import read_photos
+    from export.realtune import Tuner
+
+    cfg = replace(small_tune(tmp_path, 3, folds=0), synthetic=[tiny_dataset], synth_batch=4)
+    clusters = load_clusters(cfg.clusters[0])
+    folder = tmp_path / "run" / "all"
+    folder.mkdir(parents=True)
+    photos = read_photos(clusters)
+    plain = Tuner(replace(cfg, lr=0.0), clusters, photos, folder)
+    anchored = Tuner(replace(cfg, lr=0.0, anchor_weight=1.0), clusters, photos, folder)
+    assert plain.anchor is None and anchored.anchor is not None
+    for tuner in (plain, anchored):
+        tuner.model.dropout.p = 0.0  # the model at its start computes what its anchor does
+    # the synthetic ranks leave a loss; the start's own answers on the same states do not
+    assert plain.step(plain.samples)[1] > 1e-3
+    assert abs(anchored.step(anchored.samples)[1]) < 1e-5
