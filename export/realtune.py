@@ -213,13 +213,23 @@ def pair_loss(scores: torch.Tensor, batch: list[RealSample]) -> torch.Tensor:
     return torch.stack(terms).sum() / sum(weights)
 
 
-def load_teacher(run: Path, part: str) -> GLSeqNet:
+def load_teacher(run: Path, part: str, pcfg: PreprocessConfig | None = None) -> GLSeqNet:
     """The weight mean of ``<run>/part-*/<part>/last.pt`` (``part`` is ``all`` or ``fold-K``):
-    the model a recipe's run made from the same real clusters as the run that distils it."""
+    the model a recipe's run made from the same real clusters as the run that distils it.
+    Refused where it was trained at other input sides than ``pcfg``'s: it follows the
+    student's inputs."""
     files = sorted(run.glob(f"part-*/{part}/last.pt"))
     if not files:
         raise SystemExit(f"no {run}/part-*/{part}/last.pt: run the teacher's recipe first")
-    return frozen(mean_model(files)[0])
+    model, own = mean_model(files)
+    sides = (own.global_size, own.local_size)
+    if pcfg is not None and sides != (pcfg.global_size, pcfg.local_size):
+        raise SystemExit(
+            f"{run}: the teacher was trained on {sides[0]}/{sides[1]} px inputs and would see "
+            f"this fine-tuning's {pcfg.global_size}/{pcfg.local_size} px ones: a teacher at "
+            "the same sides"
+        )
+    return frozen(model)
 
 
 def frozen(model: GLSeqNet) -> GLSeqNet:
@@ -310,7 +320,9 @@ class Tuner:
         )
         self.rng = np.random.default_rng(cfg.seed)
         self.bf16 = bf16_supported()
-        self.teacher = None if cfg.teacher is None else load_teacher(cfg.teacher, folder.name)
+        self.teacher = None
+        if cfg.teacher is not None:
+            self.teacher = load_teacher(cfg.teacher, folder.name, self.pcfg)
         self.anchor = frozen(load_checkpoint(cfg.init)[0]) if cfg.anchor_weight else None
         self.epoch = 0
         self.history: list[dict] = []

@@ -298,6 +298,9 @@ def test_a_fine_tuning_that_follows_its_own_start_as_teacher_has_nothing_to_lear
     folder = tmp_path / "run" / "all"
     folder.mkdir(parents=True)
     photos = read_photos(clusters)
+    smaller = replace(cfg, teacher=tmp_path / "teacher", global_size=64)
+    with pytest.raises(SystemExit, match="trained on 112/56 px inputs and would see this fine"):
+        Tuner(smaller, clusters, photos, folder)  # its answers would be on inputs it never saw
     plain = Tuner(cfg, clusters, photos, folder)
     follows = replace(cfg, teacher=tmp_path / "teacher", distill_weight=1.0, lr=0.0)
     taught = Tuner(follows, clusters, photos, folder)
