@@ -44,6 +44,7 @@ from export.data.images import read_bgr
 from export.data.pastes import Background, Patch, compose, lone_fruit
 from export.data.realdata import FOLDS, RealCluster, cut, load_clusters, photo_folds
 from export.dataset import load_states
+from export.evaluation.baselines import reddest_first
 from export.real import View, read_photos, views
 from export.train import (
     Augment,
@@ -109,6 +110,13 @@ class TuneConfig:
     # A folder of more photos (with their COCO file or YOLO labels) whose lone fruit are
     # pasted too; a photo of a cluster that the fold does not train on is left out. "": none.
     paste_photos: str = ""
+    # Share of composites whose fruit hang the redder in front (by ``reddest_first``'s
+    # measure), the rest at depths drawn apart from colour. In the real clusters the front
+    # fruit is the redder in 30 of the 38 occlusion pairs; composites drawn apart from colour
+    # teach that colour says nothing of depth. By that measure on the composites' own boxes
+    # (300 of them), the front fruit is the redder in 47 % of pairs at 0, 72 % at 0.58, 76 %
+    # at 0.8, 81 % at 0.9 and 83 % at 1 (two fruit of one colour differ by noise alone).
+    paste_redder_front: float = 0.0
     # A recipe's run folder whose model each fine-tuning also follows (export.train's
     # distillation): its parts' mean of the same fold, so a fold's teacher never saw its photos.
     teacher: Path | None = None
@@ -374,6 +382,7 @@ class Tuner:
                 "paste_weight": cfg.paste_weight,
                 "paste_free_weight": cfg.paste_free_weight,
                 "paste_photos": cfg.paste_photos,
+                "paste_redder_front": cfg.paste_redder_front,
                 "flip": True,
             },
             "seed": cfg.seed,
@@ -426,7 +435,13 @@ class Tuner:
         return real.item(), synth.item(), paste.item()
 
     def composite(self) -> RealSample:
-        cluster, image = compose(self.patches, self.backgrounds, self.rng, stem=paint_stem)
+        cluster, image = compose(
+            self.patches,
+            self.backgrounds,
+            self.rng,
+            stem=paint_stem,
+            redder_front=self.cfg.paste_redder_front,
+        )
         cfg = replace(self.cfg, free_weight=self.cfg.paste_free_weight)
         return RealSample(cluster, image, weighted_pairs(cluster, cfg))
 
@@ -512,7 +527,10 @@ def paste_sources(
             boxes, ripeness = coco_boxes(coco, path), None
         else:
             boxes, ripeness = yolo_labels(path, image.shape)
-        patches += lone_fruit(image, boxes, path, ripeness)
+        patches += [
+            replace(p, redness=float(reddest_first(p.bgr, [[0, 0, *p.bgr.shape[1::-1]]])[0]))
+            for p in lone_fruit(image, boxes, path, ripeness)
+        ]
         if path in photos:  # a training photo: no photo of ``more`` is one of ``photos``
             arr = np.array(list(boxes.values()), np.float64).reshape(-1, 4)
             backgrounds.append(Background(image, arr))

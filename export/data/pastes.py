@@ -49,6 +49,7 @@ class Patch:
     bgr: np.ndarray
     source: Path | None = None
     ripeness: int | None = None
+    redness: float = 0.0  # how red it is (higher is redder): what ``redder_front`` orders by
 
 
 def skin_share(bgr: np.ndarray) -> float:
@@ -169,10 +170,11 @@ class _Hung:
     mask: np.ndarray
 
 
-def _place(chosen: list[Patch], w: int, h: int, rng: np.random.Generator):
+def _place(chosen: list[Patch], w: int, h: int, rng: np.random.Generator, by_colour: bool = False):
     """(hung fruit, depth ranks, cover matrix, visible masks) of those of ``chosen`` hung
     with clear labels: each near an earlier one (so neighbours overlap about as often as on
-    a truss), at a random depth; a fruit whose spots all make a label unsure is left out."""
+    a truss), at a random depth (``by_colour``: the redder in front); a fruit whose spots all
+    make a label unsure is left out."""
     base = rng.uniform(0.13, 0.24) * min(w, h)
     hung: list[_Hung] = []
     labels: tuple = ([], np.zeros((0, 0)), [])
@@ -180,6 +182,8 @@ def _place(chosen: list[Patch], w: int, h: int, rng: np.random.Generator):
         r = base * rng.uniform(0.7, 1.35)
         aspect = p.bgr.shape[1] / p.bgr.shape[0]
         d = float(rng.uniform())
+        if by_colour:
+            d = -p.redness
         for _ in range(TRIES):
             if not hung:
                 cx, cy = w / 2 + rng.uniform(-0.1, 0.1) * w, h / 2 + rng.uniform(-0.1, 0.1) * h
@@ -207,25 +211,29 @@ def compose(
     name: str = "composite",
     stem=None,
     blur: float = 0.25,
+    redder_front: float = 0.0,
 ) -> tuple[RealCluster, np.ndarray]:
     """A composite cluster (its labels as ``RealCluster``, its crop the whole image) and its
     BGR image. ``stem(image, box, rng)``, if given, paints a stem across a front fruit of half
-    the composites that have one; a share ``blur`` of them is defocused. Raises ValueError
-    when ``patches`` holds fewer than two fruit."""
+    the composites that have one; a share ``blur`` of them is defocused. A share
+    ``redder_front`` of them hang their fruit by colour, the redder (``Patch.redness``) in
+    front, as the real photos mostly do; the rest at depths drawn apart from colour. Raises
+    ValueError when ``patches`` holds fewer than two fruit."""
     if len(patches) < 2:
         raise ValueError("compose needs two or more fruit to paste")
+    by_colour = bool(redder_front) and rng.random() < redder_front
     for _ in range(TRIES):
-        got = _try_compose(patches, backgrounds, rng, name, stem, blur)
+        got = _try_compose(patches, backgrounds, rng, name, stem, blur, by_colour)
         if got is not None:
             return got
     raise ValueError(f"no composite with clear labels in {TRIES} tries")
 
 
-def _try_compose(patches, backgrounds, rng, name, stem, blur):
+def _try_compose(patches, backgrounds, rng, name, stem, blur, by_colour=False):
     w, h = (int(v) for v in rng.integers(240, 480, 2))
     n = min(len(patches), int(rng.integers(2, 7)))
     chosen = [patches[int(k)] for k in rng.choice(len(patches), n, replace=False)]
-    hung, depth, cover, visible = _place(chosen, w, h, rng)
+    hung, depth, cover, visible = _place(chosen, w, h, rng, by_colour)
     if len(hung) < 2:
         return None
     image = _canvas(backgrounds, w, h, rng)

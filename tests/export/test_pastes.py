@@ -134,6 +134,36 @@ def test_a_composites_ripeness_pairs_put_the_riper_of_two_free_fruit_first():
     assert pairs >= 5  # the two known fruit are both free often enough to teach colour
 
 
+def test_composites_hung_by_colour_put_the_redder_fruit_in_front():
+    # Three fruit of redness 3, 2, 1: hung by colour, every occlusion pair's front fruit is
+    # the redder; drawn apart from colour, some are not.
+    patches = [Patch(disc(c), redness=float(3 - k)) for k, c in enumerate(HUES)]
+    grey = [Background(np.full((600, 600, 3), 128, np.uint8), np.zeros((0, 4)))]
+
+    def fronts(redder_front: float) -> list[bool]:
+        rng, out = np.random.default_rng(3), []
+        for _ in range(40):
+            cluster, image = compose(patches, grey, rng, blur=0.0, redder_front=redder_front)
+            who, colour = owner(image), {}
+            # a fruit's colour: the most of its box that is no colour of a fruit in front of
+            # it (a crescent's box holds much of the fruit that hides the rest of it)
+            while len(colour) < len(cluster.ids):
+                for fid, (x1, y1, x2, y2) in zip(cluster.ids, cluster.boxes, strict=True):
+                    ahead = cluster.blocked.get(fid, ())
+                    if fid in colour or any(f not in colour for f in ahead):
+                        continue
+                    inner = who[int(y1) : int(y2), int(x1) : int(x2)].ravel()
+                    keep = (inner >= 0) & ~np.isin(inner, [colour[f] for f in ahead])
+                    colour[fid] = int(np.bincount(inner[keep]).argmax())
+            red = {fid: patches[k].redness for fid, k in colour.items()}
+            out += [red[front] > red[back] for front, back in cluster.before]
+        return out
+
+    by_colour, apart = fronts(1.0), fronts(0.0)
+    assert len(by_colour) >= 10 and all(by_colour)
+    assert len(apart) >= 10 and not all(apart)
+
+
 def test_yolo_classes_give_each_numbered_box_its_class(tmp_path):
     import cv2
 
