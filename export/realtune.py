@@ -278,10 +278,15 @@ def score_views(model: GLSeqNet, pcfg: PreprocessConfig, views: list[View]) -> l
     return out
 
 
+def options(cfg: TuneConfig) -> dict[str, str]:
+    """``cfg``'s options as text, as a checkpoint's ``tune`` and ``scores.json`` record them."""
+    return {k: str(v) for k, v in asdict(cfg).items()}
+
+
 def same_options(path: Path, ckpt: dict, cfg: TuneConfig) -> None:
     """Refuses to go on from (or to keep) the checkpoint ``ckpt`` read from ``path`` where it
     was trained with options other than ``cfg``'s (those of ``RESUMABLE`` aside)."""
-    now = {k: str(v) for k, v in asdict(cfg).items()}
+    now = options(cfg)
     then = ckpt.get("tune", {})
     changed = sorted(k for k, v in then.items() if k not in RESUMABLE and now.get(k) != v)
     if changed:
@@ -356,7 +361,7 @@ class Tuner:
             "rng": self.rng.bit_generator.state,
             "epoch": self.epoch,
             "history": self.history,
-            "tune": {k: str(v) for k, v in asdict(self.cfg).items()},
+            "tune": options(self.cfg),
             "loss": "ranknet on annotated real pairs + synthetic ranknet",
             **self._card_meta(),
         }
@@ -573,7 +578,7 @@ def tune(cfg: TuneConfig) -> dict:
         return json.loads(done.read_text())
 
     scores = held_out_scores(clusters, photos, folds, score_fold)
-    return write_scores(cfg, folds, scores, config={k: str(v) for k, v in asdict(cfg).items()})
+    return write_scores(cfg, folds, scores, config=options(cfg))
 
 
 def held_out_scores(clusters: list[RealCluster], photos, folds: list[int], score_fold) -> list:
