@@ -91,6 +91,10 @@ class TuneConfig:
     lr: float = 3e-4  # peak AdamW learning rate (cosine decay after a short warm-up)
     weight_decay: float = 1e-4
     freeze_bn: bool = True  # keep batch-norm statistics as trained (a few real photos a step)
+    # The model's parts left as ``init`` has them, their names comma-separated (for example
+    # "global_backbone" or "global_backbone,local_backbone"; GLSeqNet's attributes): the
+    # fine-tuning moves the rest only. "": every part is trained.
+    freeze: str = ""
     crop_jitter: float = 0.08  # each crop edge moves by up to this fraction of the crop side
     box_jitter: float = 0.05  # each box edge moves by up to this fraction of the box side
     color_jitter: float = 0.2
@@ -283,6 +287,20 @@ def options(cfg: TuneConfig) -> dict[str, str]:
     return {k: str(v) for k, v in asdict(cfg).items()}
 
 
+def trained_parameters(model: GLSeqNet, freeze: str) -> list[torch.nn.Parameter]:
+    """The parameters a fine-tuning moves: all but those of the parts named in ``freeze``
+    (comma-separated attributes of ``model``), which stop taking gradients."""
+    names = [n.strip() for n in freeze.split(",") if n.strip()]
+    for name in names:
+        part = getattr(model, name, None)
+        if not isinstance(part, torch.nn.Module):
+            have = ", ".join(n for n, _ in model.named_children())
+            raise SystemExit(f"--freeze: the model has no part {name!r} (it has {have})")
+        for p in part.parameters():
+            p.requires_grad_(False)
+    return [p for p in model.parameters() if p.requires_grad]
+
+
 def same_options(path: Path, ckpt: dict, cfg: TuneConfig) -> None:
     """Refuses to go on from (or to keep) the checkpoint ``ckpt`` read from ``path`` where it
     was trained with options other than ``cfg``'s (those of ``RESUMABLE`` aside)."""
@@ -324,7 +342,7 @@ class Tuner:
         self.steps_per_epoch = math.ceil(len(self.samples) / cfg.real_batch)
         self.total = self.steps_per_epoch * cfg.epochs
         self.opt = torch.optim.AdamW(
-            self.model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay
+            trained_parameters(self.model, cfg.freeze), lr=cfg.lr, weight_decay=cfg.weight_decay
         )
         warm = max(1, self.total // 20)
         self.sched = torch.optim.lr_scheduler.LambdaLR(

@@ -343,3 +343,24 @@ def test_synthetic_states_anchored_to_the_start_have_nothing_to_learn_from_it(
     # the synthetic ranks leave a loss; the start's own answers on the same states do not
     assert plain.step(plain.samples)[1] > 1e-3
     assert abs(anchored.step(anchored.samples)[1]) < 1e-5
+
+
+@needs_real
+def test_a_frozen_part_keeps_its_starting_weights_while_the_rest_learn(tmp_path):
+    import torch
+
+    from export.real import read_photos
+    from export.realtune import Tuner
+
+    cfg = replace(small_tune(tmp_path, 3, folds=0), freeze="global_backbone", lr=1e-3)
+    clusters = load_clusters(cfg.clusters[0])
+    folder = tmp_path / "run" / "all"
+    folder.mkdir(parents=True)
+    tuner = Tuner(cfg, clusters, read_photos(clusters), folder)
+    start = {k: v.clone() for k, v in tuner.model.state_dict().items()}
+    tuner.step(tuner.samples)
+    moved = {k for k, v in tuner.model.state_dict().items() if not torch.equal(v, start[k])}
+    assert moved and all(not k.startswith("global_backbone.") for k in moved)
+    assert any(k.startswith("local_backbone.") for k in moved)
+    with pytest.raises(SystemExit, match="no part 'globl'"):
+        Tuner(replace(cfg, freeze="globl"), clusters, read_photos(clusters), folder)
