@@ -33,6 +33,7 @@ import argparse
 import hashlib
 import json
 import logging
+import shutil
 import time
 from dataclasses import asdict, fields, is_dataclass
 from pathlib import Path
@@ -86,12 +87,37 @@ def only(recipe: dict, *keys: str) -> dict:
     return {k: recipe[k] for k in keys}
 
 
+def made_otherwise(out: Path, spec: dict) -> str:
+    """How the generator's dataset under ``out`` differs from ``spec`` (its style, clusters
+    and seed, and this picking rule), as "seed 41 -> 42"; "" where it matches. A dataset
+    made otherwise (imported, say) is refused: the recipe would write over it."""
+    made = json.loads((out / "dataset.json").read_text()).get("generator") or {}
+    if made.get("name") != "export.synth":
+        raise SystemExit(
+            f"{out} holds a dataset that export.synth did not make, and the recipe's "
+            "synthetic sets are made there: name another folder in the recipe"
+        )
+    then = {
+        "style": (made.get("params") or {}).get("style"),
+        "clusters": made.get("clusters"),
+        "seed": made.get("seed"),
+        "rule": made.get("rule", 1),
+    }
+    now = {k: spec[k] for k in ("style", "clusters", "seed")} | {"rule": synth.RULE_VERSION}
+    return ", ".join(f"{k} {then[k]} -> {now[k]}" for k in now if then[k] != now[k])
+
+
 def make_data(recipe: dict) -> None:
-    for out, spec in recipe["synthetic"].items():
-        if (Path(out) / "dataset.json").is_file():
-            continue
+    for name, spec in recipe["synthetic"].items():
+        out = Path(name)
+        if (out / "dataset.json").is_file():
+            changed = made_otherwise(out, spec)
+            if not changed:
+                continue
+            log.info("%s was made with other settings (%s): made again", out, changed)
+            shutil.rmtree(out)
         synth.main(
-            ["--out", out, "--style", spec["style"], "--clusters", str(spec["clusters"]),
+            ["--out", name, "--style", spec["style"], "--clusters", str(spec["clusters"]),
              "--seed", str(spec["seed"])]
         )  # fmt: skip
 

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import json
 
-from export.recipe import Stages
+import pytest
+
+from export.recipe import Stages, make_data
 
 
 def test_a_stage_runs_again_where_its_arguments_changed_and_so_do_the_stages_after_it(tmp_path):
@@ -33,3 +35,22 @@ def test_a_stage_recorded_without_its_arguments_runs_again(tmp_path):
     Stages(path).run("soup", calls.append, 1)
     assert calls == [1]
     assert json.loads(path.read_text())["soup"]["key"]
+
+
+def test_a_synthetic_set_whose_settings_changed_is_made_again_and_a_foreign_one_is_kept(tmp_path):
+    out = tmp_path / "gh"
+    spec = {"style": "greenhouse", "clusters": 2, "seed": 3}
+    make_data({"synthetic": {str(out): spec}})
+    (out / "mine.txt").write_text("kept while the settings stay")
+    make_data({"synthetic": {str(out): spec}})
+    assert (out / "mine.txt").is_file()
+    make_data({"synthetic": {str(out): spec | {"clusters": 3}}})
+    doc = json.loads((out / "dataset.json").read_text())
+    assert len(doc["clusters"]) == 3 and not (out / "mine.txt").exists()
+
+    imported = tmp_path / "own"
+    imported.mkdir()
+    (imported / "dataset.json").write_text(json.dumps({"source": "annotated", "clusters": []}))
+    with pytest.raises(SystemExit, match="did not make, and the recipe"):
+        make_data({"synthetic": {str(imported): spec}})
+    assert (imported / "dataset.json").is_file()
