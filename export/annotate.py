@@ -78,11 +78,15 @@ def coco_boxes(coco: Path, photo: Path) -> dict[str, Box]:
     return _numbered(ripe_boxes)
 
 
+# The YOLO lines already named by a warning: each is named once a process.
+_WARNED: set[tuple[Path, int]] = set()
+
+
 def _yolo(photo: Path, shape: tuple[int, ...] | None) -> list[tuple[int, Box]]:
     """(class, box in photo pixels) of each line of ``photo``'s YOLO label file, in order;
     ``shape`` (height, width, ...) where the photo has been read already. A line whose box
     has no width or height marks no fruit: it is left out (and numbers none), with a
-    warning that names it."""
+    warning that names it the first time it is read."""
     labels = photo.parent.parent / "labels" / f"{photo.stem}.txt"
     if not labels.is_file():
         raise RealDataError(f"{photo}: no --coco given and no YOLO labels at {labels}")
@@ -93,7 +97,9 @@ def _yolo(photo: Path, shape: tuple[int, ...] | None) -> list[tuple[int, Box]]:
             continue
         c, x, y, bw, bh = line.split()[:5]
         if float(bw) <= 0 or float(bh) <= 0:
-            log.warning("%s line %d: a box of no size (%s x %s), left out", labels, n, bw, bh)
+            if (labels, n) not in _WARNED:  # a fine-tuning reads the labels once per fold
+                _WARNED.add((labels, n))
+                log.warning("%s line %d: a box of no size (%s x %s), left out", labels, n, bw, bh)
             continue
         cx, cy, hw, hh = float(x) * w, float(y) * h, float(bw) * w / 2, float(bh) * h / 2
         out.append((int(c), _xyxy(cx - hw, cy - hh, cx + hw, cy + hh)))

@@ -195,6 +195,9 @@ def test_a_yolo_box_of_no_size_is_left_out_and_named(tmp_path, caplog):
     assert classes == {"r1": 2, "r2": 1}  # the point numbers no fruit
     assert boxes["r2"] == (150.0, 40.0, 170.0, 60.0)
     assert "a.txt line 2: a box of no size" in caplog.text
+    caplog.clear()
+    assert yolo_labels(tmp_path / "images" / "a.jpg") == (boxes, classes)
+    assert "no size" not in caplog.text  # named once, not once per fold that reads it
 
 
 def test_compose_refuses_a_single_fruit():
