@@ -92,8 +92,8 @@ class TuneConfig:
     weight_decay: float = 1e-4
     freeze_bn: bool = True  # keep batch-norm statistics as trained (a few real photos a step)
     # The model's parts left as ``init`` has them, their names comma-separated (for example
-    # "global_backbone" or "global_backbone,local_backbone"; GLSeqNet's attributes): the
-    # fine-tuning moves the rest only. "": every part is trained.
+    # "global_backbone" or "global_backbone,local_backbone.stem"; GLSeqNet's submodules):
+    # the fine-tuning moves the rest only. "": every part is trained.
     freeze: str = ""
     crop_jitter: float = 0.08  # each crop edge moves by up to this fraction of the crop side
     box_jitter: float = 0.05  # each box edge moves by up to this fraction of the box side
@@ -289,13 +289,15 @@ def options(cfg: TuneConfig) -> dict[str, str]:
 
 def trained_parameters(model: GLSeqNet, freeze: str) -> list[torch.nn.Parameter]:
     """The parameters a fine-tuning moves: all but those of the parts named in ``freeze``
-    (comma-separated attributes of ``model``), which stop taking gradients."""
+    (comma-separated submodules of ``model``, such as ``local_backbone.blocks.0``), which
+    stop taking gradients."""
     names = [n.strip() for n in freeze.split(",") if n.strip()]
     for name in names:
-        part = getattr(model, name, None)
-        if not isinstance(part, torch.nn.Module):
+        try:
+            part = model.get_submodule(name)
+        except AttributeError:
             have = ", ".join(n for n, _ in model.named_children())
-            raise SystemExit(f"--freeze: the model has no part {name!r} (it has {have})")
+            raise SystemExit(f"--freeze: the model has no part {name!r} (it has {have})") from None
         for p in part.parameters():
             p.requires_grad_(False)
     return [p for p in model.parameters() if p.requires_grad]

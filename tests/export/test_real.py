@@ -356,11 +356,15 @@ def test_a_frozen_part_keeps_its_starting_weights_while_the_rest_learn(tmp_path)
     clusters = load_clusters(cfg.clusters[0])
     folder = tmp_path / "run" / "all"
     folder.mkdir(parents=True)
-    tuner = Tuner(cfg, clusters, read_photos(clusters), folder)
+    photos = read_photos(clusters)
+    tuner = Tuner(cfg, clusters, photos, folder)
     start = {k: v.clone() for k, v in tuner.model.state_dict().items()}
     tuner.step(tuner.samples)
     moved = {k for k, v in tuner.model.state_dict().items() if not torch.equal(v, start[k])}
     assert moved and all(not k.startswith("global_backbone.") for k in moved)
     assert any(k.startswith("local_backbone.") for k in moved)
+    early = Tuner(replace(cfg, freeze="local_backbone.stem"), clusters, photos, folder)
+    assert not any(p.requires_grad for p in early.model.local_backbone.stem.parameters())
+    assert all(p.requires_grad for p in early.model.local_backbone.blocks.parameters())
     with pytest.raises(SystemExit, match="no part 'globl'"):
-        Tuner(replace(cfg, freeze="globl"), clusters, read_photos(clusters), folder)
+        Tuner(replace(cfg, freeze="globl"), clusters, photos, folder)
