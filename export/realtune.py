@@ -597,15 +597,15 @@ def tune(cfg: TuneConfig) -> dict:
             done.write_text(json.dumps(score_views(tuner.run(), tuner.pcfg, test)))
         return json.loads(done.read_text())
 
-    scores = held_out_scores(clusters, photos, folds, score_fold)
+    scores = held_out_scores(views(clusters, photos), folds, score_fold)
     return write_scores(cfg, folds, scores, config=options(cfg))
 
 
-def held_out_scores(clusters: list[RealCluster], photos, folds: list[int], score_fold) -> list:
-    """Each cluster's scores from ``score_fold(k, views of fold k's clusters)``, fold by fold:
-    every cluster scored by the model of the fold that never saw its photo."""
-    test_views = views(clusters, photos)
-    scores: list[list[float] | None] = [None] * len(clusters)
+def held_out_scores(test_views: list[View], folds: list[int], score_fold) -> list:
+    """Each cluster's scores from ``score_fold(k, views of fold k's clusters)``, fold by fold
+    (``test_views`` and ``folds``: one per cluster): every cluster scored by the model of the
+    fold that never saw its photo."""
+    scores: list[list[float] | None] = [None] * len(test_views)
     for k in sorted(set(folds)):
         test = [i for i, f in enumerate(folds) if f == k]
         for i, s in zip(test, score_fold(k, [test_views[i] for i in test]), strict=True):
@@ -657,7 +657,7 @@ def soup(parts: list[Path], cfg: TuneConfig, base_share: float = 0.0) -> dict:
             log.info("soup fold-%d: %s Top-1 %.4f PMR %.4f", k, cfg.val, got["top1"], got["pmr"])
         return score_views(model, pcfg, test)
 
-    scores = held_out_scores(clusters, read_photos(clusters), folds, score_fold)
+    scores = held_out_scores(views(clusters), folds, score_fold)
     return write_scores(
         cfg, folds, scores, soup_of=[str(p) for p in parts], base_share=base_share, val=val
     )

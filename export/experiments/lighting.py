@@ -31,8 +31,8 @@ import numpy as np
 
 from export.data.realdata import RealCluster, load_clusters
 from export.evaluation.baselines import reddest_first
-from export.real import outcome, rate, read_photos, views
-from export.realtune import mean_model, score_views
+from export.real import outcome, read_photos, views
+from export.realtune import held_out_scores, mean_model, score_views
 from export.training.checkpoint import load_checkpoint
 
 log = logging.getLogger(__name__)
@@ -87,13 +87,9 @@ def read_run(run: Path) -> tuple[list[Path], list[int]]:
 
 
 def counts(clusters: list[RealCluster], scores: list) -> dict[str, list[float]]:
-    """Right and out of how many, for each metric of ``METRICS``."""
+    """Right (a tie half) and out of how many, for each metric of ``METRICS``."""
     got = [outcome(c, np.asarray(s)) for c, s in zip(clusters, scores, strict=True)]
-    out = {}
-    for m in METRICS:
-        n = sum(o.counts(m)[1] for o in got)
-        out[m] = [round(rate(got, m) * n, 2), n]
-    return out
+    return {m: [float(v) for v in np.sum([o.counts(m) for o in got], 0)] for m in METRICS}
 
 
 def lighting(
@@ -117,11 +113,12 @@ def lighting(
         vs = views(clusters, {p: change(im) for p, im in photos.items()})
         row = {}
         for method, per_fold in models.items():
-            scores: list = [None] * len(clusters)
-            for k, (model, pcfg) in per_fold.items():
-                test = [i for i, f in enumerate(folds) if f == k]
-                for i, s in zip(test, score_views(model, pcfg, [vs[i] for i in test]), strict=True):
-                    scores[i] = s
+
+            def score_fold(k: int, test: list, per_fold=per_fold) -> list:
+                model, pcfg = per_fold[k]
+                return score_views(model, pcfg, test)
+
+            scores = held_out_scores(vs, folds, score_fold)
             row[method] = counts(clusters, scores)
         row["reddest_first"] = counts(clusters, [reddest_first(v.image, v.boxes) for v in vs])
         out[name] = row
