@@ -7,7 +7,7 @@ HOST ?= 127.0.0.1
 PORT ?= 8000
 # The recipe of the shipped weights (export.recipe) and the real clusters it is judged on.
 RECIPE ?= weights/recipe.json
-REAL ?= annotations/tomato_plant.json annotations/field_farm1.json
+REAL ?= annotations/tomato_plant.json annotations/field_farm1.json annotations/camera.json
 
 .PHONY: help serve test install-serve install-all redis-server weights cv real gates proxy \
 	evaluate bench lint typecheck

@@ -11,8 +11,8 @@ A gate can only be measured where the reduced precision runs: weights exported o
 without bf16 record the bf16 gate as not run. Gate them again on the machine that will
 serve them, which rewrites only the gates it measured::
 
-    python -m export.gates --weights weights --data data/gh-val \
-        --real-clusters annotations/tomato_plant.json annotations/field_farm1.json
+    python -m export.gates --weights weights --data data/gh-val --real-clusters \
+        annotations/tomato_plant.json annotations/field_farm1.json annotations/camera.json
 
 With ``--real-clusters`` a gate also ranks those real clusters through the service's path and
 passes only where it changed no first pick and flipped no annotated pair against fp32: on
