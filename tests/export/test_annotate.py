@@ -53,6 +53,17 @@ def test_check_passes_on_the_shared_clusters(capsys):
     assert out.strip().endswith("0 problems")
 
 
+@pytest.mark.parametrize(
+    "name", json.loads((ROOT / "weights" / "recipe.json").read_text())["real_clusters"]
+)
+def test_check_passes_on_every_clusters_file_the_recipe_trains_on(name, capsys):
+    # camera.json's boxes come from YOLO labels in the frame the photo's EXIF orientation
+    # gives; an entry whose box is not its id's box there is a problem.
+    code, out = _run(capsys, "check", str(ROOT / name))
+    assert code == 0, out
+    assert out.strip().endswith("0 problems")
+
+
 def _one_entry(tmp_path: Path, **change) -> Path:
     entry = json.loads((REAL / "clusters.json").read_text())["probes"][0] | change
     path = tmp_path / "clusters.json"
