@@ -182,10 +182,15 @@ def train_pairs(cluster: RealCluster) -> list[tuple[int, int]]:
     return sorted((cluster.index(a), cluster.index(b)) for a, b in pairs)
 
 
-def rate(outcomes: list[Outcome], metric: str) -> float:
+def totals(outcomes: list[Outcome], metric: str) -> tuple[float, int]:
+    """Right (a tie half) and out of how many, over every cluster's ``outcomes``."""
     got = [o.counts(metric) for o in outcomes]
-    n = sum(c for _, c in got)
-    return sum(h for h, _ in got) / n if n else float("nan")
+    return sum(h for h, _ in got), sum(c for _, c in got)
+
+
+def rate(outcomes: list[Outcome], metric: str) -> float:
+    hits, n = totals(outcomes, metric)
+    return hits / n if n else float("nan")
 
 
 def _resample_rates(outcomes: list[Outcome], metric: str, idx: np.ndarray) -> np.ndarray:
@@ -206,7 +211,7 @@ def interval(values: np.ndarray) -> list[float]:
 def summarize(outcomes: list[Outcome], idx: np.ndarray) -> dict:
     out = {}
     for m in METRICS:
-        hits, n = (sum(o.counts(m)[k] for o in outcomes) for k in (0, 1))
+        hits, n = totals(outcomes, m)
         out[m] = {
             "rate": rate(outcomes, m),
             "hits": float(hits),

@@ -31,7 +31,7 @@ import numpy as np
 
 from export.data.realdata import RealCluster, load_clusters
 from export.evaluation.baselines import reddest_first
-from export.real import outcome, read_photos, views
+from export.real import outcome, read_photos, totals, views
 from export.realtune import held_out_scores, mean_model, score_views
 from export.training.checkpoint import load_checkpoint
 
@@ -89,7 +89,7 @@ def read_run(run: Path) -> tuple[list[Path], list[int]]:
 def counts(clusters: list[RealCluster], scores: list) -> dict[str, list[float]]:
     """Right (a tie half) and out of how many, for each metric of ``METRICS``."""
     got = [outcome(c, np.asarray(s)) for c, s in zip(clusters, scores, strict=True)]
-    return {m: [float(v) for v in np.sum([o.counts(m) for o in got], 0)] for m in METRICS}
+    return {m: [float(v) for v in totals(got, m)] for m in METRICS}
 
 
 def lighting(
