@@ -23,7 +23,7 @@ import torch
 
 from export.flops import gmacs
 from export.gates import parity_check, precision_gates
-from export.quantize import calibration_inputs, quantize
+from export.quantize import ONNXRUNTIME_METHOD, calibration_inputs, quantize
 from export.training.checkpoint import load_checkpoint, save_checkpoint
 from export.training.model import GLSeqNet
 from service.runtime.backends import OUTPUT_NAMES
@@ -121,7 +121,7 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
     if calibration is not None:
         inputs = calibration_inputs(calibration, pcfg, model.cfg.needs_boxes)
         quantize(onnx_path, int8_path(onnx_path), inputs)
-        quantization = Quantization(str(calibration), len(inputs))
+        quantization = Quantization(str(calibration), len(inputs), ONNXRUNTIME_METHOD)
     gates = precision_gates(onnx_path, pcfg, data) if data is not None else {}
     pt_path = out / f"{MODEL_NAME}.pt"  # the weights alone, to fine-tune from (--init)
     save_checkpoint(pt_path, model, pcfg, {"loss": ckpt.get("loss"), "val": ckpt.get("val")})

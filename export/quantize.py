@@ -2,16 +2,25 @@
 precision backend: onnxruntime QDQ, or an OpenVINO IR made by NNCF (``--runtime openvino``).
 
     python -m export.quantize --model weights/glseqnet.onnx --data data/gh-val \
-        --calibration-data data/gh-train [--runtime openvino] [--card]
+        --calibration-data data/gh-train [--calibration-real annotations/*.json] \
+        [--real-holdout 2] [--runtime openvino] [--card]
 
 Calibrates on the first ``--calibration`` states of ``--calibration-data`` (the service's own
-preprocessing), writes the int8 model beside the fp32 one (``glseqnet-int8.onnx`` or
-``glseqnet-int8.xml`` + ``.bin``, where the ``onnxruntime-int8`` and ``openvino-int8``
-backends look for it), runs the export's precision gate on every state of ``--data`` and
-times both models on the paper's input (one 112 global, five 56 local, batch 1; and the
-boxes for a model that takes them). ``--card`` records the files, their digests and the gate
-in ``model.json``, so that ``GLSEQ_BACKEND=auto`` may choose it. ``python -m export.export``
-does the onnxruntime one on every export. The last line printed is one JSON object.
+preprocessing) and, with ``--calibration-real``, on the real clusters of those files as well,
+each cropped and prepared as ``POST /rank`` prepares it (``export.real.views``): activations
+of real photos under LED or daylight span other ranges than the generator's. Writes the int8
+model beside the fp32 one (``glseqnet-int8.onnx`` or ``glseqnet-int8.xml`` + ``.bin``, where
+the ``onnxruntime-int8`` and ``openvino-int8`` backends look for it), runs the export's
+precision gate on every state of ``--data`` and times both models on the paper's input (one
+112 global, five 56 local, batch 1; and the boxes for a model that takes them). ``--card``
+records the files, their digests and the gate in ``model.json``, so that
+``GLSEQ_BACKEND=auto`` may choose it. ``python -m export.export`` does the onnxruntime one,
+on synthetic states only, on every export. The last line printed is one JSON object.
+
+The real gate (``export.gates --real-clusters``) then ranks clusters the calibration saw.
+``--real-holdout K`` says what that is worth: it quantizes K times more, each time with the
+real clusters of all photo folds but one, and counts the first picks changed and annotated
+pairs flipped against fp32 on the fold left out (in the card too, with ``--card``).
 """
 
 from __future__ import annotations
@@ -19,16 +28,24 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import shutil
+import tempfile
+from collections.abc import Sequence
 from pathlib import Path
 
+from export.data.realdata import load_clusters, photo_folds
 from export.dataset import load_states
 from export.gates import precision_gates, state_inputs
+from export.real import View, disagreement, service_scores, views
+from service.runtime.backends import OnnxRuntimeBackend
 from service.runtime.card import ModelCard, PrecisionGate, Quantization, file_sha256
-from service.runtime.preprocess import PreprocessConfig
+from service.runtime.preprocess import PreprocessConfig, model_inputs
+from service.runtime.ranker import Ranker
 from service.runtime.selection import OPENVINO_INT8, int8_path, load_backend, openvino_int8_path
 from service.runtime.timing import median_ms
 
 CALIBRATION_STATES = 200
+ONNXRUNTIME_METHOD = "onnxruntime QDQ, convolutions only, the two stems in fp32, 7-bit weights"
 # NNCF's recipe that passed the gate on the shipped weights (docs/latency.md): int8
 # convolutions only. The default (CNN) recipe also quantizes the residual adds and the
 # attention and head matmuls, and made another first choice than fp32 on 5% of the states.
@@ -42,9 +59,29 @@ def calibration_inputs(
     return state_inputs(load_states(data)[:n], pcfg, with_boxes)
 
 
+def real_inputs(vs: Sequence[View], pcfg: PreprocessConfig, with_boxes: bool = False) -> list[dict]:
+    """Model inputs of real cluster views (``export.real.views``), as the service makes them."""
+    return [model_inputs(v.image, v.boxes, pcfg, with_boxes=with_boxes) for v in vs]
+
+
+def stem_convolutions(model: Path) -> list[str]:
+    """The names of the convolutions of the two backbones' stems, which see the pixels."""
+    import onnx
+
+    graph = onnx.load(str(model)).graph
+    return [n.name for n in graph.node if n.op_type == "Conv" and "/stem/" in n.name]
+
+
 def quantize(model: Path, out: Path, inputs: list[dict]) -> None:
-    """QDQ int8: per-channel signed weights, unsigned activations calibrated on ``inputs``
-    (named model inputs, as ``state_inputs`` makes them)."""
+    """QDQ int8 of the convolutions but the stems (``ONNXRUNTIME_METHOD``): per-channel signed
+    weights, unsigned activations calibrated on ``inputs`` (named model inputs, as
+    ``state_inputs`` makes them). On the shipped weights and the real clusters, quantizing
+    every operator (the attention and head matmuls and the adds among them too) moved the
+    scores by 0.54 on average and changed first picks; the convolutions alone by 0.24, with
+    the stems in fp32 by 0.19 (8-bit weights, synthetic calibration; docs/latency.md).
+    The weights keep 7 bits (``reduce_range``): on a CPU without VNNI, onnxruntime multiplies
+    uint8 by int8 in pairs summed into 16 bits, which 8-bit weights can overflow (saturate),
+    so int8 would answer there otherwise than on the CPU it was gated on; 7 bits cannot."""
     from onnxruntime.quantization import (
         CalibrationDataReader,
         QuantFormat,
@@ -72,6 +109,9 @@ def quantize(model: Path, out: Path, inputs: list[dict]) -> None:
             activation_type=QuantType.QUInt8,
             weight_type=QuantType.QInt8,
             per_channel=True,
+            reduce_range=True,
+            op_types_to_quantize=["Conv"],
+            nodes_to_exclude=stem_convolutions(pre),
         )
     finally:
         pre.unlink(missing_ok=True)
@@ -96,6 +136,36 @@ def quantize_openvino(model: Path, out: Path, inputs: list[dict]) -> None:
     )
     out.parent.mkdir(parents=True, exist_ok=True)
     ov.save_model(quantized, str(out), compress_to_fp16=False)
+
+
+def held_out_changes(
+    model: Path, runtime: str, synthetic: list[dict], vs: Sequence[View], k: int
+) -> dict:
+    """First picks changed and annotated pairs flipped against fp32 on each photo fold of
+    ``vs``, by an int8 model calibrated on ``synthetic`` and the views of the other folds,
+    summed over the ``k`` folds. The folds are ``photo_folds``', as the cross-validation's."""
+    kind, where, make, _ = RUNTIMES[runtime]
+    card = ModelCard.load(model.parent / "model.json")
+    folds = photo_folds([v.cluster for v in vs], k)
+    ref = Ranker(card, OnnxRuntimeBackend(model))
+    inputs = real_inputs(vs, card.preprocess, card.needs_boxes)
+    total = {"first_picks_changed": 0, "pairs_flipped": 0, "pairs": 0}
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = Path(tmp) / model.name
+        shutil.copy(model, copy)
+        shutil.copy(model.parent / "model.json", copy.parent / "model.json")
+        for fold in range(k):
+            held = [v for v, f in zip(vs, folds, strict=True) if f == fold]
+            seen = [x for x, f in zip(inputs, folds, strict=True) if f != fold]
+            make(copy, where(copy), synthetic + seen)
+            ranker = Ranker(card, load_backend(kind, copy))
+            d = disagreement(
+                [service_scores(ranker, v) for v in held],
+                [service_scores(ref, v) for v in held],
+                held,
+            )
+            total = {key: total[key] + d[key] for key in total}
+    return {"folds": k, "clusters": len(vs), **total}
 
 
 RUNTIMES = {  # --runtime: (backend kind, where it lies, how it is made, card artifact)
@@ -128,6 +198,14 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--data", type=Path, required=True, help="states the gate runs on")
     ap.add_argument("--calibration-data", type=Path, default=None, help="default: --data")
     ap.add_argument("--calibration", type=int, default=CALIBRATION_STATES)
+    ap.add_argument(
+        "--calibration-real", type=Path, nargs="+", default=[], metavar="CLUSTERS",
+        help="clusters files (docs/annotating.md) whose real views are calibrated on too",
+    )  # fmt: skip
+    ap.add_argument(
+        "--real-holdout", type=int, default=0, metavar="K",
+        help="also count what int8 changes on each of K photo folds left out of calibration",
+    )  # fmt: skip
     ap.add_argument("--runtime", choices=sorted(RUNTIMES), default="onnxruntime")
     ap.add_argument("--card", action="store_true", help="record the int8 model in model.json")
     ap.add_argument("--runs", type=int, default=300)
@@ -137,7 +215,14 @@ def main(argv: list[str] | None = None) -> None:
     card = ModelCard.load(card_path)
     pcfg = card.preprocess
     calibration = args.calibration_data or args.data
-    inputs = calibration_inputs(calibration, pcfg, card.needs_boxes, args.calibration)
+    synthetic = calibration_inputs(calibration, pcfg, card.needs_boxes, args.calibration)
+    vs = views([c for path in args.calibration_real for c in load_clusters(path)])
+    if args.real_holdout and len(vs) < args.real_holdout:
+        ap.error(f"--real-holdout {args.real_holdout} needs that many real clusters at least")
+    held_out = None
+    if args.real_holdout:
+        held_out = held_out_changes(args.model, args.runtime, synthetic, vs, args.real_holdout)
+    inputs = synthetic + real_inputs(vs, pcfg, card.needs_boxes)
     kind, where, make, _ = RUNTIMES[args.runtime]
     out = where(args.model)
     make(args.model, out, inputs)
@@ -149,13 +234,15 @@ def main(argv: list[str] | None = None) -> None:
         "backend": kind,
         "threads": args.threads,
         "gate": gate.to_dict(),
+        "held_out": held_out,
     }
     for name, backend_kind in (("fp32", "onnxruntime"), ("int8", kind)):
         backend = load_backend(backend_kind, args.model, args.threads)
         report[f"{name}_p50_ms"] = median_ms(backend, paper, args.runs, 30)
     if args.card:
-        method = OPENVINO_METHOD if args.runtime == "openvino" else None
-        quantization = Quantization(str(calibration), len(inputs), method)
+        method = OPENVINO_METHOD if args.runtime == "openvino" else ONNXRUNTIME_METHOD
+        real = tuple(str(p) for p in args.calibration_real) or None
+        quantization = Quantization(str(calibration), len(inputs), method, real, held_out)
         recorded(card, args.runtime, out, quantization, gate).save(card_path)
     print(
         f"fp32 {report['fp32_p50_ms']:.2f} ms, {kind} {report['int8_p50_ms']:.2f} ms; gate "
@@ -163,6 +250,12 @@ def main(argv: list[str] | None = None) -> None:
         f"{gate.top1_agreement:.3f} of {gate.states} states, Top-1 {gate.top1:.3f} "
         f"(fp32 {gate.top1_fp32:.3f}), PMR {gate.pmr:.3f} (fp32 {gate.pmr_fp32:.3f})"
     )
+    if held_out is not None:
+        print(
+            f"on {held_out['clusters']} real clusters, each in a fold left out of calibration "
+            f"({held_out['folds']} folds by photo): {held_out['first_picks_changed']} first "
+            f"picks changed, {held_out['pairs_flipped']} of {held_out['pairs']} pairs flipped"
+        )
     print(json.dumps(report))
 
 

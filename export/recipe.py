@@ -76,9 +76,10 @@ def tune_config(recipe: dict, out: Path, folds: int, options: dict | None = None
     )
 
 
+INT8_HOLDOUT_FOLDS = 2  # photo folds the int8 calibration is checked on, each left out once
 # The recipe's keys each later stage reads: a change elsewhere in the recipe (its "about")
 # does not make it run again.
-EXPORT = ("gate_data", "calibration_data", "calibration_states")
+EXPORT = ("gate_data", "calibration_data", "calibration_states", "real_clusters")
 PRIOR = ("prior_data", "prior_clusters")
 GATES = ("real_clusters", "gate_data")
 
@@ -125,11 +126,18 @@ def make_data(recipe: dict) -> None:
 def make_export(recipe: dict, checkpoint: Path, weights: Path) -> None:
     gate_data = recipe["gate_data"]
     export_cli.main(["--checkpoint", str(checkpoint), "--out", str(weights), "--data", gate_data])
-    quantize.main(
-        ["--model", str(weights / "glseqnet.onnx"), "--runtime", "openvino", "--card",
-         "--data", gate_data, "--calibration-data", recipe["calibration_data"],
-         "--calibration", str(recipe["calibration_states"])]
-    )  # fmt: skip
+    # Both int8 models again, calibrated on the real clusters too; onnxruntime's also counts
+    # what it changes on photos left out of its calibration (export.quantize --real-holdout).
+    for runtime, extra in (
+        ("onnxruntime", ["--real-holdout", str(INT8_HOLDOUT_FOLDS)]),
+        ("openvino", []),
+    ):
+        quantize.main(
+            ["--model", str(weights / "glseqnet.onnx"), "--runtime", runtime, "--card",
+             "--data", gate_data, "--calibration-data", recipe["calibration_data"],
+             "--calibration", str(recipe["calibration_states"]),
+             "--calibration-real", *recipe["real_clusters"], *extra]
+        )  # fmt: skip
 
 
 def make_prior(recipe: dict, weights: Path) -> None:

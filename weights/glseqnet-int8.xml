@@ -15563,7 +15563,7 @@
 				</ignored_scope>
 				<model_type value="transformer" />
 				<preset value="mixed" />
-				<subset_size value="200" />
+				<subset_size value="254" />
 				<target_device value="ANY" />
 			</quantization>
 			<version value="3.4.0" />

@@ -173,8 +173,13 @@ class PrecisionGate:
 @dataclass(frozen=True)
 class Quantization:
     calibration: str  # the dataset the int8 activations were calibrated on
-    states: int
+    states: int  # its states, and the real clusters' views where there are some
     method: str | None = field(default=None, metadata=OMIT_NONE)  # absent: onnxruntime QDQ
+    # The clusters files whose real views were calibrated on too (``export.quantize
+    # --calibration-real``), and what the int8 model changed on photos it was not calibrated
+    # on (``--real-holdout``: folds, clusters, first_picks_changed, pairs_flipped, pairs).
+    real_clusters: tuple[str, ...] | None = field(default=None, metadata=OMIT_NONE)
+    held_out: dict | None = field(default=None, metadata=OMIT_NONE)
     extra: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
@@ -183,6 +188,8 @@ class Quantization:
     @classmethod
     def from_dict(cls, d: Mapping) -> Quantization:
         known, extra = _split(cls, d)
+        if known.get("real_clusters") is not None:
+            known["real_clusters"] = tuple(known["real_clusters"])
         return cls(**known, extra=extra)
 
 

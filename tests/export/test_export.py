@@ -58,9 +58,10 @@ def test_model_card_describes_preprocess_inputs_and_digests(exported_weights):
 def test_a_fresh_card_has_the_keys_of_the_shipped_one(exported_weights):
     """The service, the tests and the robots' tooling read model.json by key."""
     card, shipped = _card(exported_weights), _card(REPO_WEIGHTS)
-    # Written by the steps after the export (make weights): export.quantize --runtime
-    # openvino, export.prior, and each gate's real-cluster check (export.gates --real-clusters).
-    later = {"openvino_quantization", "openvino_int8", "harvest"}
+    # Written by the steps after the export (make weights): export.quantize (--runtime
+    # openvino; the real clusters' calibration and its held-out check), export.prior, and
+    # each gate's real-cluster check (export.gates --real-clusters).
+    later = {"openvino_quantization", "openvino_int8", "harvest", "real_clusters", "held_out"}
     assert list(card) == [k for k in shipped if k not in later]
     optional = {"averaged_from", *later}  # averaged_from: where export.average made them
     for section in ("preprocess", "training", "validation", "artifacts", "quantization", "parity"):
