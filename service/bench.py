@@ -32,7 +32,7 @@ import sys
 import tempfile
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -43,7 +43,7 @@ from service import loadgen
 from service.config import REPO_WEIGHTS
 from service.runtime.backends import Backend, OnnxRuntimeBackend
 from service.runtime.card import ModelCard
-from service.runtime.selection import int8_path, load_backend, openvino_int8_path
+from service.runtime.selection import int8_path, load_backend, not_reduced, openvino_int8_path
 from service.runtime.timing import time_backend
 
 HARVEST_KINDS = ("harvest", "harvest_image")
@@ -150,6 +150,29 @@ def add_floor(stats: dict, gmac: float, gflops: float, precision: str) -> None:
     stats["floor_precision"] = precision
 
 
+def model_stats(
+    card: ModelCard, name: str, backend: Backend, samples, gmac: float | None, rates: dict
+) -> dict:
+    """A model row: the samples' statistics, the card's gate and the compute floor."""
+    stats = {**summarize(samples), "gate": gate_status(card, name), "_samples": samples}
+    # No int8 floor: the matrix-multiply rate is measured for fp32 and bf16 only. The
+    # floor is the precision the backend computes in: OpenVINO runs a bf16 request in f32
+    # on a CPU without native bf16, where torch's bf16 matmul rate is an emulation's.
+    precision = name.rsplit("-", 1)[-1] if name.endswith(("bf16", "int8")) else "fp32"
+    emulated = precision == "bf16" and getattr(backend, "computes_in", "bf16") == "f32"
+    computes = "fp32" if emulated else precision
+    if gmac and computes in rates:
+        add_floor(stats, gmac, rates[computes], computes)
+    return stats
+
+
+def sixteen_fruit_backends(card: ModelCard, backends: Mapping[str, object]) -> list[str]:
+    """fp32 onnxruntime, then each timed reduced-precision backend whose gate lets ``auto``
+    serve it (``PrecisionGate.serves``)."""
+    served = [n for n in backends if (gate := card.gate(n)) is not None and gate.serves]
+    return ["onnxruntime", *served]
+
+
 def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     card = ModelCard.load(weights / "model.json")
     inputs = card.dummy_inputs()  # the paper's: 1 global, 5 local
@@ -167,28 +190,20 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
     backends["onnxruntime-nospin"] = lambda: OnnxRuntimeBackend(
         weights / "glseqnet.onnx", intra_threads=threads, spin="off"
     )
+    big = (card.flops_gmac or {}).get("one_global_sixteen_local")
     for name, make in backends.items():
         backend = make()
         samples = time_backend(backend, inputs, plan.model_runs, plan.model_warmup)
-        stats = {**summarize(samples), "gate": gate_status(card, name), "_samples": samples}
-        # No int8 floor: the matrix-multiply rate is measured for fp32 and bf16 only. The
-        # floor is the precision the backend computes in: OpenVINO runs a bf16 request in f32
-        # on a CPU without native bf16, where torch's bf16 matmul rate is an emulation's.
-        precision = name.rsplit("-", 1)[-1] if name.endswith(("bf16", "int8")) else "fp32"
-        emulated = precision == "bf16" and getattr(backend, "computes_in", "bf16") == "f32"
-        computes = "fp32" if emulated else precision
-        if gmac and computes in rates:
-            add_floor(stats, gmac, rates[computes], computes)
-        results[name] = stats
-    # The local stream runs once per fruit: fp32 onnxruntime at the card's largest recorded
-    # fruit count shows what a full cluster costs beside the paper's five.
-    big = (card.flops_gmac or {}).get("one_global_sixteen_local")
-    backend = OnnxRuntimeBackend(weights / "glseqnet.onnx", intra_threads=threads)
-    samples = time_backend(backend, card.dummy_inputs(n=16), plan.model_runs, plan.model_warmup)
-    stats = {**summarize(samples), "gate": "fp32", "_samples": samples}
-    if big:
-        add_floor(stats, big, rates["fp32"], "fp32")
-    results["onnxruntime-16-fruit"] = stats
+        results[name] = model_stats(card, name, backend, samples, gmac, rates)
+    # The local stream runs once per fruit: fp32 onnxruntime and each backend ``auto`` may
+    # serve, at the card's largest recorded fruit count, show what a full cluster costs
+    # beside the paper's five.
+    for name in sixteen_fruit_backends(card, backends):
+        backend = backends[name]()
+        if not_reduced(name, backend):  # bf16 computed in f32 here: auto leaves it out
+            continue
+        samples = time_backend(backend, card.dummy_inputs(n=16), plan.model_runs, plan.model_warmup)
+        results[f"{name}-16-fruit"] = model_stats(card, name, backend, samples, big, rates)
     floor = {"gmac": gmac, "gmac_16_fruit": big, "matmul_gflops": rates}
     return results, floor
 
@@ -528,13 +543,16 @@ def verdict(ms: float | None) -> str:
     return "PASS" if ms is not None and ms <= TARGET_MS else "FAIL"
 
 
+ROW = 33  # the row name's column: "model onnxruntime-int8-16-fruit" and a space
+
+
 def format_report(rep: dict) -> str:
     lines = [
         f"cpu: {rep['environment']['cpu']}, {rep['environment']['cores']} cores; "
         f"versions: {rep['environment']['versions']}",
         f"matmul rate: {rep['floor']['matmul_gflops']} GFLOP/s; model {rep['floor']['gmac']}"
         f" GMAC at 112/56 x5, {rep['floor'].get('gmac_16_fruit')} x16",
-        f"{'row':<28}{'p50':>8}{'p90':>8}{'p99':>8}{'max':>8}{'rps':>8}{'err':>5}  vs 22.6 ms",
+        f"{'row':<{ROW}}{'p50':>8}{'p90':>8}{'p99':>8}{'max':>8}{'rps':>8}{'err':>5}  vs 22.6 ms",
     ]
     for name, s in rep["model"].items():
         extra = (
@@ -543,14 +561,14 @@ def format_report(rep: dict) -> str:
             else ""
         ) + (f"  gate {s['gate']}" if s.get("gate", "fp32") != "fp32" else "")
         lines.append(
-            f"{'model ' + name:<28}{s['p50_ms']:>8.2f}{s['p90_ms']:>8.2f}"
+            f"{'model ' + name:<{ROW}}{s['p50_ms']:>8.2f}{s['p90_ms']:>8.2f}"
             f"{s['p99_ms']:>8.2f}{s['max_ms']:>8.2f}{'':>8}{'':>5}  "
             f"{verdict(s['p50_ms'])}{extra}"
         )
     for kind, rows in rep["http"].items():
         for level, s in rows.items():
             lines.append(
-                f"{'http ' + kind + ' ' + level:<28}{s.get('p50_ms', float('nan')):>8.2f}"
+                f"{'http ' + kind + ' ' + level:<{ROW}}{s.get('p50_ms', float('nan')):>8.2f}"
                 f"{s.get('p90_ms', float('nan')):>8.2f}{s.get('p99_ms', float('nan')):>8.2f}"
                 f"{s.get('max_ms', float('nan')):>8.2f}{s['rps']:>8.1f}{s['errors']:>5}  "
                 f"{verdict(s.get('p50_ms'))}"

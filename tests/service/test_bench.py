@@ -31,6 +31,10 @@ def test_bench_quick_reports_full_schema(tmp_path, repo_env, redis_url):
     assert rep["model"]["onnxruntime"]["floor_ms"] > 0
     assert rep["model"]["onnxruntime-16-fruit"]["p50_ms"] > 0  # a full cluster beside five
     card = json.loads((ROOT / "weights" / "model.json").read_text())["precision_gates"]
+    for kind, gate in card.items():  # and each backend auto may serve, at sixteen fruit too
+        served = gate["passed"] and (gate.get("real") or {}).get("passed")
+        if served and kind in rep["model"] and kind != "openvino-bf16":  # bf16: native only
+            assert rep["model"][f"{kind}-16-fruit"]["p50_ms"] > 0, kind
     int8 = card["onnxruntime-int8"]
     assert rep["model"]["onnxruntime-int8"]["gate"] == ("passed" if int8["passed"] else "failed")
     assert rep["model"]["onnxruntime"]["gate"] == "fp32"
