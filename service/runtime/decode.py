@@ -12,7 +12,8 @@ A JPEG cut short and given an end marker back decodes without an error, into gre
 when the stored image's last block is that grey, or the grey cannot tell (several scans,
 four components, a last restart interval of one MCU: ``imageio.Layout.grey_if_cut``), it is
 decoded again with filler where the scan ended (``_cut_short``): only a scan that stopped
-early reads the filler, and changes."""
+early reads the filler, and changes (at full size for a progressive file, whose last scans
+refine fine detail only)."""
 
 from __future__ import annotations
 
@@ -158,12 +159,19 @@ def _last_block_grey(img: np.ndarray, lay: Layout, reduce: int) -> bool:
 def _cut_short(data: bytes, lay: Layout, img: np.ndarray, reduce: int) -> bool:
     """Whether a JPEG's last scan stops before its last block (then given an end marker):
     decoded again with filler before the end marker, only such a scan reads it and changes.
-    A cut inside the last refinement scans of a progressive JPEG goes unseen: the picture
-    is whole, less sharp where that scan stops."""
+    Sequential files are compared at 1/8 size; progressive ones at full size, since their
+    last scans refine fine detail only, which a cut leaves less sharp where that scan stops.
+    That costs a progressive file one more full decode, two where it is decoded reduced or
+    turned (docs/service.md)."""
     if lay.grey_if_cut and not _last_block_grey(img, lay, reduce):
         return False
-    flags = cv2.IMREAD_REDUCED_COLOR_8 | cv2.IMREAD_IGNORE_ORIENTATION
+    # A 1/8 decode reads the DC coefficients only: enough where every scan holds them, not
+    # for a progressive file's last scans, which refine the AC ones (the fine detail).
+    scale = cv2.IMREAD_COLOR if lay.progressive else cv2.IMREAD_REDUCED_COLOR_8
+    flags = scale | cv2.IMREAD_IGNORE_ORIENTATION
     scan = data[: lay.end - 2].rstrip(b"\xff")  # fill bytes, or half a stuffed 0xFF 0x00
-    whole = cv2.imdecode(np.frombuffer(data, np.uint8, count=lay.end), flags)
+    whole: np.ndarray | None = img  # decoded at full size, as stored: no need to decode it again
+    if not (lay.progressive and reduce == 1 and lay.orientation == 1):
+        whole = cv2.imdecode(np.frombuffer(data, np.uint8, count=lay.end), flags)
     probe = cv2.imdecode(np.frombuffer(scan + _FILLER + b"\xff\xd9", np.uint8), flags)
     return whole is None or probe is None or not np.array_equal(whole, probe)

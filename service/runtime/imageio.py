@@ -72,6 +72,9 @@ class Layout:
     # or three components (most cameras' output), unless its last restart interval is one MCU
     # (decoded from zero bits when cut); a missing CMYK block decodes to another grey.
     grey_if_cut: bool = True
+    # JPEG: progressive (several scans, the last ones refining detail that a 1/8 decode, DC
+    # only, does not show; the cut check then compares full decodes).
+    progressive: bool = False
     # (width, height) as displayed, the frame boxes are in: set with the layout, so that the
     # decode reads it without a call back into this module.
     size: tuple[int, int] = field(init=False)
@@ -162,7 +165,7 @@ def _jpeg_layout(data: bytes, header_only: bool) -> Layout:
             h, w = struct.unpack(">HH", frame[1:5])
             grey = scans == 1 and coding in _SEQUENTIAL_HUFFMAN and len(components) in (1, 3)
             grey = grey and not lone_last
-            return Layout("jpeg", w, h, orientation, i + 2, grey)
+            return Layout("jpeg", w, h, orientation, i + 2, grey, coding == _PROGRESSIVE)
         if i + 4 > n:
             break
         (length,) = struct.unpack(">H", data[i + 2 : i + 4])

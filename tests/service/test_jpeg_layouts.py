@@ -229,8 +229,7 @@ def cut_points(data: bytes) -> list[int]:
     """Where to cut a layout short: inside each segment before the first scan (the Exif
     thumbnail among them), at and inside each scan's header, a tenth, half and nine tenths
     into each scan's data, and just before and after restart markers between two intervals
-    (the last one among them). A progressive file's last scan is cut only where a restart
-    marker goes missing: anywhere else the check cannot see it (the xfail below)."""
+    (the last one among them)."""
     found = scans(data)
     points, i = [], 2
     while i < found[0][0]:  # the segments before the first scan
@@ -238,14 +237,12 @@ def cut_points(data: bytes) -> list[int]:
         points += [i + 2 + length // 2] + ([i] if i > 2 else [])
         i += 2 + length
     points += [at for header, _, _ in found for at in (header, header + 6)]
-    unseen = len(found) - 1 if is_progressive(data) else len(found)  # where cuts go unseen
-    for n, (_, start, stop) in enumerate(found):
-        if n < unseen:
-            points += [start + (stop - start) * k // 10 for k in (1, 5, 9)]
+    for _, start, stop in found:
+        points += [start + (stop - start) * k // 10 for k in (1, 5, 9)]
         end = len(data[:stop].rstrip(b"\xff"))  # fill bytes before the next marker
         inner = [k for k in restart_markers(data, start, stop) if k + 2 < end]  # not closing
         for k in {*inner[:1], *inner[len(inner) // 2 : len(inner) // 2 + 1], *inner[-2:]}:
-            points += [k] + ([k + 2] if n < unseen or k != inner[-1] else [])
+            points += [k, k + 2]
     return sorted(set(points))
 
 
@@ -271,30 +268,29 @@ def test_accept_layout_when_whole(name, limits):
 @pytest.mark.parametrize("name", LAYOUTS)
 def test_refuse_layout_when_cut_short(name, limits):
     """Cut at each point, with nothing after (no end marker) and with an end marker put
-    back (what libjpeg decodes without an error), at both decode scales."""
+    back (what libjpeg decodes without an error), at both decode scales. A cut that loses
+    no pixel (a last refinement scan of two bytes that refines nothing) may be accepted."""
     data, _ = layout_bytes(name)
     points = cut_points(data)
     assert len(points) >= 8
+    whole = {reduce: accepts(data, limits, reduce) for reduce in REDUCED}
     passed = []
     for at in points:
         for cut in (data[:at], data[:at] + EOI):
             for reduce in REDUCED:
                 try:
-                    accepts(cut, limits, reduce)
-                    passed.append((at, cut.endswith(EOI), reduce))
+                    got = accepts(cut, limits, reduce)
                 except BadInput as err:
                     assert err.detail == CORRUPT
+                else:
+                    if not np.array_equal(got, whole[reduce]):
+                        passed.append((at, cut.endswith(EOI), reduce))
     assert not passed, f"{len(passed)} of {4 * len(points)} cuts accepted: {passed[:6]}"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=pytest.fail.Exception,
-    reason="known limit: a cut inside a progressive JPEG's last scan (luma AC refinement) "
-    "leaves every coefficient's scan present and only fine detail lost, which the 1/8 probe "
-    "cannot see",
-)
 def test_refuse_progressive_cut_inside_its_last_scan(limits):
+    """Its last scan refines the luma AC coefficients: every coefficient is there when it
+    stops, only fine detail is lost, which a 1/8 decode (DC only) cannot show."""
     data, _ = layout_bytes("progressive")
     _, start, stop = scans(data)[-1]
     try:
