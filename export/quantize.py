@@ -139,16 +139,21 @@ def quantize_openvino(model: Path, out: Path, inputs: list[dict]) -> None:
 
 
 def held_out_changes(
-    model: Path, runtime: str, synthetic: list[dict], vs: Sequence[View], k: int
+    model: Path,
+    card: ModelCard,
+    runtime: str,
+    synthetic: list[dict],
+    vs: Sequence[View],
+    inputs: list[dict],
+    k: int,
 ) -> dict:
     """First picks changed and annotated pairs flipped against fp32 on each photo fold of
-    ``vs``, by an int8 model calibrated on ``synthetic`` and the views of the other folds,
-    summed over the ``k`` folds. The folds are ``photo_folds``', as the cross-validation's."""
+    ``vs``, by an int8 model calibrated on ``synthetic`` and the other folds' ``inputs`` (the
+    views' ``real_inputs``), summed over the ``k`` folds. The folds are ``photo_folds``', as
+    the cross-validation's."""
     kind, where, make, _ = RUNTIMES[runtime]
-    card = ModelCard.load(model.parent / "model.json")
     folds = photo_folds([v.cluster for v in vs], k)
     ref = Ranker(card, OnnxRuntimeBackend(model))
-    inputs = real_inputs(vs, card.preprocess, card.needs_boxes)
     total = {"first_picks_changed": 0, "pairs_flipped": 0, "pairs": 0}
     with tempfile.TemporaryDirectory() as tmp:
         copy = Path(tmp) / model.name
@@ -219,10 +224,13 @@ def main(argv: list[str] | None = None) -> None:
     vs = views([c for path in args.calibration_real for c in load_clusters(path)])
     if args.real_holdout and len(vs) < args.real_holdout:
         ap.error(f"--real-holdout {args.real_holdout} needs that many real clusters at least")
+    real = real_inputs(vs, pcfg, card.needs_boxes)
     held_out = None
     if args.real_holdout:
-        held_out = held_out_changes(args.model, args.runtime, synthetic, vs, args.real_holdout)
-    inputs = synthetic + real_inputs(vs, pcfg, card.needs_boxes)
+        held_out = held_out_changes(
+            args.model, card, args.runtime, synthetic, vs, real, args.real_holdout
+        )
+    inputs = synthetic + real
     kind, where, make, _ = RUNTIMES[args.runtime]
     out = where(args.model)
     make(args.model, out, inputs)
@@ -241,8 +249,8 @@ def main(argv: list[str] | None = None) -> None:
         report[f"{name}_p50_ms"] = median_ms(backend, paper, args.runs, 30)
     if args.card:
         method = OPENVINO_METHOD if args.runtime == "openvino" else ONNXRUNTIME_METHOD
-        real = tuple(str(p) for p in args.calibration_real) or None
-        quantization = Quantization(str(calibration), len(inputs), method, real, held_out)
+        files = tuple(str(p) for p in args.calibration_real) or None
+        quantization = Quantization(str(calibration), len(inputs), method, files, held_out)
         recorded(card, args.runtime, out, quantization, gate).save(card_path)
     print(
         f"fp32 {report['fp32_p50_ms']:.2f} ms, {kind} {report['int8_p50_ms']:.2f} ms; gate "

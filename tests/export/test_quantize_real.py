@@ -15,7 +15,13 @@ from onnx import numpy_helper
 from onnx.onnx_pb import TensorProto
 
 from export.data.realdata import load_clusters
-from export.quantize import ONNXRUNTIME_METHOD, main, quantize, stem_convolutions
+from export.quantize import (
+    ONNXRUNTIME_METHOD,
+    calibration_inputs,
+    main,
+    quantize,
+    stem_convolutions,
+)
 from service.config import REPO_WEIGHTS
 from service.runtime.card import ModelCard
 
@@ -65,8 +71,6 @@ def check_convolutions_but_stems(fp32: Path, int8: Path) -> None:
 
 
 def test_quantize_leaves_all_but_the_convolutions_and_the_stems_in_fp32(tmp_path, tiny_dataset):
-    from export.quantize import calibration_inputs
-
     onnx_path = tmp_path / "glseqnet.onnx"
     shutil.copy(REPO_WEIGHTS / "glseqnet.onnx", onnx_path)
     card = ModelCard.load(REPO_WEIGHTS / "model.json")
