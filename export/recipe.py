@@ -10,7 +10,8 @@ changed in the recipe runs again, with every stage after it: a new ``base_share`
 soup. A fine-tuning trained with other options is refused (``export.realtune``): give the
 recipe another ``run`` folder. Delete ``stages.json`` to run every stage again:
 
-1. ``data``: the synthetic sets the recipe names (``export.synth``).
+1. ``data``: the synthetic sets the recipe names (``export.synth``; a style ``hard/<family>``
+   makes that family of ``export.hardcases``, in a folder named after it).
 2. ``tune-K``: the committed base checkpoint fine-tuned on every real cluster with synthetic
    states mixed in (``export.realtune --folds 0``), once per part of the recipe's ``soup``
    (each part's options over ``tune``'s), into ``<run>/part-K``; then ``soup``: the mean of
@@ -39,7 +40,7 @@ from dataclasses import asdict, fields, is_dataclass
 from pathlib import Path
 
 from export import export as export_cli
-from export import gates, prior, quantize, real, synth
+from export import gates, hardcases, prior, quantize, real, synth
 from export.realtune import TuneConfig, soup, tune
 
 log = logging.getLogger(__name__)
@@ -88,18 +89,23 @@ def only(recipe: dict, *keys: str) -> dict:
     return {k: recipe[k] for k in keys}
 
 
+HARD = "hard/"  # a synthetic set's style "hard/<family>": that family of export.hardcases
+
+
 def made_otherwise(out: Path, spec: dict) -> str:
     """How the generator's dataset under ``out`` differs from ``spec`` (its style, clusters
     and seed, and this picking rule), as "seed 41 -> 42"; "" where it matches. A dataset
     made otherwise (imported, say) is refused: the recipe would write over it."""
     made = json.loads((out / "dataset.json").read_text()).get("generator") or {}
-    if made.get("name") != "export.synth":
+    maker = "export.hardcases" if spec["style"].startswith(HARD) else "export.synth"
+    if made.get("name") != maker:
         raise SystemExit(
-            f"{out} holds a dataset that export.synth did not make, and the recipe's "
+            f"{out} holds a dataset that {maker} did not make, and the recipe's "
             "synthetic sets are made there: name another folder in the recipe"
         )
+    style = (made.get("params") or {}).get("style")
     then = {
-        "style": (made.get("params") or {}).get("style"),
+        "style": HARD + str(made.get("family")) if maker == "export.hardcases" else style,
         "clusters": made.get("clusters"),
         "seed": made.get("seed"),
         "rule": made.get("rule", 1),
@@ -111,12 +117,21 @@ def made_otherwise(out: Path, spec: dict) -> str:
 def make_data(recipe: dict) -> None:
     for name, spec in recipe["synthetic"].items():
         out = Path(name)
+        family = spec["style"].removeprefix(HARD) if spec["style"].startswith(HARD) else ""
+        if family and (family not in hardcases.FAMILIES or out.name != family):
+            raise SystemExit(
+                f"{name}: a set of style {spec['style']} must be one of "
+                f"{', '.join(HARD + f for f in hardcases.FAMILIES)}, in a folder named {family}"
+            )
         if (out / "dataset.json").is_file():
             changed = made_otherwise(out, spec)
             if not changed:
                 continue
             log.info("%s was made with other settings (%s): made again", out, changed)
             shutil.rmtree(out)
+        if family:
+            hardcases.generate(out.parent, spec["clusters"], spec["seed"], [family])
+            continue
         synth.main(
             ["--out", name, "--style", spec["style"], "--clusters", str(spec["clusters"]),
              "--seed", str(spec["seed"])]

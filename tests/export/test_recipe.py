@@ -54,3 +54,24 @@ def test_a_synthetic_set_whose_settings_changed_is_made_again_and_a_foreign_one_
     with pytest.raises(SystemExit, match="did not make, and the recipe"):
         make_data({"synthetic": {str(imported): spec}})
     assert (imported / "dataset.json").is_file()
+
+
+def test_a_hard_case_family_is_made_in_its_folder_and_made_again_for_another_seed(tmp_path):
+    out = tmp_path / "hard" / "big_blocked"
+    spec = {"style": "hard/big_blocked", "clusters": 2, "seed": 71}
+    make_data({"synthetic": {str(out): spec}})
+    doc = json.loads((out / "dataset.json").read_text())
+    assert doc["generator"]["family"] == "big_blocked" and len(doc["clusters"]) == 2
+    first = sorted(p.name for p in out.iterdir())
+    (out / "mine.txt").write_text("kept while the settings stay")
+    make_data({"synthetic": {str(out): spec}})
+    assert (out / "mine.txt").is_file()
+    make_data({"synthetic": {str(out): spec | {"seed": 72}}})
+    assert not (out / "mine.txt").exists()
+    assert json.loads((out / "dataset.json").read_text())["generator"]["seed"] == 72
+    assert sorted(p.name for p in out.iterdir()) == first  # the same clusters, drawn again
+
+    for name, style in [("edge", "hard/corner"), ("sliver", "hard/edge")]:
+        with pytest.raises(SystemExit, match="must be one of hard/sliver"):
+            make_data({"synthetic": {str(tmp_path / name): spec | {"style": style}}})
+    assert not (tmp_path / "edge").exists() and not (tmp_path / "sliver").exists()
