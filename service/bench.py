@@ -191,15 +191,16 @@ def bench_model(weights: Path, plan: Plan, threads: int) -> tuple[dict, dict]:
         weights / "glseqnet.onnx", intra_threads=threads, spin="off"
     )
     big = (card.flops_gmac or {}).get("one_global_sixteen_local")
+    made: dict[str, Backend] = {}  # kept for the sixteen-fruit rows: each compiled once
     for name, make in backends.items():
-        backend = make()
+        backend = made[name] = make()
         samples = time_backend(backend, inputs, plan.model_runs, plan.model_warmup)
         results[name] = model_stats(card, name, backend, samples, gmac, rates)
     # The local stream runs once per fruit: fp32 onnxruntime and each backend ``auto`` may
     # serve, at the card's largest recorded fruit count, show what a full cluster costs
     # beside the paper's five.
-    for name in sixteen_fruit_backends(card, backends):
-        backend = backends[name]()
+    for name in sixteen_fruit_backends(card, made):
+        backend = made[name]
         if not_reduced(name, backend):  # bf16 computed in f32 here: auto leaves it out
             continue
         samples = time_backend(backend, card.dummy_inputs(n=16), plan.model_runs, plan.model_warmup)
