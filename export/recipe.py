@@ -92,12 +92,17 @@ def only(recipe: dict, *keys: str) -> dict:
 HARD = "hard/"  # a synthetic set's style "hard/<family>": that family of export.hardcases
 
 
+def hard_family(spec: dict) -> str:
+    """The hard-case family a synthetic set's spec names (its style ``hard/<family>``), or ""."""
+    return spec["style"].removeprefix(HARD) if spec["style"].startswith(HARD) else ""
+
+
 def made_otherwise(out: Path, spec: dict) -> str:
     """How the generator's dataset under ``out`` differs from ``spec`` (its style, clusters
     and seed, and this picking rule), as "seed 41 -> 42"; "" where it matches. A dataset
     made otherwise (imported, say) is refused: the recipe would write over it."""
     made = json.loads((out / "dataset.json").read_text()).get("generator") or {}
-    maker = "export.hardcases" if spec["style"].startswith(HARD) else "export.synth"
+    maker = "export.hardcases" if hard_family(spec) else "export.synth"
     if made.get("name") != maker:
         raise SystemExit(
             f"{out} holds a dataset that {maker} did not make, and the recipe's "
@@ -117,7 +122,7 @@ def made_otherwise(out: Path, spec: dict) -> str:
 def make_data(recipe: dict) -> None:
     for name, spec in recipe["synthetic"].items():
         out = Path(name)
-        family = spec["style"].removeprefix(HARD) if spec["style"].startswith(HARD) else ""
+        family = hard_family(spec)
         if family and (family not in hardcases.FAMILIES or out.name != family):
             raise SystemExit(
                 f"{name}: a set of style {spec['style']} must be one of "
