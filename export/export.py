@@ -23,7 +23,7 @@ import torch
 
 from export.flops import gmacs
 from export.gates import parity_check, precision_gates
-from export.quantize import ONNXRUNTIME_METHOD, calibration_inputs, quantize
+from export.quantize import ONNXRUNTIME_METHOD, RUNTIMES, calibration_inputs, quantize
 from export.training.checkpoint import load_checkpoint, save_checkpoint
 from export.training.model import GLSeqNet
 from service.runtime.backends import OUTPUT_NAMES
@@ -37,11 +37,12 @@ from service.runtime.card import (
     Validation,
     dummy_inputs,
     file_sha256,
+    files_version,
     input_specs,
     output_specs,
 )
 from service.runtime.preprocess import PreprocessConfig, input_names
-from service.runtime.selection import int8_path
+from service.runtime.selection import REDUCED_PRECISION, int8_path
 
 OPSET = 17
 MODEL_NAME = "glseqnet"
@@ -103,8 +104,11 @@ def _training_data(ckpt: dict) -> Path | None:
     return path if path is not None and (path / "dataset.json").is_file() else None
 
 
-def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-4) -> ModelCard:
-    """Writes the artifacts and model.json; returns the model card."""
+def export_all(
+    checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-4, int8: bool = True
+) -> ModelCard:
+    """Writes the artifacts and model.json; returns the model card. Without ``int8`` no
+    onnxruntime int8 model is calibrated here (nor gated): ``export.quantize`` makes it."""
     model, pcfg, ckpt = load_checkpoint(checkpoint)
     # torch's stubs list no memory_format for Module.to, which takes it at run time.
     model = model.float().to(memory_format=torch.contiguous_format).eval()  # type: ignore[call-overload]
@@ -116,17 +120,19 @@ def export_all(checkpoint: Path, out: Path, data: Path | None, atol: float = 1e-
         candidate = Path(ckpt["val_data"]["path"])
         data = candidate if (candidate / "dataset.json").is_file() else None
     report = parity_check(model, pcfg, ts_path, onnx_path, data, atol)
-    calibration = _training_data(ckpt) or data
+    calibration = (_training_data(ckpt) or data) if int8 else None
     quantization = None
     if calibration is not None:
         inputs = calibration_inputs(calibration, pcfg, model.cfg.needs_boxes)
         quantize(onnx_path, int8_path(onnx_path), inputs)
         quantization = Quantization(str(calibration), len(inputs), ONNXRUNTIME_METHOD)
-    gates = precision_gates(onnx_path, pcfg, data) if data is not None else {}
+    made = quantization is not None
+    kinds = [k for k in REDUCED_PRECISION if made or k != RUNTIMES["onnxruntime"][0]]
+    gates = precision_gates(onnx_path, pcfg, data, kinds) if data is not None else {}
     pt_path = out / f"{MODEL_NAME}.pt"  # the weights alone, to fine-tune from (--init)
     save_checkpoint(pt_path, model, pcfg, {"loss": ckpt.get("loss"), "val": ckpt.get("val")})
     files = {"onnx": onnx_path, "torchscript": ts_path, "checkpoint": pt_path}
-    if quantization is not None:
+    if made:
         files["onnx_int8"] = int8_path(onnx_path)
     card = build_card(model, pcfg, ckpt, files, report.summary(), quantization, gates)
     card.save(out / "model.json")
@@ -148,7 +154,7 @@ def build_card(
     val = ckpt.get("val")
     return ModelCard(
         name=MODEL_NAME,
-        version=f"{dt.date.today():%Y.%m.%d}+{digests[files['onnx'].name][:8]}",
+        version=files_version(digests),
         created=dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
         architecture=model.cfg.to_dict(),
         preprocess=pcfg,
@@ -191,9 +197,16 @@ def main(argv: list[str] | None = None) -> None:
         help="dataset for the parity check (default: the checkpoint's validation set)",
     )
     ap.add_argument("--atol", type=float, default=1e-4)
+    ap.add_argument(
+        "--no-int8",
+        dest="int8",
+        action="store_false",
+        help="no onnxruntime int8 model here: export.quantize makes it (as make weights does, "
+        "calibrated on the real clusters too)",
+    )
     args = ap.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
-    card = export_all(args.checkpoint, args.out, args.data, args.atol)
+    card = export_all(args.checkpoint, args.out, args.data, args.atol, args.int8)
     summary = {k: card.to_dict()[k] for k in ("version", "parity", "validation")}
     print(json.dumps(summary))
 

@@ -38,7 +38,7 @@ from export.dataset import load_states
 from export.gates import precision_gates, state_inputs
 from export.real import View, disagreement, service_scores, views
 from service.runtime.backends import OnnxRuntimeBackend
-from service.runtime.card import ModelCard, PrecisionGate, Quantization, file_sha256
+from service.runtime.card import ModelCard, PrecisionGate, Quantization
 from service.runtime.preprocess import PreprocessConfig, model_inputs
 from service.runtime.ranker import Ranker
 from service.runtime.selection import OPENVINO_INT8, int8_path, load_backend, openvino_int8_path
@@ -188,12 +188,10 @@ def recorded(
     gates = {**card.precision_gates, kind: gate}
     if runtime == "onnxruntime":
         return dataclasses.replace(card, quantization=quantization, precision_gates=gates)
-    weights = out.with_suffix(".bin")
     return dataclasses.replace(
-        card,
+        card.with_file(out.with_suffix(".bin")),  # the IR's weights
         openvino_quantization=quantization,
         precision_gates=gates,
-        sha256={**card.sha256, weights.name: file_sha256(weights)},
     )
 
 

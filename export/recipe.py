@@ -17,8 +17,9 @@ recipe another ``run`` folder. Delete ``stages.json`` to run every stage again:
    (each part's options over ``tune``'s), into ``<run>/part-K``; then ``soup``: the mean of
    the parts' weights (``export.realtune.soup``, ``<run>/soup.pt``), with the base's own
    weights in it at the recipe's ``base_share`` (0 where absent).
-3. ``export``: TorchScript, ONNX, onnxruntime int8, parity and precision gates
-   (``export.export``), then the OpenVINO int8 IR (``export.quantize``).
+3. ``export``: TorchScript, ONNX, parity and the bf16 gate (``export.export --no-int8``),
+   then the onnxruntime int8 model and the OpenVINO int8 IR, each calibrated on synthetic
+   states and the real clusters (``export.quantize``).
 4. ``prior``: the harvest prior fitted on synthetic harvests (``export.prior``).
 5. ``gates``: every precision gate measured again, on synthetic states and on the real
    clusters (``export.gates``): ``auto`` serves only a backend that changed nothing there.
@@ -145,8 +146,10 @@ def make_data(recipe: dict) -> None:
 
 def make_export(recipe: dict, checkpoint: Path, weights: Path) -> None:
     gate_data = recipe["gate_data"]
-    export_cli.main(["--checkpoint", str(checkpoint), "--out", str(weights), "--data", gate_data])
-    # Both int8 models again, calibrated on the real clusters too; onnxruntime's also counts
+    export_cli.main(
+        ["--checkpoint", str(checkpoint), "--out", str(weights), "--data", gate_data, "--no-int8"]
+    )
+    # Both int8 models, calibrated on the real clusters too; onnxruntime's also counts
     # what it changes on photos left out of its calibration (export.quantize --real-holdout).
     for runtime, extra in (
         ("onnxruntime", ["--real-holdout", str(INT8_HOLDOUT_FOLDS)]),

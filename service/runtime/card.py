@@ -12,6 +12,7 @@ in ``extra`` and written back, so an old or new card survives load -> save.
 from __future__ import annotations
 
 import dataclasses
+import datetime as dt
 import hashlib
 import json
 import math
@@ -313,12 +314,22 @@ def file_sha256(path: Path) -> str:
     return h.hexdigest()
 
 
+def files_version(sha256: Mapping[str, str], day: dt.date | None = None) -> str:
+    """The version a card gives its files: the day (today by default) and the first 8 hex
+    digits of one digest over every file's name and sha256, in name order, so that any file
+    made again differently (an int8 model calibrated anew, say) gives a new version."""
+    h = hashlib.sha256()
+    for name in sorted(sha256):
+        h.update(f"{name} {sha256[name]}\n".encode())
+    return f"{day or dt.date.today():%Y.%m.%d}+{h.hexdigest()[:8]}"
+
+
 @dataclass(frozen=True, kw_only=True)
 class ModelCard:
     """Fields in the order the export has always written them."""
 
     name: str
-    version: str  # date + the first 8 hex digits of the ONNX file's sha256
+    version: str  # files_version(sha256): date + 8 hex digits of every file's digest
     created: str | None = None  # ISO time of the export
     architecture: dict | None = None  # export.training.model.GLSeqNetConfig.to_dict()
     preprocess: PreprocessConfig
@@ -366,8 +377,13 @@ class ModelCard:
     def with_artifact(self, kind: str, path: Path) -> ModelCard:
         """This card with the file ``path`` (beside the card) recorded as format ``kind``."""
         artifacts = Artifacts.from_dict({**self.artifacts.to_dict(), kind: path.name})
+        return dataclasses.replace(self.with_file(path), artifacts=artifacts)
+
+    def with_file(self, path: Path) -> ModelCard:
+        """This card with the digest of ``path`` (beside the card) recorded, and the version
+        of its files as they now are."""
         digests = {**self.sha256, path.name: file_sha256(path)}
-        return dataclasses.replace(self, artifacts=artifacts, sha256=digests)
+        return dataclasses.replace(self, sha256=digests, version=files_version(digests))
 
     def to_dict(self) -> dict:
         out = _dump(self)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import datetime as dt
 import hashlib
 import json
 import os
@@ -12,10 +13,11 @@ import numpy as np
 import pytest
 import torch
 
+from export.export import export_all
 from export.gates import ParityError, parity_check
 from export.training.model import GLSeqNet
 from service.config import REPO_WEIGHTS
-from service.runtime.card import ModelCard
+from service.runtime.card import ModelCard, files_version
 from service.runtime.preprocess import PreprocessConfig
 
 
@@ -52,7 +54,20 @@ def test_model_card_describes_preprocess_inputs_and_digests(exported_weights):
     assert card["quantization"]["states"] > 0
     gate = card["precision_gates"]["onnxruntime-int8"]
     assert gate["installed"] and gate["states"] > 0 and 0.0 <= gate["top1_agreement"] <= 1.0
-    assert card["version"].endswith("+" + card["sha256"]["glseqnet.onnx"][:8])
+    day, _, digest = card["version"].partition("+")
+    assert card["version"] == files_version(card["sha256"], dt.date(*map(int, day.split("."))))
+    assert len(digest) == 8
+
+
+def test_export_without_int8_leaves_the_int8_model_to_quantize(tiny_run, tiny_dataset, tmp_path):
+    """make weights calibrates the onnxruntime int8 model once, in export.quantize (on the real
+    clusters too): the export before it makes none and gates none."""
+    card = export_all(tiny_run / "best.pt", tmp_path, data=tiny_dataset, int8=False)
+    assert not (tmp_path / "glseqnet-int8.onnx").exists()
+    assert card.artifacts.onnx_int8 is None and card.quantization is None
+    assert "onnxruntime-int8" not in card.precision_gates
+    assert "openvino-bf16" in card.precision_gates
+    assert set(card.sha256) == {"glseqnet.ts", "glseqnet.onnx", "glseqnet.pt"}
 
 
 def test_a_fresh_card_has_the_keys_of_the_shipped_one(exported_weights):

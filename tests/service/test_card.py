@@ -4,6 +4,7 @@ with one clear message, and the stand-in inputs match the card's input layout.""
 from __future__ import annotations
 
 import dataclasses
+import datetime as dt
 import hashlib
 import json
 import stat
@@ -92,6 +93,23 @@ def test_an_updated_card_saves_the_update_and_keeps_the_rest(tmp_path):
     }
     assert raw["training"] == _raw()["training"]
     assert ModelCard.load(path) == updated
+
+
+def test_the_version_changes_with_any_file_and_only_with_a_file(tmp_path):
+    """A robot's answer names the version that ranked it: an int8 model calibrated again
+    must not go out under the old one."""
+    card = ModelCard.load(SHIPPED)
+    int8 = tmp_path / "glseqnet-int8.onnx"
+    int8.write_bytes(b"one calibration")
+    one = card.with_artifact("onnx_int8", int8)
+    assert one.version != card.version
+    assert card.with_artifact("onnx_int8", int8).version == one.version  # the same files
+    int8.write_bytes(b"another calibration")
+    assert card.with_artifact("onnx_int8", int8).version != one.version
+    # the day is today's, the rest 8 hex digits
+    day, _, digest = one.version.partition("+")
+    assert day == f"{dt.date.today():%Y.%m.%d}" and len(digest) == 8
+    int(digest, 16)
 
 
 def test_save_replaces_the_file_whole_and_leaves_nothing_beside_it(tmp_path):
