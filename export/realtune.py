@@ -85,6 +85,9 @@ class TuneConfig:
     # RankNet weight of a synthetic (blocked, free) pair against 1 for the others: the
     # generator knows exactly which fruit is in front, the lesson the real pairs have least of.
     synth_blocked_weight: float = 1.0
+    # RankNet weight of a synthetic pair of two free fruit (which the picking rule orders by
+    # ripeness and how much of each shows) against 1 for the others.
+    synth_free_weight: float = 1.0
     occlusion_weight: float = 2.0  # a [front, back] pair, the order a gripper needs
     ripeness_weight: float = 1.0  # a [riper, less ripe] pair
     free_weight: float = 1.0  # a (free, blocked) pair
@@ -438,7 +441,9 @@ class Tuner:
             with bf16_autocast(self.bf16):
                 s = self.model(g.contiguous(memory_format=torch.channels_last), loc, mask, boxes)
             flags = blocked_tensor([self.synth.states[int(i)] for i in idx], mask.shape[1])
-            weight = blocked_pair_weights(flags, cfg.synth_blocked_weight)
+            weight = blocked_pair_weights(
+                flags, cfg.synth_blocked_weight, both_free=cfg.synth_free_weight
+            )
             synth = ranknet_loss(s.float(), ranks, mask, weight)
             synth = self.followed(synth, s, (g, loc, mask, boxes), anchor=True)
             synth = self.followed(synth, s, (g, loc, mask, boxes))

@@ -33,16 +33,22 @@ def real_pairs(mask: torch.Tensor) -> torch.Tensor:
 
 
 def blocked_pair_weights(
-    blocked: torch.Tensor, weight: float, both_blocked: float = 1.0
+    blocked: torch.Tensor, weight: float, both_blocked: float = 1.0, both_free: float = 1.0
 ) -> torch.Tensor:
     """[B, N, N] pair weights: ``weight`` for a (blocked, free) pair, ``both_blocked`` for a
-    pair of two blocked fruit, 1 for any other.
+    pair of two blocked fruit, ``both_free`` for a pair of two free ones, 1 for any other.
 
     ``blocked`` [B, N]: 1 blocked, 0 free, -1 not known (such a fruit's pairs weigh 1)."""
     b, f = blocked == 1, blocked == 0
     mixed = (b.unsqueeze(2) & f.unsqueeze(1)) | (f.unsqueeze(2) & b.unsqueeze(1))
     two = b.unsqueeze(2) & b.unsqueeze(1)
-    return 1.0 + (weight - 1.0) * mixed.float() + (both_blocked - 1.0) * two.float()
+    free = f.unsqueeze(2) & f.unsqueeze(1)
+    return (
+        1.0
+        + (weight - 1.0) * mixed.float()
+        + (both_blocked - 1.0) * two.float()
+        + (both_free - 1.0) * free.float()
+    )
 
 
 def ranknet_loss(

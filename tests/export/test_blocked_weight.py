@@ -68,6 +68,14 @@ def test_both_blocked_weight_scales_only_pairs_of_two_blocked_fruit():
     assert w[0, 3] == w[3, 1] == w[2, 3] == 1.0  # an unknown fruit
 
 
+def test_both_free_weight_scales_only_pairs_of_two_free_fruit():
+    blocked = torch.tensor([[0, 0, 1, -1]])
+    w = blocked_pair_weights(blocked, 1.0, both_free=3.0)[0]
+    assert w[0, 1] == w[1, 0] == 3.0  # free, free
+    assert w[0, 2] == w[2, 1] == 1.0  # free, blocked
+    assert w[0, 3] == w[3, 1] == w[2, 3] == 1.0  # an unknown fruit
+
+
 def test_weighted_ranknet_leans_on_the_blocked_pair():
     ranks = torch.tensor([[1, 2, 3]])  # fruit 0 and 1 free, fruit 2 blocked
     mask = torch.ones(1, 3)
