@@ -20,6 +20,8 @@ from service.runtime.card import (
     PrecisionGate,
     TensorSpec,
     dummy_inputs,
+    file_sha256,
+    files_version,
     input_specs,
 )
 from service.runtime.preprocess import PreprocessConfig, input_names
@@ -110,6 +112,14 @@ def test_the_version_changes_with_any_file_and_only_with_a_file(tmp_path):
     day, _, digest = one.version.partition("+")
     assert day == f"{dt.date.today():%Y.%m.%d}" and len(digest) == 8
     int(digest, 16)
+
+
+def test_the_shipped_version_names_the_shipped_files():
+    card = ModelCard.load(SHIPPED)
+    day = dt.date(*map(int, card.version.partition("+")[0].split(".")))
+    for name, digest in card.sha256.items():
+        assert file_sha256(SHIPPED.parent / name) == digest, name
+    assert card.version == files_version(card.sha256, day)
 
 
 def test_save_replaces_the_file_whole_and_leaves_nothing_beside_it(tmp_path):
