@@ -17,9 +17,11 @@ distribution does not hold, besides the default generator's own held-out seed:
   painted at full resolution (``full``); ``inpainted_full``: the greenhouse set inpainted at
   full resolution, as training data is.
 
-For every set: Top-1, PMR and the blocked-before-free pair accuracy (the fraction of
-(blocked, free) fruit pairs of a state where the free fruit scores higher), for every model
-and every heuristic of ``export.evaluation.baselines``. The sets are generated under
+For every set: Top-1, PMR, the first pick free (of the states that hold a blocked fruit
+and a free one, the share whose first pick is free: the real benchmark's first figure, and
+the error a gripper pays for), the blocked-before-free pair accuracy (the fraction of
+(blocked, free) fruit pairs of a state where the free fruit scores higher) and the order of
+two blocked fruit, for every model and every heuristic of ``export.evaluation.baselines``. The sets are generated under
 ``--data`` once.
 """
 
@@ -106,6 +108,19 @@ def pair_accuracy(samples: list[tuple[np.ndarray, list[bool]]]) -> tuple[float, 
     return (right / total if total else float("nan")), total
 
 
+def first_free_rate(samples: list[tuple[np.ndarray, list[bool]]]) -> tuple[float, int]:
+    """(share of states holding a blocked and a free fruit whose highest score is a free
+    fruit's, such states). A state of free fruit only, or of blocked only, cannot tell."""
+    right = total = 0
+    for scores, blocked in samples:
+        b = np.asarray(blocked, bool)
+        if b.all() or not b.any():
+            continue
+        total += 1
+        right += int(not b[int(np.argmax(np.asarray(scores, np.float64)))])
+    return (right / total if total else float("nan")), total
+
+
 def blocked_order_accuracy(
     samples: list[tuple[np.ndarray, list[bool], np.ndarray]],
 ) -> tuple[float, int]:
@@ -126,6 +141,7 @@ def blocked_order_accuracy(
 def _summary(pairs, blocked_pairs) -> dict:
     m = ranking_metrics(pairs)
     acc, n_pairs = pair_accuracy([(s, b) for s, b, _ in blocked_pairs])
+    free, n_free = first_free_rate([(s, b) for s, b, _ in blocked_pairs])
     bb, n_bb = blocked_order_accuracy(blocked_pairs)
     return {
         "top1": m["top1"],
@@ -133,6 +149,8 @@ def _summary(pairs, blocked_pairs) -> dict:
         "pair_acc": acc,
         "states": m["n"],
         "pairs": n_pairs,
+        "first_free": free,
+        "first_free_states": n_free,
         "blocked_order_acc": bb,
         "blocked_order_pairs": n_bb,
     }
@@ -189,15 +207,20 @@ def markdown(result: dict) -> str:
         first = next(iter(rows.values()))
         lines += [
             f"### {name} ({first['states']} states, {first['pairs']} blocked/free pairs, "
-            f"{first['blocked_order_pairs']} blocked/blocked pairs)",
+            f"{first['blocked_order_pairs']} blocked/blocked pairs, "
+            f"{first['first_free_states']} states with a blocked and a free fruit)",
             "",
-            "| method | Top-1 | PMR | blocked-before-free pairs | blocked/blocked order |",
-            "| --- | --- | --- | --- | --- |",
+            "| method | Top-1 | PMR | first pick free | blocked-before-free pairs "
+            "| blocked/blocked order |",
+            "| --- | --- | --- | --- | --- | --- |",
         ]
         for method, r in rows.items():
             acc = "n/a" if r["pairs"] == 0 else f"{r['pair_acc']:.3f}"
             bb = "n/a" if r["blocked_order_pairs"] == 0 else f"{r['blocked_order_acc']:.3f}"
-            lines.append(f"| {method} | {r['top1']:.3f} | {r['pmr']:.3f} | {acc} | {bb} |")
+            ff = "n/a" if r["first_free_states"] == 0 else f"{r['first_free']:.3f}"
+            lines.append(
+                f"| {method} | {r['top1']:.3f} | {r['pmr']:.3f} | {ff} | {acc} | {bb} |"
+            )
         lines.append("")
     lines += ["### harvest without a new image (`session`: as a picking session answers it)", ""]
     lines += [

@@ -18,6 +18,7 @@ from export.proxy import (
     blocked_flags,
     blocked_order_accuracy,
     build_sets,
+    first_free_rate,
     markdown,
     pair_accuracy,
     score_set,
@@ -98,6 +99,17 @@ def test_blocked_order_counts_only_pairs_of_two_blocked_fruit():
     assert blocked_order_accuracy([(np.array([1.0, 0.0]), [False, True], ranks[:2])])[1] == 0
 
 
+def test_first_pick_free_counts_only_states_that_hold_both_kinds():
+    # A riper blocked fruit scored first is the gripper's error; a state of free fruit only
+    # (or of blocked only) has no wrong first pick of that kind and does not count.
+    right = (np.array([2.0, 3.0]), [True, False])
+    wrong = (np.array([3.0, 2.0, 1.0]), [True, False, False])
+    all_free = (np.array([1.0, 0.0]), [False, False])
+    assert first_free_rate([right, wrong, all_free]) == (0.5, 2)
+    rate, n = first_free_rate([all_free, (np.array([0.0]), [True])])
+    assert n == 0 and np.isnan(rate)
+
+
 def test_the_proxy_table_shows_both_pair_kinds_for_a_model_and_every_heuristic(
     tmp_path, exported_weights
 ):
@@ -107,9 +119,10 @@ def test_the_proxy_table_shows_both_pair_kinds_for_a_model_and_every_heuristic(
     assert set(rows) == {"model", *BASELINES}
     assert rows and all(r["states"] > 0 and r["pairs"] > 0 for r in rows.values())
     table = markdown({"sets": {"big_blocked": rows}, "inpainted": {}})
-    assert "blocked/blocked order" in table
+    assert "blocked/blocked order" in table and "first pick free" in table
+    assert all(r["first_free_states"] > 0 for r in rows.values())  # big blocked: both kinds
     for name, r in rows.items():
-        assert f"| {name} | {r['top1']:.3f} |" in table
+        assert f"| {name} | {r['top1']:.3f} | {r['pmr']:.3f} | {r['first_free']:.3f} |" in table
 
 
 def test_box_mask_marks_the_box_inside_its_crop():
