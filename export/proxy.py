@@ -21,8 +21,8 @@ For every set: Top-1, PMR, the first pick free (of the states that hold a blocke
 and a free one, the share whose first pick is free: the real benchmark's first figure, and
 the error a gripper pays for), the blocked-before-free pair accuracy (the fraction of
 (blocked, free) fruit pairs of a state where the free fruit scores higher) and the order of
-two blocked fruit, for every model and every heuristic of ``export.evaluation.baselines``. The sets are generated under
-``--data`` once.
+two blocked fruit, for every model and every heuristic of ``export.evaluation.baselines``.
+The sets are generated under ``--data`` once.
 """
 
 from __future__ import annotations
@@ -218,9 +218,7 @@ def markdown(result: dict) -> str:
             acc = "n/a" if r["pairs"] == 0 else f"{r['pair_acc']:.3f}"
             bb = "n/a" if r["blocked_order_pairs"] == 0 else f"{r['blocked_order_acc']:.3f}"
             ff = "n/a" if r["first_free_states"] == 0 else f"{r['first_free']:.3f}"
-            lines.append(
-                f"| {method} | {r['top1']:.3f} | {r['pmr']:.3f} | {ff} | {acc} | {bb} |"
-            )
+            lines.append(f"| {method} | {r['top1']:.3f} | {r['pmr']:.3f} | {ff} | {acc} | {bb} |")
         lines.append("")
     lines += ["### harvest without a new image (`session`: as a picking session answers it)", ""]
     lines += [

@@ -8,6 +8,8 @@
         --out docs/hard_cases.png
     python -m export.visualize composites --clusters annotations/tomato_plant.json \
         annotations/field_farm1.json --out docs/composites.jpg
+    python -m export.visualize blocked-first --model weights/glseqnet.onnx \
+        --than runs/base/glseqnet.onnx --data data/proxy --out docs/blocked_first.jpg
 
 ``sheet``: each strip is one cluster, left to right its states (a fruit is harvested between
 two states); every mature fruit carries its box and its annotated rank (1 = pick first).
@@ -20,6 +22,10 @@ the model's predicted (P) and the rule's (G) rank of every fruit; a red box is m
 ``composites``: composites of real fruit as ``export.realtune --paste-batch`` trains on them
 (``export.data.pastes``), from the photos of the clusters files: each fruit's visible box,
 green where free, red where blocked, and the [front, back] pairs.
+``blocked-first``: the states of the proxy's sets (``export.proxy``) where the model's first
+pick is a blocked fruit though a free one hangs there (with ``--than``: and the other model's
+first pick is free), each with the model's ranks; prints per set how many, and of those how
+many picked a blocked fruit riper than the rule's first (the skin's ripeness the rule reads).
 """
 
 from __future__ import annotations
@@ -34,6 +40,7 @@ import numpy as np
 from export.data.images import decode_bgr, read_bgr
 from export.dataset import load_states, read_manifest
 from export.evaluate import score_encoded
+from export.synth import skin_ripeness
 from service.runtime.preprocess import crop_all
 from service.runtime.ranker import Ranker
 
@@ -249,6 +256,73 @@ def composites_sheet(clusters: list[Path], out: Path, n: int = 4, seed: int = 11
     return _write(out, np.hstack(tiles))
 
 
+def _ripeness(root: Path, cluster: str, cache: dict) -> dict[str, float]:
+    """{fruit id: the ripeness its skin shows} of a generated cluster's scene."""
+    if cluster not in cache:
+        scene = json.loads((root / cluster / "annotations.json").read_text())["scene"]
+        cache[cluster] = {f["id"]: skin_ripeness(f) for f in scene["fruits"]}
+    return cache[cluster]
+
+
+def blocked_first(
+    model: Path, data: Path, out: Path, than: Path | None = None, most: int = 12
+) -> dict:
+    """{set: {"states", "blocked_first", "riper"}} and a sheet of up to ``most`` such states
+    (see the module's docstring); ``than`` counts only states whose first pick it gets free.
+    ``data``: the proxy's folder (its sets made where missing), or one dataset folder."""
+    from export.proxy import build_sets
+
+    one = (data / "dataset.json").is_file()
+    sets = {data.name: data} if one else build_sets(data)
+
+    ranker = Ranker.from_files(model)
+    other = Ranker.from_files(than) if than is not None else None
+    counts: dict[str, dict[str, int]] = {}
+    tiles = []
+    for name, root in sets.items():
+        row = counts[name] = {"states": 0, "blocked_first": 0, "riper": 0}
+        cache: dict = {}
+        for st in load_states(root):
+            if st.blocked is None or st.blocked.all() or not st.blocked.any():
+                continue
+            row["states"] += 1
+            blob = st.image.read_bytes()
+            scores, _ = score_encoded(ranker, blob, st.ids, st.boxes.astype(np.float64))
+            pick = int(np.argmax(scores))
+            if not st.blocked[pick]:
+                continue
+            if other is not None:
+                theirs, _ = score_encoded(other, blob, st.ids, st.boxes.astype(np.float64))
+                if st.blocked[int(np.argmax(theirs))]:
+                    continue
+            row["blocked_first"] += 1
+            ripe = _ripeness(root, st.cluster_id, cache)
+            first = st.ids[int(np.argmin(st.ranks))]
+            riper = ripe[st.ids[pick]] > ripe[first]
+            row["riper"] += int(riper)
+            if len(tiles) < most:
+                _, picture = _state_picture(ranker, st)
+                picture = cv2.resize(picture, (picture.shape[1] * 220 // picture.shape[0], 220))
+                label = np.full((18, picture.shape[1], 3), 255, np.uint8)
+                text = (
+                    f"{name} {st.cluster_id}/{st.index}: P1 blocked, ripeness "
+                    f"{ripe[st.ids[pick]]:.2f}; G1 {ripe[first]:.2f}"
+                )
+                cv2.putText(label, text, (4, 13), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (40, 40, 40), 1)
+                tiles.append(np.vstack([picture, label]))
+    if tiles:  # two columns, the states in order down the first, then the second
+        width = max(t.shape[1] for t in tiles)
+        tiles = [
+            np.pad(t, ((0, 8), (0, width - t.shape[1] + 8), (0, 0)), constant_values=255)
+            for t in tiles
+        ]
+        if len(tiles) % 2:
+            tiles.append(np.full_like(tiles[0], 255))
+        half = len(tiles) // 2
+        _write(out, np.hstack([np.vstack(tiles[:half]), np.vstack(tiles[half:])]))
+    return counts
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -271,8 +345,16 @@ def main(argv: list[str] | None = None) -> None:
     cp = sub.add_parser("composites", help="composites of real fruit, as fine-tuning sees them")
     cp.add_argument("--clusters", type=Path, nargs="+", required=True)
     cp.add_argument("--out", type=Path, required=True)
+    bf = sub.add_parser("blocked-first", help="proxy states whose first pick is a blocked fruit")
+    bf.add_argument("--model", type=Path, required=True)
+    bf.add_argument("--than", type=Path, default=None, help="only where this model picks free")
+    bf.add_argument("--data", type=Path, default=Path("data/proxy"))
+    bf.add_argument("--out", type=Path, required=True)
+    bf.add_argument("--most", type=int, default=12, help="states drawn")
     args = ap.parse_args(argv)
-    if args.cmd == "composites":
+    if args.cmd == "blocked-first":
+        print(json.dumps(blocked_first(args.model, args.data, args.out, args.than, args.most)))
+    elif args.cmd == "composites":
         print(composites_sheet(args.clusters, args.out))
     elif args.cmd == "sheet":
         print(contact_sheet(args.data, args.out, args.clusters, args.states))

@@ -25,6 +25,7 @@ from export.proxy import (
 )
 from export.synth import MIN_VISIBLE, SynthParams, current_rule, generate, make_cluster
 from export.training.model import GLSeqNet, GLSeqNetConfig, box_geometry, crop_box_mask
+from export.visualize import blocked_first
 from service.runtime.ranker import Ranker
 
 
@@ -123,6 +124,21 @@ def test_the_proxy_table_shows_both_pair_kinds_for_a_model_and_every_heuristic(
     assert all(r["first_free_states"] > 0 for r in rows.values())  # big blocked: both kinds
     for name, r in rows.items():
         assert f"| {name} | {r['top1']:.3f} | {r['pmr']:.3f} | {r['first_free']:.3f} |" in table
+
+
+def test_blocked_first_sheet_counts_the_states_the_proxy_counts(tmp_path, exported_weights):
+    hardcases.generate(tmp_path, per_family=4, seed=7, families=["big_blocked"])
+    model = exported_weights / "glseqnet.onnx"
+    data = tmp_path / "big_blocked"
+    counts = blocked_first(model, data, tmp_path / "sheet.jpg")["big_blocked"]
+    row = score_set({"model": Ranker.from_files(model)}, data)["model"]
+    assert counts["states"] == row["first_free_states"] > 0
+    assert counts["blocked_first"] == round((1 - row["first_free"]) * counts["states"])
+    assert 0 <= counts["riper"] <= counts["blocked_first"]
+    assert (tmp_path / "sheet.jpg").exists() == (counts["blocked_first"] > 0)
+    # Against itself a model never picks free where it picks blocked.
+    same = blocked_first(model, data, tmp_path / "none.jpg", than=model)["big_blocked"]
+    assert same["blocked_first"] == 0 and not (tmp_path / "none.jpg").exists()
 
 
 def test_box_mask_marks_the_box_inside_its_crop():
