@@ -303,23 +303,27 @@ def blocked_first(
             if len(tiles) < most:
                 _, picture = _state_picture(ranker, st)
                 picture = cv2.resize(picture, (picture.shape[1] * 220 // picture.shape[0], 220))
-                label = np.full((18, picture.shape[1], 3), 255, np.uint8)
                 text = (
                     f"{name} {st.cluster_id}/{st.index}: P1 blocked, ripeness "
                     f"{ripe[st.ids[pick]]:.2f}; G1 {ripe[first]:.2f}"
                 )
-                cv2.putText(label, text, (4, 13), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (40, 40, 40), 1)
-                tiles.append(np.vstack([picture, label]))
+                tiles.append((picture, text))
     if tiles:  # two columns, the states in order down the first, then the second
-        width = max(t.shape[1] for t in tiles)
-        tiles = [
-            np.pad(t, ((0, 8), (0, width - t.shape[1] + 8), (0, 0)), constant_values=255)
-            for t in tiles
-        ]
-        if len(tiles) % 2:
-            tiles.append(np.full_like(tiles[0], 255))
-        half = len(tiles) // 2
-        _write(out, np.hstack([np.vstack(tiles[:half]), np.vstack(tiles[half:])]))
+        font = cv2.FONT_HERSHEY_SIMPLEX
+        width = max(  # room for the widest picture and the longest caption
+            max(p.shape[1] for p, _ in tiles),
+            max(cv2.getTextSize(s, font, 0.4, 1)[0][0] + 8 for _, s in tiles),
+        )
+        rows = []
+        for picture, text in tiles:
+            label = np.full((26, width + 8, 3), 255, np.uint8)
+            cv2.putText(label, text, (4, 14), font, 0.4, (40, 40, 40), 1)
+            pad = ((0, 0), (0, width + 8 - picture.shape[1]), (0, 0))
+            rows.append(np.vstack([np.pad(picture, pad, constant_values=255), label]))
+        if len(rows) % 2:
+            rows.append(np.full_like(rows[0], 255))
+        half = len(rows) // 2
+        _write(out, np.hstack([np.vstack(rows[:half]), np.vstack(rows[half:])]))
     return counts
 
 
