@@ -103,8 +103,9 @@ def auto_candidates(
             continue
         try:
             backend = load_backend(kind, onnx_path, threads, spin)
-        except BackendError:
-            continue  # not installed here
+        except BackendError as exc:  # not installed here, or its compiler refused the graph
+            log.info("auto: %s left out: %s", kind, str(exc).splitlines()[0])
+            continue
         why = not_reduced(kind, backend)
         if why is not None:
             log.info("auto: %s left out: %s", kind, why)

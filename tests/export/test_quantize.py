@@ -185,12 +185,17 @@ def test_the_shipped_card_serves_fp32_where_reduced_precision_changed_real_answe
             assert gate.serves is (changed == 0 and gate.passed), kind
 
 
-def test_a_passed_gate_without_the_ir_file_is_skipped_by_auto(tmp_path):
+def test_a_passed_gate_without_the_ir_file_is_skipped_by_auto(tmp_path, caplog):
+    """Skipped, and the log says why: a backend that fails to load (not installed, no file,
+    a compiler that refuses the graph on this CPU) is left out in a line an integrator reads."""
     shutil.copy(REPO_WEIGHTS / "glseqnet.onnx", tmp_path / "glseqnet.onnx")
     card = ModelCard.load(REPO_WEIGHTS / "model.json")
     gate = serving(PrecisionGate(installed=True, passed=True, states=1))
     card = dataclasses.replace(card, precision_gates={OPENVINO_INT8: gate})
-    assert [b.name for b in auto_candidates(card, tmp_path / "glseqnet.onnx", 1)] == ["onnxruntime"]
+    with caplog.at_level("INFO", logger="service.runtime.selection"):
+        names = [b.name for b in auto_candidates(card, tmp_path / "glseqnet.onnx", 1)]
+    assert names == ["onnxruntime"]
+    assert f"auto: {OPENVINO_INT8} left out: no OpenVINO int8 model" in caplog.text
     with pytest.raises(BackendError, match="no OpenVINO int8 model"):
         load_backend(OPENVINO_INT8, tmp_path / "glseqnet.onnx")
 
