@@ -278,7 +278,7 @@ def blocked_first(
     ranker = Ranker.from_files(model)
     other = Ranker.from_files(than) if than is not None else None
     counts: dict[str, dict[str, int]] = {}
-    tiles = []
+    tiles: list[tuple[np.ndarray, str]] = []
     for name, root in sets.items():
         row = counts[name] = {"states": 0, "blocked_first": 0, "riper": 0}
         cache: dict = {}
