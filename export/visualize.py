@@ -40,6 +40,7 @@ import numpy as np
 from export.data.images import decode_bgr, read_bgr
 from export.dataset import load_states, read_manifest
 from export.evaluate import score_encoded
+from export.proxy import build_sets
 from export.synth import skin_ripeness
 from service.runtime.preprocess import crop_all
 from service.runtime.ranker import Ranker
@@ -270,11 +271,8 @@ def blocked_first(
     """{set: {"states", "blocked_first", "riper"}} and a sheet of up to ``most`` such states
     (see the module's docstring); ``than`` counts only states whose first pick it gets free.
     ``data``: the proxy's folder (its sets made where missing), or one dataset folder."""
-    from export.proxy import build_sets
-
     one = (data / "dataset.json").is_file()
     sets = {data.name: data} if one else build_sets(data)
-
     ranker = Ranker.from_files(model)
     other = Ranker.from_files(than) if than is not None else None
     counts: dict[str, dict[str, int]] = {}
