@@ -1,7 +1,7 @@
 r"""Cross-validated real-photo figures when the camera or the light changes.
 
     python -m export.experiments.lighting runs/weights-cv [runs/other-cv ...] \
-        [--base weights/base/glseqnet-base.pt] [--json runs/lighting.json]
+        [runs/weights-cv@0.25] [--base weights/base/glseqnet-base.pt] [--json runs/lighting.json]
 
 A study, not part of the benchmark. The real clusters are plant-factory photos under pink LED
 light and field photos in daylight; a robot's greenhouse may be lit and photographed
@@ -9,8 +9,10 @@ otherwise. Each row changes every photo as another camera or light would, before
 is cropped as a robot sends it (``export.real.views``), and scores each cross-validated run
 of ``make cv`` or ``export.realtune`` (a folder with ``scores.json`` and ``fold-K/last.pt``,
 or a recipe's ``part-*/fold-K/last.pt``, whose mean is each fold's model, as the recipe's
-soup takes it) on every cluster with the model of the fold that never saw its photo. Beside
-them: the base checkpoint (trained on no real photo) and ``reddest_first``.
+soup takes it) on every cluster with the model of the fold that never saw its photo;
+``RUN@SHARE`` mixes the base checkpoint into each fold's mean at that share, as a recipe's
+``base_share`` does. Beside them: the base checkpoint (trained on no real photo) and
+``reddest_first``.
 
 The changes (``CHANGES``): ``grayworld`` balances each photo's channels to one grey (a
 camera's automatic white balance, which takes the plant factory's LED cast away), ``warm``
@@ -77,6 +79,29 @@ def fold_checkpoints(run: Path, k: int) -> list[Path]:
     return files
 
 
+def run_and_share(run: Path) -> tuple[Path, float]:
+    """``RUN@SHARE`` (the recipe's ``base_share``: that share of each fold's mean is the base
+    checkpoint's weights) split; a plain folder has a share of 0."""
+    folder, sep, share = str(run).rpartition("@")
+    return (Path(folder), float(share)) if sep else (run, 0.0)
+
+
+def fold_models(run: Path, folds: list[int], base: Path | None) -> dict:
+    """{fold: (model, preprocessing)}: each fold's mean of ``run``, with the base checkpoint
+    at ``RUN@SHARE``'s share of it, as the recipe's soup makes it."""
+    folder, share = run_and_share(run)
+    out = {}
+    for k in folds:
+        files = fold_checkpoints(folder, k)
+        if not share:
+            out[k] = mean_model(files)
+            continue
+        if base is None:
+            raise SystemExit(f"{run}: a base share needs the base checkpoint (--base)")
+        out[k] = mean_model([*files, base], [(1 - share) / len(files)] * len(files) + [share])
+    return out
+
+
 def read_run(run: Path) -> tuple[list[Path], list[int]]:
     """The clusters files and the fold of each cluster that ``run``'s scores.json records."""
     path = run / "scores.json"
@@ -98,12 +123,13 @@ def lighting(
     folds: list[int],
     base: Path | None,
     changes: dict[str, Callable[[np.ndarray], np.ndarray]] = CHANGES,
+    soup_base: Path | None = None,
 ) -> dict:
-    """{change: {method: counts}}: each run scored with its fold models, the base and
-    ``reddest_first``, on every cluster's photo changed as ``changes`` say."""
-    models = {
-        str(r): {k: mean_model(fold_checkpoints(r, k)) for k in sorted(set(folds))} for r in runs
-    }
+    """{change: {method: counts}}: each run scored with its fold models, the base (None: not
+    scored) and ``reddest_first``, on every cluster's photo changed as ``changes`` say. A
+    run given as ``RUN@SHARE`` mixes ``soup_base`` (default: ``base``) into each fold's mean."""
+    soup_base = soup_base or base
+    models = {str(r): fold_models(r, sorted(set(folds)), soup_base) for r in runs}
     if base is not None:
         model, pcfg, _ = load_checkpoint(base)
         models = {"base": {k: (model, pcfg) for k in sorted(set(folds))}} | models
@@ -148,14 +174,15 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--no-base", action="store_true", help="leave the base checkpoint out")
     ap.add_argument("--json", type=Path, default=None, help="write every count here too")
     args = ap.parse_args(argv)
-    files, folds = read_run(args.runs[0])
+    files, folds = read_run(run_and_share(args.runs[0])[0])
     for r in args.runs[1:]:
-        if read_run(r) != (files, folds):
+        if read_run(run_and_share(r)[0]) != (files, folds):
             raise SystemExit(
                 f"{r} was cross-validated on other clusters or folds than {args.runs[0]}"
             )
     clusters = [c for p in files for c in load_clusters(p)]
-    result = lighting(args.runs, clusters, folds, None if args.no_base else args.base)
+    base = None if args.no_base else args.base
+    result = lighting(args.runs, clusters, folds, base, soup_base=args.base)
     print(format_table(result))
     if args.json is not None:
         args.json.write_text(json.dumps(result, indent=1))

@@ -8,8 +8,18 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import torch
 
-from export.experiments.lighting import CHANGES, format_table, grayworld, lowres, main
+from export.experiments.lighting import (
+    CHANGES,
+    fold_models,
+    format_table,
+    grayworld,
+    lowres,
+    main,
+    run_and_share,
+)
+from export.training.checkpoint import read_checkpoint
 
 ROOT = Path(__file__).resolve().parents[2]
 CLUSTERS = ROOT.parent / "shared" / "real" / "tomato_plant" / "clusters.json"
@@ -23,6 +33,22 @@ def test_grayworld_balances_a_cast_and_lowres_keeps_the_photo_size():
     assert means.max() - means.min() < 2.0  # one grey, where the LED cast spread them by ~60
     assert lowres(pink).shape == pink.shape
     assert set(CHANGES) == {"none", "grayworld", "warm", "dark", "lowres"}
+
+
+def test_a_run_at_a_base_share_mixes_the_base_into_each_fold_as_the_recipe_soup_does(tmp_path):
+    ckpt = read_checkpoint(BASE)
+    moved = {**ckpt, "model": {k: v + 1.0 if v.is_floating_point() else v
+                               for k, v in ckpt["model"].items()}}  # fmt: skip
+    (tmp_path / "run" / "fold-0").mkdir(parents=True)
+    torch.save(moved, tmp_path / "run" / "fold-0" / "last.pt")
+    assert run_and_share(tmp_path / "run") == (tmp_path / "run", 0.0)
+    assert run_and_share(Path(f"{tmp_path / 'run'}@0.25")) == (tmp_path / "run", 0.25)
+    plain = fold_models(tmp_path / "run", [0], BASE)[0][0].state_dict()
+    mixed = fold_models(Path(f"{tmp_path / 'run'}@0.25"), [0], BASE)[0][0].state_dict()
+    name = next(k for k, v in ckpt["model"].items() if v.is_floating_point())
+    base = ckpt["model"][name]
+    assert torch.allclose(plain[name], base + 1.0)
+    assert torch.allclose(mixed[name], base + 0.75, atol=1e-5)  # a quarter of the way back
 
 
 @pytest.mark.skipif(not CLUSTERS.is_file(), reason=f"{CLUSTERS} is absent: no real photos here")
