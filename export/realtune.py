@@ -89,6 +89,11 @@ class TuneConfig:
     # ripeness and how much of each shows) against 1 for the others.
     synth_free_weight: float = 1.0
     occlusion_weight: float = 2.0  # a [front, back] pair, the order a gripper needs
+    # A [front, back] pair whose front fruit is the less red (``reddest_first``'s measure on
+    # the photo) weighs this many times ``occlusion_weight``: the pairs where "the redder
+    # first" is wrong, which most real pairs do not teach (the front fruit is the redder in
+    # most of them).
+    paler_front_weight: float = 1.0
     ripeness_weight: float = 1.0  # a [riper, less ripe] pair
     free_weight: float = 1.0  # a (free, blocked) pair
     lr: float = 3e-4  # peak AdamW learning rate (cosine decay after a short warm-up)
@@ -150,17 +155,23 @@ class RealSample:
     pairs: list[tuple[int, int, float]]  # (first, second, weight)
 
 
-def weighted_pairs(c: RealCluster, cfg: TuneConfig) -> list[tuple[int, int, float]]:
-    """(first, second, weight) index pairs; a pair listed twice keeps its largest weight."""
+def weighted_pairs(
+    c: RealCluster, cfg: TuneConfig, photo: np.ndarray | None = None
+) -> list[tuple[int, int, float]]:
+    """(first, second, weight) index pairs; a pair listed twice keeps its largest weight.
+    With the cluster's ``photo``, an occlusion pair whose front fruit is the less red weighs
+    ``cfg.paler_front_weight`` times more."""
+    red = reddest_first(photo, c.boxes) if photo is not None else None
     out: dict[tuple[int, int], float] = {}
-    for pairs, w in (
-        (c.free_pairs, cfg.free_weight),
-        (c.ripe_before, cfg.ripeness_weight),
-        (c.before, cfg.occlusion_weight),
+    for pairs, w, front in (
+        (c.free_pairs, cfg.free_weight, False),
+        (c.ripe_before, cfg.ripeness_weight, False),
+        (c.before, cfg.occlusion_weight, True),
     ):
         for a, b in pairs:
             key = (c.index(a), c.index(b))
-            out[key] = max(out.get(key, 0.0), w)
+            pale = front and red is not None and red[key[0]] < red[key[1]]
+            out[key] = max(out.get(key, 0.0), w * (cfg.paler_front_weight if pale else 1.0))
     return [(i, j, w) for (i, j), w in sorted(out.items()) if w > 0]
 
 
@@ -331,7 +342,9 @@ class Tuner:
             global_size=cfg.global_size or self.pcfg.global_size,
             local_size=cfg.local_size or self.pcfg.local_size,
         )
-        self.samples = [RealSample(c, photos[c.photo], weighted_pairs(c, cfg)) for c in train]
+        self.samples = [
+            RealSample(c, photos[c.photo], weighted_pairs(c, cfg, photos[c.photo])) for c in train
+        ]
         self.patches: list[Patch] = []
         self.backgrounds: list[Background] = []
         if cfg.paste_batch:

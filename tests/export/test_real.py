@@ -346,6 +346,31 @@ def test_synthetic_states_anchored_to_the_start_have_nothing_to_learn_from_it(
 
 
 @needs_real
+def test_an_occlusion_pair_whose_front_fruit_is_paler_weighs_more():
+    from export.realtune import TuneConfig, weighted_pairs
+
+    photo = np.zeros((100, 100, 3), np.uint8)
+    photo[0:40, 0:40] = (40, 160, 170)  # r1, in front: yellow (BGR), R - G = 10
+    photo[0:40, 40:70] = (30, 40, 200)  # r2, behind it: red, R - G = 160
+    photo[50:90, 60:90] = (30, 40, 200)
+    c = cluster(boxes=np.array([[0, 0, 40, 40], [40, 0, 70, 40], [60, 50, 90, 90]], np.float64))
+    cfg = TuneConfig(
+        init=Path("x.pt"),
+        clusters=[],
+        out=Path("o"),
+        synthetic=[],
+        occlusion_weight=4.0,
+        paler_front_weight=3.0,
+    )
+    weights = {(i, j): w for i, j, w in weighted_pairs(c, cfg, photo)}
+    assert weights[(0, 1)] == 12.0  # the yellow front r1 before the red r2: 4 x 3
+    assert weights[(2, 0)] == 1.0  # the ripeness pair keeps its weight
+    assert {(i, j): w for i, j, w in weighted_pairs(c, cfg)}[(0, 1)] == 4.0  # no photo
+    red_front = photo.copy()
+    red_front[0:40, 0:40] = (30, 40, 220)
+    assert {(i, j): w for i, j, w in weighted_pairs(c, cfg, red_front)}[(0, 1)] == 4.0
+
+
 def test_a_frozen_part_keeps_its_starting_weights_while_the_rest_learn(tmp_path):
     import torch
 
