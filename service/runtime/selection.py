@@ -104,7 +104,9 @@ def auto_candidates(
         try:
             backend = load_backend(kind, onnx_path, threads, spin)
         except BackendError as exc:  # not installed here, or its compiler refused the graph
-            log.info("auto: %s left out: %s", kind, str(exc).splitlines()[0])
+            lines = [line for line in str(exc).splitlines() if line.strip()] or [repr(exc)]
+            why = lines[0] if len(lines) == 1 else f"{lines[0]} ... {lines[-1]}"
+            log.info("auto: %s left out: %s", kind, why)
             continue
         why = not_reduced(kind, backend)
         if why is not None:
