@@ -105,8 +105,8 @@ def auto_candidates(
             backend = load_backend(kind, onnx_path, threads, spin)
         except BackendError as exc:  # not installed here, or its compiler refused the graph
             lines = [line for line in str(exc).splitlines() if line.strip()] or [repr(exc)]
-            why = lines[0] if len(lines) == 1 else f"{lines[0]} ... {lines[-1]}"
-            log.info("auto: %s left out: %s", kind, why)
+            reason = lines[0] if len(lines) == 1 else f"{lines[0]} ... {lines[-1]}"
+            log.info("auto: %s left out: %s", kind, reason)
             continue
         why = not_reduced(kind, backend)
         if why is not None:
