@@ -161,7 +161,8 @@ def weighted_pairs(
     """(first, second, weight) index pairs; a pair listed twice keeps its largest weight.
     With the cluster's ``photo``, an occlusion pair whose front fruit is the less red weighs
     ``cfg.paler_front_weight`` times more."""
-    red = reddest_first(photo, c.boxes) if photo is not None else None
+    weigh = cfg.paler_front_weight != 1.0
+    red = reddest_first(photo, c.boxes) if photo is not None and weigh else None
     out: dict[tuple[int, int], float] = {}
     for pairs, w, front in (
         (c.free_pairs, cfg.free_weight, False),
@@ -638,6 +639,14 @@ def write_scores(cfg: TuneConfig, folds: list[int], scores: list, **extra) -> di
     return result
 
 
+def soup_weights(parts: int, base_share: float) -> list[float]:
+    """Each of ``parts`` fine-tunings' weight in a soup, and last, where ``base_share`` is not
+    0, the starting checkpoint's: that share of the mean, the parts sharing the rest."""
+    if not 0.0 <= base_share < 1.0:
+        raise ValueError(f"base_share {base_share}: give a share from 0 up to, not including, 1")
+    return [(1.0 - base_share) / parts] * parts + ([base_share] if base_share else [])
+
+
 def soup(parts: list[Path], cfg: TuneConfig, base_share: float = 0.0) -> dict:
     """The weight mean of several fine-tunings of one init (``export.average``, a "model
     soup"), each a run of ``tune`` with other options in a folder of ``parts``.
@@ -650,10 +659,8 @@ def soup(parts: list[Path], cfg: TuneConfig, base_share: float = 0.0) -> dict:
     scored on ``cfg.val``. Otherwise each fold's mean (of the parts' ``fold-K/last.pt``)
     scores that fold's held-out photos into ``<cfg.out>/scores.json`` as ``tune`` writes it,
     with its ``cfg.val`` figures beside."""
-    if not 0.0 <= base_share < 1.0:
-        raise ValueError(f"base_share {base_share}: give a share from 0 up to, not including, 1")
+    weights = soup_weights(len(parts), base_share)
     cfg.out.mkdir(parents=True, exist_ok=True)
-    weights = [(1.0 - base_share) / len(parts)] * len(parts) + ([base_share] if base_share else [])
     base = [cfg.init] if base_share else []
     if cfg.folds == 0:
         checkpoints = [p / "all" / "last.pt" for p in parts] + base

@@ -34,7 +34,7 @@ import numpy as np
 from export.data.realdata import RealCluster, load_clusters
 from export.evaluation.baselines import reddest_first
 from export.real import outcome, read_photos, totals, views
-from export.realtune import held_out_scores, mean_model, score_views
+from export.realtune import held_out_scores, mean_model, score_views, soup_weights
 from export.training.checkpoint import load_checkpoint
 
 log = logging.getLogger(__name__)
@@ -90,15 +90,13 @@ def fold_models(run: Path, folds: list[int], base: Path | None) -> dict:
     """{fold: (model, preprocessing)}: each fold's mean of ``run``, with the base checkpoint
     at ``RUN@SHARE``'s share of it, as the recipe's soup makes it."""
     folder, share = run_and_share(run)
+    if share and base is None:
+        raise SystemExit(f"{run}: a base share needs the base checkpoint (--base)")
     out = {}
     for k in folds:
         files = fold_checkpoints(folder, k)
-        if not share:
-            out[k] = mean_model(files)
-            continue
-        if base is None:
-            raise SystemExit(f"{run}: a base share needs the base checkpoint (--base)")
-        out[k] = mean_model([*files, base], [(1 - share) / len(files)] * len(files) + [share])
+        members = [*files, base] if share and base is not None else files
+        out[k] = mean_model(members, soup_weights(len(files), share))
     return out
 
 
