@@ -4,10 +4,13 @@ and by how much each decides it.
     python -m export.compare runs/weights-cv/scores.json runs/other-cv/scores.json
     python -m export.compare runs/a/real.json runs/b/real.json --clusters annotations/*.json \
         [--method "model (onnxruntime)"] [--near 0.1] [--json runs/compare.json]
+    python -m export.compare docs/results/real.json docs/results/real.json \
+        --clusters annotations/*.json --method "model (onnxruntime)" "model (cross-validated)"
 
 Each file is a cross-validated run's ``scores.json`` (``make cv``, ``export.realtune --folds
 K``: it names its cluster files) or ``export.real``'s ``--json`` (``--clusters`` then names
-them, and ``--method`` which of its models; default its first). Both must score the same
+them, and ``--method`` which of its models, one for both or one for each; default its
+first). Both must score the same
 clusters in the same order.
 
 A decision's margin is the score of the fruit that should go first less the other's: for a
@@ -112,7 +115,12 @@ def compare(clusters: list[RealCluster], a: list[np.ndarray], b: list[np.ndarray
         for kind in KINDS
     }
     differ = [
-        {"cluster": x.cluster, "kind": x.kind, "pair": x.label, "margins": [x.margin, y.margin]}
+        {
+            "cluster": x.cluster,
+            "kind": x.kind,
+            "pair": x.label if x.pair == y.pair else f"{x.label} | {y.label}",  # first picks
+            "margins": [x.margin, y.margin],
+        }
         for x, y in zip(da, db, strict=True)
         if outcome(x.margin) != outcome(y.margin)
     ]
@@ -148,12 +156,17 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("a", type=Path, help="scores.json or real.json")
     p.add_argument("b", type=Path, help="scores.json or real.json")
     p.add_argument("--clusters", type=Path, nargs="+", help="default: the files scores.json names")
-    p.add_argument("--method", help="real.json: the model's row (default: its first)")
+    p.add_argument(
+        "--method", nargs="+", default=[], help="real.json: the model's row, or A's and B's"
+    )
     p.add_argument("--near", type=float, default=NEAR, help="a near tie's margin, at most")
     p.add_argument("--json", type=Path, help="write the comparison here")
     args = p.parse_args(argv)
-    files_a, a = read_scores(args.a, args.clusters, args.method)
-    files_b, b = read_scores(args.b, args.clusters, args.method)
+    if len(args.method) > 2:
+        p.error("--method: one model's row for both files, or one for each")
+    methods = args.method or [None]
+    files_a, a = read_scores(args.a, args.clusters, methods[0])
+    files_b, b = read_scores(args.b, args.clusters, methods[-1])
     if [f.name for f in files_a] != [f.name for f in files_b]:
         raise SystemExit(f"{args.a} and {args.b} name other cluster files: {files_a} {files_b}")
     clusters = [c for path in files_a for c in load_clusters(path)]

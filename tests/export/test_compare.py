@@ -79,7 +79,23 @@ def test_the_command_reads_two_runs_scores_and_prints_what_differs(tmp_path, cap
     assert doc["right"]["ripeness"] == [2, 1] and len(doc["near_ties"][0]) == 1
     # export.real's --json holds one list per model and names no cluster file
     real = tmp_path / "real.json"
-    real.write_text(json.dumps({"scores": {"model (onnxruntime)": [[1, 2, 3], [1, 2, 3]]}}))
+    rows = {"model (onnxruntime)": [[1, 2, 3], [1, 2, 3]], "other": [[1, 3, 0.5], [1, 2, 3]]}
+    real.write_text(json.dumps({"scores": rows}))
+    main([str(real), str(real), "--clusters", str(clusters), "--method", "model (onnxruntime)"])
+    assert "answered differently: 0" in capsys.readouterr().out
+    main(
+        [
+            str(real),
+            str(real),
+            "--clusters",
+            str(clusters),
+            "--method",
+            "other",
+            "model (onnxruntime)",
+        ]
+    )
+    printed = capsys.readouterr().out  # A puts the blocked r2 first, B the free r3
+    assert "p@0,0 first r1 (free) over r2 | r3 (free) over r2: A -2.000, B +1.000" in printed
     with pytest.raises(SystemExit, match="give --clusters"):
         main([str(real), str(a)])
     with pytest.raises(SystemExit, match="no model 'x'"):
