@@ -345,7 +345,6 @@ def test_synthetic_states_anchored_to_the_start_have_nothing_to_learn_from_it(
     assert abs(anchored.step(anchored.samples)[1]) < 1e-5
 
 
-@needs_real
 def test_an_occlusion_pair_whose_front_fruit_is_paler_weighs_more():
     from export.realtune import TuneConfig, weighted_pairs
 
@@ -371,6 +370,7 @@ def test_an_occlusion_pair_whose_front_fruit_is_paler_weighs_more():
     assert {(i, j): w for i, j, w in weighted_pairs(c, cfg, red_front)}[(0, 1)] == 4.0
 
 
+@needs_real
 def test_a_frozen_part_keeps_its_starting_weights_while_the_rest_learn(tmp_path):
     import torch
 
