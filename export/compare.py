@@ -71,7 +71,7 @@ def decisions(cluster: RealCluster, scores: np.ndarray) -> list[Decision]:
     return out
 
 
-def outcome(margin: float) -> float:
+def counted(margin: float) -> float:
     """1 right, 0 wrong, 0.5 a tie (as ``export.real`` counts them)."""
     return 0.5 if margin == 0 else float(margin > 0)
 
@@ -111,7 +111,7 @@ def compare(clusters: list[RealCluster], a: list[np.ndarray], b: list[np.ndarray
     da = [d for c, s in zip(clusters, a, strict=True) for d in decisions(c, s)]
     db = [d for c, s in zip(clusters, b, strict=True) for d in decisions(c, s)]
     totals = {
-        kind: [sum(outcome(d.margin) for d in ds if d.kind == kind) for ds in (da, db)]
+        kind: [sum(counted(d.margin) for d in ds if d.kind == kind) for ds in (da, db)]
         for kind in KINDS
     }
     differ = [
@@ -122,7 +122,7 @@ def compare(clusters: list[RealCluster], a: list[np.ndarray], b: list[np.ndarray
             "margins": [x.margin, y.margin],
         }
         for x, y in zip(da, db, strict=True)
-        if outcome(x.margin) != outcome(y.margin)
+        if counted(x.margin) != counted(y.margin)
     ]
     return {"decisions": len(da), "right": totals, "differ": differ, "all": [da, db]}
 
